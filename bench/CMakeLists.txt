@@ -1,0 +1,1 @@
+# benchmarks live in the hydem executable (hydem bench); see bench/README.md

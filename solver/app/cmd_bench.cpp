@@ -1,0 +1,148 @@
+// `hydem bench`: throughput of the engine on (a) an imported 1300-grain packing under
+// triaxial loading and (b) the same plus small spheres placed randomly in its pores.
+// Prints particle-steps/s, contacts/s, time per step by stage, peak memory, at each
+// thread count, and checks that the final states are bit-identical across counts.
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <sstream>
+
+#include "app/commands.hpp"
+#include "core/error.hpp"
+#include "core/parallel.hpp"
+#include "io/xyzr_text.hpp"
+#include "observables/sample_state.hpp"
+#include "protocols/random_insertion.hpp"
+#include "protocols/simulation.hpp"
+
+namespace hydem::app {
+namespace {
+
+struct BenchResult {
+  double seconds = 0;
+  double particle_steps_per_s = 0;
+  double contacts_per_s = 0;
+  double mean_contacts = 0;
+  std::vector<std::pair<std::string, double>> per_step_us;
+  std::uint64_t hash = 0;
+  std::size_t particles = 0, pairs = 0;
+};
+
+std::uint64_t state_hash(const World& w) {
+  std::uint64_t h = 1469598103934665603ull;
+  const auto mix = [&](const void* data, std::size_t n) {
+    const auto* b = static_cast<const unsigned char*>(data);
+    for (std::size_t k = 0; k < n; ++k) h = (h ^ b[k]) * 1099511628211ull;
+  };
+  for (const auto& x : w.particles.x) mix(x.data(), sizeof(double) * 3);
+  for (const auto& v : w.particles.v) mix(v.data(), sizeof(double) * 3);
+  mix(w.cell.H.data(), sizeof(double) * 9);
+  return h;
+}
+
+long peak_rss_kib() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss;
+}
+
+BenchResult measure(const World& start, const Scene& scene, int threads, std::uint64_t warmup, std::uint64_t steps) {
+  parallel::set_threads(threads);
+  Simulation sim = Simulation::from_world(start, scene);
+  sim.run_steps(warmup);
+  sim.pipeline.reset_timers();
+  std::size_t contact_sum = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (std::uint64_t k = 0; k < steps; ++k) {
+    sim.pipeline.step(sim.world);
+    if (k % 50 == 0) contact_sum += count_contacts(sim.world).contacts;
+  }
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  BenchResult r;
+  r.seconds = secs;
+  r.particles = sim.world.particles.size();
+  r.pairs = sim.world.pairs.size();
+  r.mean_contacts = double(contact_sum) / double((steps + 49) / 50);
+  r.particle_steps_per_s = double(r.particles) * double(steps) / secs;
+  r.contacts_per_s = r.mean_contacts * double(steps) / secs;
+  const auto names = sim.pipeline.stage_names();
+  for (std::size_t k = 0; k < names.size(); ++k)
+    r.per_step_us.emplace_back(names[k], 1e6 * sim.pipeline.stage_seconds()[k] / double(steps));
+  r.hash = state_hash(sim.world);
+  return r;
+}
+
+}  // namespace
+
+std::function<int()> register_bench(CLI::App& app) {
+  auto* cmd = app.add_subcommand("bench", "throughput benchmark: clean packing and packing + small spheres");
+  static std::string packing = "../shared/data/sand1300_loose.txt";
+  static std::string scene_path = "config/scenes/bench_triaxial.yaml";
+  static std::uint64_t steps = 2000, warmup = 200, seed = 1;
+  static std::size_t hydrates = 23000;
+  static double hydrate_radius = 2.0e-5;
+  static std::vector<int> thread_list = {1, 2};
+  cmd->add_option("--packing", packing, "text packing (x y z r)");
+  cmd->add_option("--scene", scene_path, "scene with groups 'sand' and 'hydrate'");
+  cmd->add_option("--steps", steps, "timed steps per measurement")->check(CLI::Range(1, 100000000));
+  cmd->add_option("--warmup", warmup, "untimed steps first");
+  cmd->add_option("--hydrates", hydrates, "small spheres for scene (b); 0 skips it");
+  cmd->add_option("--hydrate-radius", hydrate_radius, "their radius [m]")->check(CLI::PositiveNumber);
+  cmd->add_option("--threads", thread_list, "thread counts to measure")->delimiter(',');
+  cmd->add_option("--seed", seed, "seed for the small spheres' positions");
+  return [] {
+    const Scene scene = load_scene(scene_path);
+    const int sand = scene.table.group_index("sand");
+    const int hyd = scene.table.group_index("hydrate");
+    if (sand < 0 || hyd < 0) throw input_error(scene_path, "groups", "bench needs groups 'sand' and 'hydrate'");
+    const TextPacking tp = read_xyzr(packing);
+    World a;
+    a.cell.H = tp.cell.asDiagonal();
+    a.cell.H0 = a.cell.H;
+    for (std::size_t k = 0; k < tp.x.size(); ++k)
+      a.particles.add(tp.x[k], tp.radius[k], 0, static_cast<std::uint16_t>(sand));
+    std::vector<std::pair<std::string, World>> cases = {{"(a) sand packing", a}};
+    if (hydrates > 0) {
+      World b = a;
+      const auto ins = insert_random_spheres(b, hydrates, hydrate_radius, hydrate_radius, static_cast<std::uint16_t>(hyd),
+                                             seed, 200 * hydrates);
+      std::printf("scene (b): placed %zu of %zu spheres of radius %.3g m in %zu attempts\n", ins.placed, hydrates,
+                  hydrate_radius, ins.attempts);
+      cases.emplace_back("(b) sand + small spheres", std::move(b));
+    }
+    std::printf("hydem bench: %llu timed steps after %llu warm-up steps; scene %s\n",
+                static_cast<unsigned long long>(steps), static_cast<unsigned long long>(warmup), scene_path.c_str());
+    std::vector<double> per_thread_ps;
+    for (const auto& [label, world] : cases) {
+      std::printf("\n%s: %zu particles\n", label.c_str(), world.particles.size());
+      std::printf("%8s %14s %14s %10s %12s %10s %s\n", "threads", "particle-st/s", "contacts/s", "contacts",
+                  "wall [s]", "speed-up", "stages [us/step]");
+      double base = 0;
+      std::uint64_t hash0 = 0;
+      bool identical = true;
+      for (int t : thread_list) {
+        const BenchResult r = measure(world, scene, t, warmup, steps);
+        if (base == 0) {
+          base = r.seconds;
+          hash0 = r.hash;
+        }
+        identical = identical && r.hash == hash0;
+        std::ostringstream st;
+        for (const auto& [n, us] : r.per_step_us) st << n << " " << static_cast<int>(us + 0.5) << "  ";
+        std::printf("%8d %14.4g %14.4g %10.0f %12.3f %10.2f %s\n", t, r.particle_steps_per_s, r.contacts_per_s,
+                    r.mean_contacts, r.seconds, base / r.seconds, st.str().c_str());
+        if (t == thread_list.front()) per_thread_ps.push_back(r.particle_steps_per_s / t);
+      }
+      std::printf("final states bit-identical across thread counts: %s\n", identical ? "yes" : "NO");
+      std::printf("peak memory so far: %.1f MiB\n", peak_rss_kib() / 1024.0);
+      if (!identical) return static_cast<int>(ExitCode::runtime);
+    }
+    if (per_thread_ps.size() == 2)
+      std::printf("\ncost per particle-step, (b) / (a): %.2f\n", per_thread_ps[0] / per_thread_ps[1]);
+    return 0;
+  };
+}
+
+}  // namespace hydem::app

@@ -1,0 +1,41 @@
+#include "core/parallel.hpp"
+
+#include <oneapi/tbb/blocked_range.h>
+#include <oneapi/tbb/global_control.h>
+#include <oneapi/tbb/info.h>
+#include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/partitioner.h>
+
+#include <memory>
+
+namespace hydem::parallel {
+namespace {
+std::unique_ptr<tbb::global_control> g_control;
+int g_threads = 0;
+}  // namespace
+
+void set_threads(int n) {
+  if (n <= 0) n = tbb::info::default_concurrency();
+  g_control = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                    static_cast<std::size_t>(n));
+  g_threads = n;
+}
+
+int threads() {
+  return g_threads > 0 ? g_threads : static_cast<int>(tbb::info::default_concurrency());
+}
+
+void for_range(std::size_t n, std::size_t grain, const RangeFn& fn) {
+  if (n == 0) return;
+  if (grain == 0) grain = 1;
+  if (n <= grain || threads() == 1) {
+    fn(0, n);
+    return;
+  }
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, n, grain),
+      [&](const tbb::blocked_range<std::size_t>& r) { fn(r.begin(), r.end()); },
+      tbb::simple_partitioner());
+}
+
+}  // namespace hydem::parallel

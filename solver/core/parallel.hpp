@@ -1,0 +1,44 @@
+// The only door to threading. Every parallel loop of the solver goes through here so the
+// rules that keep results bit-identical for any thread count live in one place:
+//  * loops are split into chunks whose boundaries depend only on the problem size;
+//  * each index writes only its own slots (no atomics, no per-thread accumulators);
+//  * reductions sum fixed-size blocks, then add the block sums in block order.
+#pragma once
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+namespace hydem::parallel {
+
+// Sets the number of worker threads for the rest of the process (0 = all cores).
+void set_threads(int n);
+int threads();
+
+using RangeFn = std::function<void(std::size_t begin, std::size_t end)>;
+
+// Runs fn over [0, n) in chunks of `grain` indices (simple partitioner: chunk bounds are
+// a function of n and grain only).
+void for_range(std::size_t n, std::size_t grain, const RangeFn& fn);
+
+// Block size of every reduction: independent of thread count by construction.
+inline constexpr std::size_t reduction_block = 2048;
+
+// Deterministic reduction: block b covers [b*block, min(n,(b+1)*block)); partial(b,e)
+// returns that block's value; the results are combined in ascending block order.
+template <class T, class Partial, class Combine>
+T reduce(std::size_t n, T identity, Partial partial, Combine combine) {
+  const std::size_t nb = (n + reduction_block - 1) / reduction_block;
+  std::vector<T> parts(nb, identity);
+  for_range(nb, 1, [&](std::size_t b0, std::size_t b1) {
+    for (std::size_t b = b0; b < b1; ++b) {
+      const std::size_t s = b * reduction_block;
+      const std::size_t e = s + reduction_block < n ? s + reduction_block : n;
+      parts[b] = partial(s, e);
+    }
+  });
+  T acc = identity;
+  for (const T& p : parts) acc = combine(acc, p);
+  return acc;
+}
+
+}  // namespace hydem::parallel

@@ -1,0 +1,37 @@
+// The assembled step: stages sorted by phase (registry order within a phase), each timed.
+#pragma once
+#include <chrono>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/stage.hpp"
+
+namespace hydem {
+
+class Pipeline {
+ public:
+  void add(std::unique_ptr<Stage> s);
+  // Effects that only configure the world at assembly (listed in describe()).
+  void add_setup_effect(const std::string& name) { setup_effects_.push_back(name); }
+  const std::vector<std::string>& setup_effects() const { return setup_effects_; }
+  void setup(World& w);
+  void step(World& w);
+
+  // "neighbor:neighbor_list -> force:contact_forces -> ..."
+  std::string describe() const;
+  std::vector<std::string> stage_names() const;
+  bool has(const std::string& name) const;
+  Stage* find(const std::string& name) const;
+
+  // Accumulated wall time per stage [s], same order as stage_names().
+  const std::vector<double>& stage_seconds() const { return seconds_; }
+  void reset_timers();
+
+ private:
+  std::vector<std::unique_ptr<Stage>> stages_;
+  std::vector<double> seconds_;
+  std::vector<std::string> setup_effects_;
+};
+
+}  // namespace hydem

@@ -1,0 +1,20 @@
+#include "effects/cell_deformation.hpp"
+
+#include "core/parallel.hpp"
+#include "core/world.hpp"
+
+namespace hydem {
+
+void CellDeformation::setup(World& w) {
+  if (set_L_) w.cell.L = L0_;
+}
+
+void CellDeformation::run(World& w) {
+  const Mat3 F = w.cell.advance(w.dt);
+  Particles& p = w.particles;
+  parallel::for_range(p.size(), 4096, [&](std::size_t b, std::size_t e) {
+    for (std::size_t k = b; k < e; ++k) p.x[k] = F * p.x[k];
+  });
+}
+
+}  // namespace hydem

@@ -1,0 +1,23 @@
+// Homogeneous deformation of the periodic cell and of space with it: F = exp(L dt),
+// H <- F H, x <- F x. The fluctuating velocities are not changed, so an affine-only
+// motion creates no fluctuating velocity.
+#pragma once
+#include "core/stage.hpp"
+#include "core/types.hpp"
+
+namespace hydem {
+
+class CellDeformation final : public Stage {
+ public:
+  explicit CellDeformation(const Mat3& initial_L, bool set_L) : L0_(initial_L), set_L_(set_L) {}
+  std::string name() const override { return "cell_deformation"; }
+  Phase phase() const override { return Phase::cell; }
+  void setup(World& w) override;
+  void run(World& w) override;
+
+ private:
+  Mat3 L0_;
+  bool set_L_;
+};
+
+}  // namespace hydem

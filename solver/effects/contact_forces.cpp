@@ -1,0 +1,137 @@
+#include "effects/contact_forces.hpp"
+
+#include <cmath>
+
+#include "core/parallel.hpp"
+#include "core/world.hpp"
+
+namespace hydem {
+namespace {
+
+// Rotates v by the smallest rotation taking unit vector a onto unit vector b
+// (Rodrigues with c = a x b: R = I + [c]x + [c]x^2 / (1 + a.b)).
+inline Vec3 rotate_between(const Vec3& v, const Vec3& a, const Vec3& b) {
+  const Vec3 c = a.cross(b);
+  const double cosang = a.dot(b);
+  if (cosang <= -1.0 + 1e-12) return v;  // degenerate flip: keep, projection follows
+  const Vec3 cv = c.cross(v);
+  return v + cv + c.cross(cv) / (1.0 + cosang);
+}
+
+template <bool Friction, bool Rotation>
+void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& table) {
+  Particles& p = w.particles;
+  Pairs& c = w.pairs;
+  const Mat3 H = w.cell.H;
+  const Mat3 L = w.cell.L;
+  const double dt = w.dt;
+  const std::size_t n_mat = w.table.materials.size();
+  parallel::for_range(c.size(), 2048, [&](std::size_t b, std::size_t e) {
+    for (std::size_t q = b; q < e; ++q) {
+      const Index i = c.i[q], j = c.j[q];
+      const Vec3 d = p.x[j] + H * c.shift[q].cast<double>() - p.x[i];
+      c.branch[q] = d;
+      const double ri = p.radius[i], rj = p.radius[j];
+      const double sum_r = ri + rj;
+      const double dist2 = d.squaredNorm();
+      if (dist2 >= sum_r * sum_r) {
+        c.force[q].setZero();
+        c.fn[q] = 0;
+        c.kn[q] = 0;
+        c.sliding[q] = 0;
+        if constexpr (Friction) {
+          c.ft[q].setZero();
+          c.normal[q].setZero();
+        }
+        if constexpr (Rotation) {
+          c.torque_i[q].setZero();
+          c.torque_j[q].setZero();
+        }
+        continue;
+      }
+      const double dist = std::sqrt(dist2);
+      const Vec3 nrm = d / dist;
+      const double overlap = sum_r - dist;
+      const double r_star = ri * rj / sum_r;
+      const auto& pc = table[p.material[i] * n_mat + p.material[j]];
+      const double a = std::sqrt(r_star * overlap);
+      const double fn = 4.0 / 3.0 * pc.e_star * a * overlap;
+      c.fn[q] = fn;
+      c.kn[q] = 2.0 * pc.e_star * a;
+      Vec3 force = -fn * nrm;
+      if constexpr (Friction) {
+        Vec3 ft = c.ft[q];
+        const Vec3& n_old = c.normal[q];
+        const double li = ri - 0.5 * overlap, lj = rj - 0.5 * overlap;
+        if (n_old.squaredNorm() > 0) {
+          ft = rotate_between(ft, n_old, nrm);
+          if constexpr (Rotation) {
+            // Twist of the contact plane about the normal with the pair's mean spin.
+            const double s = 0.5 * dt * (p.omega[i] + p.omega[j]).dot(nrm);
+            const Vec3 cv = s * nrm.cross(ft);
+            ft = ft + cv + s * nrm.cross(cv) / (1.0 + std::sqrt(std::max(0.0, 1.0 - s * s)));
+          }
+          ft -= ft.dot(nrm) * nrm;
+        }
+        // Velocity of j relative to i at the contact point, affine part of the image
+        // pair included.
+        Vec3 vrel = p.v[j] - p.v[i] + L * d;
+        if constexpr (Rotation) vrel -= (li * p.omega[i] + lj * p.omega[j]).cross(nrm);
+        const Vec3 vt = vrel - vrel.dot(nrm) * nrm;
+        const double kt = 8.0 * pc.g_star * a;
+        ft += (kt * dt) * vt;
+        const double cap = pc.friction * fn;
+        const double ft2 = ft.squaredNorm();
+        std::uint8_t slide = 0;
+        if (ft2 > cap * cap) {
+          ft *= ft2 > 0 ? cap / std::sqrt(ft2) : 0.0;
+          slide = 1;
+        }
+        c.sliding[q] = slide;
+        c.ft[q] = ft;
+        c.normal[q] = nrm;
+        force += ft;
+        if constexpr (Rotation) {
+          const Vec3 nxft = nrm.cross(ft);
+          c.torque_i[q] = li * nxft;
+          c.torque_j[q] = lj * nxft;
+        }
+      } else {
+        c.sliding[q] = 0;
+        if constexpr (Rotation) {
+          c.torque_i[q].setZero();
+          c.torque_j[q].setZero();
+        }
+      }
+      c.force[q] = force;
+    }
+  });
+}
+
+}  // namespace
+
+std::vector<hertz_mindlin::PairConstants> ContactForces::pair_table(const World& w) {
+  const auto& mats = w.table.materials;
+  std::vector<hertz_mindlin::PairConstants> t(mats.size() * mats.size());
+  for (std::size_t a = 0; a < mats.size(); ++a)
+    for (std::size_t b = 0; b < mats.size(); ++b) t[a * mats.size() + b] = hertz_mindlin::combine(mats[a], mats[b]);
+  return t;
+}
+
+void ContactForces::setup(World& w) { table_ = pair_table(w); }
+
+void ContactForces::evaluate(World& w, const std::vector<hertz_mindlin::PairConstants>& table) {
+  if (w.friction && w.rotation)
+    pair_kernel<true, true>(w, table);
+  else if (w.friction)
+    pair_kernel<true, false>(w, table);
+  else if (w.rotation)
+    pair_kernel<false, true>(w, table);
+  else
+    pair_kernel<false, false>(w, table);
+  gather_pair_forces(w);
+}
+
+void ContactForces::run(World& w) { evaluate(w, table_); }
+
+}  // namespace hydem

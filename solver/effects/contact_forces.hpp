@@ -1,0 +1,30 @@
+// The one contact loop: geometry with periodic image shift -> Hertz normal force ->
+// Mindlin tangential spring with Coulomb cap (when friction is declared) -> torques
+// (when rotation is declared). Each pair writes only its own slot; particles then
+// gather their slots in ascending order.
+#pragma once
+#include <vector>
+
+#include "core/stage.hpp"
+#include "effects/hertz_mindlin.hpp"
+
+namespace hydem {
+
+struct World;
+
+class ContactForces final : public Stage {
+ public:
+  std::string name() const override { return "contact_forces"; }
+  Phase phase() const override { return Phase::force; }
+  void setup(World& w) override;
+  void run(World& w) override;
+
+  // Exposed for tests: evaluate all pairs and gather, using the world's flags.
+  static void evaluate(World& w, const std::vector<hertz_mindlin::PairConstants>& table);
+  static std::vector<hertz_mindlin::PairConstants> pair_table(const World& w);
+
+ private:
+  std::vector<hertz_mindlin::PairConstants> table_;
+};
+
+}  // namespace hydem

@@ -1,0 +1,29 @@
+#include "effects/local_damping.hpp"
+
+#include <cmath>
+
+#include "core/parallel.hpp"
+#include "core/world.hpp"
+
+namespace hydem {
+namespace {
+inline double sign(double x) { return (x > 0) - (x < 0); }
+
+inline void damp(Vec3& f, const Vec3& v, double c) {
+  for (int k = 0; k < 3; ++k) f[k] -= c * std::abs(f[k]) * sign(v[k]);
+}
+}  // namespace
+
+void LocalDamping::run(World& w) {
+  Particles& p = w.particles;
+  const bool rot = w.rotation;
+  const double c = c_;
+  parallel::for_range(p.size(), 4096, [&](std::size_t b, std::size_t e) {
+    for (std::size_t k = b; k < e; ++k) {
+      damp(p.f[k], p.v[k], c);
+      if (rot) damp(p.torque[k], p.omega[k], c);
+    }
+  });
+}
+
+}  // namespace hydem

@@ -1,0 +1,21 @@
+// Local non-viscous (Cundall) damping: each force (and torque) component is reduced by
+// c |F_k| in the direction of the fluctuating velocity (spin) component. Always the
+// last force modifier; it acts on the fluctuating motion only.
+#pragma once
+#include "core/stage.hpp"
+
+namespace hydem {
+
+class LocalDamping final : public Stage {
+ public:
+  explicit LocalDamping(double coefficient) : c_(coefficient) {}
+  std::string name() const override { return "local_damping"; }
+  Phase phase() const override { return Phase::post_force; }
+  void run(World& w) override;
+  double coefficient() const { return c_; }
+
+ private:
+  double c_;
+};
+
+}  // namespace hydem

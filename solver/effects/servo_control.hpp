@@ -1,0 +1,36 @@
+// Stress servo on the diagonal of L. For each controlled axis k the strain rate that
+// would remove the stress error in one step, (sigma_kk - target) / (K_k dt), is scaled
+// by `gain` and capped at `max_strain_rate`; K_k is the cell's current affine stiffness
+// (observables/stress). Axes not controlled keep the L set by cell_deformation or a
+// protocol. Soil sign: sigma above target makes the cell expand along k.
+#pragma once
+#include <array>
+
+#include "core/stage.hpp"
+#include "observables/stress.hpp"
+
+namespace hydem {
+
+struct ServoSettings {
+  std::array<bool, 3> controlled{false, false, false};
+  Vec3 target = Vec3::Zero();  // [Pa], compression positive
+  double gain = 0.2;           // fraction of the one-step correction applied
+  double max_strain_rate = 10; // [1/s]
+};
+
+class ServoControl final : public Stage {
+ public:
+  explicit ServoControl(const ServoSettings& s) : s_(s) {}
+  std::string name() const override { return "servo_control"; }
+  Phase phase() const override { return Phase::cell; }
+  void run(World& w) override;
+
+  ServoSettings& settings() { return s_; }
+  const StressState& last_stress() const { return last_; }
+
+ private:
+  ServoSettings s_;
+  StressState last_;
+};
+
+}  // namespace hydem

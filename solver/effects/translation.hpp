@@ -1,0 +1,14 @@
+// Leapfrog translation of the fluctuating motion: v' += dt F / m_inertial; x += v' dt.
+#pragma once
+#include "core/stage.hpp"
+
+namespace hydem {
+
+class Translation final : public Stage {
+ public:
+  std::string name() const override { return "translation"; }
+  Phase phase() const override { return Phase::integrate; }
+  void run(World& w) override;
+};
+
+}  // namespace hydem

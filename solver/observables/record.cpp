@@ -1,0 +1,52 @@
+#include "observables/record.hpp"
+
+#include <cmath>
+
+#include "core/world.hpp"
+#include "observables/sample_state.hpp"
+#include "observables/stress.hpp"
+
+namespace hydem {
+
+const std::vector<std::string>& record_columns() {
+  static const std::vector<std::string> cols = {
+      "step", "time", "eps_a", "eps_v", "eps_x", "eps_y", "eps_z", "sigma_xx", "sigma_yy", "sigma_zz",
+      "q", "p", "stress_ratio", "phi_mob_deg", "porosity", "coordination", "sliding_fraction",
+      "kinetic_energy", "unbalanced_force", "neighbor_builds"};
+  return cols;
+}
+
+std::vector<double> record_values(const World& w) {
+  const StressState st = love_weber_stress(w);
+  const double sx = st.sigma(0, 0), sy = st.sigma(1, 1), sz = st.sigma(2, 2);
+  const double s3 = 0.5 * (sx + sy);
+  const double q = sz - s3;
+  const double p = (sz + 2.0 * s3) / 3.0;
+  const double ratio = s3 != 0 ? sz / s3 : 0.0;
+  const double phi = (sz + s3) > 0 ? std::asin(std::clamp(q / (sz + s3), -1.0, 1.0)) * 180.0 / M_PI : 0.0;
+  const ContactCounts cc = count_contacts(w);
+  const Vec3 e = w.cell.axis_strains();
+  const double n = static_cast<double>(w.particles.size());
+  return {static_cast<double>(w.step),
+          w.time,
+          w.cell.axial_strain(),
+          w.cell.volumetric_strain(),
+          e[0],
+          e[1],
+          e[2],
+          sx,
+          sy,
+          sz,
+          q,
+          p,
+          ratio,
+          phi,
+          porosity(w),
+          n > 0 ? 2.0 * static_cast<double>(cc.contacts) / n : 0.0,
+          cc.contacts ? static_cast<double>(cc.sliding) / static_cast<double>(cc.contacts) : 0.0,
+          kinetic_energy(w),
+          unbalanced_force_ratio(w),
+          static_cast<double>(w.neighbors.stats.builds)};
+}
+
+}  // namespace hydem

@@ -1,0 +1,109 @@
+#include "observables/sample_state.hpp"
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <numbers>
+
+#include "core/parallel.hpp"
+#include "core/world.hpp"
+
+namespace hydem {
+
+double porosity(const World& w, const std::vector<int>& groups) {
+  const Particles& p = w.particles;
+  const double vs = parallel::reduce(
+      p.size(), 0.0,
+      [&](std::size_t b, std::size_t e) {
+        double s = 0;
+        for (std::size_t k = b; k < e; ++k) {
+          if (!groups.empty() && std::find(groups.begin(), groups.end(), p.group[k]) == groups.end()) continue;
+          const double r = p.radius[k];
+          s += r * r * r;
+        }
+        return s;
+      },
+      [](double a, double b) { return a + b; });
+  return 1.0 - 4.0 / 3.0 * std::numbers::pi * vs / w.cell.volume();
+}
+
+ContactCounts count_contacts(const World& w) {
+  const Pairs& c = w.pairs;
+  const Particles& p = w.particles;
+  const std::size_t ng = std::max<std::size_t>(1, w.table.groups.size());
+  ContactCounts out;
+  out.by_group_pair.assign(ng * ng, 0);
+  for (std::size_t q = 0; q < c.size(); ++q) {
+    if (c.fn[q] <= 0) continue;
+    ++out.contacts;
+    out.sliding += c.sliding[q];
+    std::size_t a = p.group[c.i[q]], b = p.group[c.j[q]];
+    if (a > b) std::swap(a, b);
+    if (a < ng && b < ng) ++out.by_group_pair[a * ng + b];
+  }
+  return out;
+}
+
+double unbalanced_force_ratio(const World& w) {
+  const Pairs& c = w.pairs;
+  const Particles& p = w.particles;
+  struct Acc {
+    double sum = 0;
+    double n = 0;
+  };
+  const auto add = [](const Acc& a, const Acc& b) { return Acc{a.sum + b.sum, a.n + b.n}; };
+  const Acc contact = parallel::reduce(
+      c.size(), Acc{},
+      [&](std::size_t b, std::size_t e) {
+        Acc a;
+        for (std::size_t q = b; q < e; ++q)
+          if (c.fn[q] > 0) {
+            a.sum += c.force[q].norm();
+            a.n += 1;
+          }
+        return a;
+      },
+      add);
+  const Acc resultant = parallel::reduce(
+      p.size(), Acc{},
+      [&](std::size_t b, std::size_t e) {
+        Acc a;
+        for (std::size_t k = b; k < e; ++k) {
+          Vec3 f = Vec3::Zero();
+          bool touching = false;
+          for (Index s = c.offset[k]; s < c.offset[k + 1]; ++s) {
+            const Index entry = c.incident[s];
+            const Index q = entry & ~Pairs::j_side;
+            if (c.fn[q] <= 0) continue;
+            touching = true;
+            if (entry & Pairs::j_side) f -= c.force[q];
+            else f += c.force[q];
+          }
+          if (touching) {
+            a.sum += f.norm();
+            a.n += 1;
+          }
+        }
+        return a;
+      },
+      add);
+  if (contact.n == 0 || contact.sum == 0) return 0.0;
+  return (resultant.sum / resultant.n) / (contact.sum / contact.n);
+}
+
+double kinetic_energy(const World& w) {
+  const Particles& p = w.particles;
+  const bool rot = p.has_rotation();
+  return parallel::reduce(
+      p.size(), 0.0,
+      [&](std::size_t b, std::size_t e) {
+        double s = 0;
+        for (std::size_t k = b; k < e; ++k) {
+          s += 0.5 * p.mass[k] * p.v[k].squaredNorm();
+          if (rot) s += 0.5 * 0.4 * p.mass[k] * p.radius[k] * p.radius[k] * p.omega[k].squaredNorm();
+        }
+        return s;
+      },
+      [](double a, double b) { return a + b; });
+}
+
+}  // namespace hydem

@@ -1,0 +1,31 @@
+// Scalar measures of a sample at one instant (all thread-invariant reductions):
+// porosity, coordination numbers, unbalanced-force ratio, kinetic energy, sliding.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "core/types.hpp"
+
+namespace hydem {
+
+struct World;
+
+// Porosity of the spheres whose group is in `groups` (empty = all): 1 - V_s / V_cell.
+double porosity(const World& w, const std::vector<int>& groups = {});
+
+struct ContactCounts {
+  std::size_t contacts = 0;        // touching pairs
+  std::size_t sliding = 0;         // touching pairs at the Coulomb limit
+  std::vector<std::size_t> by_group_pair;  // [ga * n_groups + gb], ga <= gb
+};
+ContactCounts count_contacts(const World& w);
+
+// Mean |sum of contact forces on a particle| over particles with contacts, divided by
+// the mean contact force magnitude (YADE's definition). Computed from the pair results,
+// so it is the undamped resultant.
+double unbalanced_force_ratio(const World& w);
+
+// Kinetic energy of the fluctuating motion with physical (unscaled) masses [J].
+double kinetic_energy(const World& w);
+
+}  // namespace hydem

@@ -1,0 +1,21 @@
+// Random sequential insertion of spheres without overlap into a rectangular periodic
+// cell that may already hold spheres of any size. The overlap check uses one grid
+// sized for the spheres being inserted; larger spheres are registered in every bin
+// their bounding box covers, so a bin never holds more than a few entries.
+#pragma once
+#include <cstdint>
+
+#include "core/world.hpp"
+
+namespace hydem {
+
+struct InsertionResult {
+  std::size_t placed = 0;
+  std::size_t attempts = 0;
+};
+
+// Radii uniform in [r_min, r_max]; stops after `count` placed or `max_attempts` tries.
+InsertionResult insert_random_spheres(World& w, std::size_t count, double r_min, double r_max, std::uint16_t group,
+                                      std::uint64_t seed, std::size_t max_attempts);
+
+}  // namespace hydem

@@ -1,0 +1,149 @@
+#include "scene/effect_registry.hpp"
+
+#include <limits>
+
+#include "core/error.hpp"
+#include "core/world.hpp"
+#include "effects/cell_deformation.hpp"
+#include "effects/contact_forces.hpp"
+#include "effects/local_damping.hpp"
+#include "effects/neighbor_update.hpp"
+#include "effects/rotation.hpp"
+#include "effects/servo_control.hpp"
+#include "effects/translation.hpp"
+#include "scene/scene.hpp"
+
+namespace hydem {
+namespace {
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+std::unique_ptr<Stage> make_mass_scaling(Params& p, World& w) {
+  // Keys are material names; values the factor on inertial mass (>= 1).
+  w.mass_scale.assign(w.table.materials.size(), 1.0);
+  for (const auto& key : p.keys()) {
+    const int m = w.table.material_index(key);
+    if (m < 0) throw input_error(p.file(), p.key_path(key), "not a material of this scene");
+    w.mass_scale[m] = p.number(key, 1.0, 1.0, 1e12);
+  }
+  return nullptr;
+}
+
+std::unique_ptr<Stage> make_servo(Params& p, World&) {
+  ServoSettings s;
+  Params st = p.child("stress");
+  const char* axes[3] = {"x", "y", "z"};
+  for (int k = 0; k < 3; ++k)
+    if (st.has(axes[k])) {
+      s.controlled[k] = true;
+      s.target[k] = st.number(axes[k], 0, 0, inf, true);
+    }
+  st.finish();
+  if (!s.controlled[0] && !s.controlled[1] && !s.controlled[2])
+    throw input_error(p.file(), p.key_path("stress"), "give a target for at least one of x, y, z (allowed: (0, inf) Pa)");
+  s.gain = p.number("gain", s.gain, 0, 1, true);
+  s.max_strain_rate = p.number("max_strain_rate", s.max_strain_rate, 0, inf, true);
+  return std::make_unique<ServoControl>(s);
+}
+
+std::unique_ptr<Stage> make_cell_deformation(Params& p, World&) {
+  const auto m = p.matrix("velocity_gradient", 3, 3);
+  Mat3 L = Mat3::Zero();
+  for (std::size_t r = 0; r < m.size(); ++r)
+    for (int c = 0; c < 3; ++c) L(r, c) = m[r][c];
+  return std::make_unique<CellDeformation>(L, !m.empty());
+}
+
+}  // namespace
+
+const std::vector<EffectRow>& effect_table() {
+  static const std::vector<EffectRow> rows = {
+      {"neighbor_list", "neighbor", {}, "pair store, incidence list, reference positions",
+       "Verlet list with per-size-class grids; skin = skin * smallest radius",
+       [](Params& p, World&) { return std::make_unique<NeighborUpdate>(p.number("skin", 0.5, 0, 10, true)); }},
+      {"contact_forces", "force", {"neighbor_list"}, "per-pair force, branch, normal force, stiffness",
+       "Hertz normal contact (and the Mindlin tangential spring when coulomb_friction is declared)",
+       [](Params&, World&) { return std::make_unique<ContactForces>(); }},
+      {"coulomb_friction", "setup", {"contact_forces"}, "per-pair tangential force and normal history",
+       "Mindlin tangential spring capped at mu F_n (mu = min of the two materials)",
+       [](Params&, World& w) {
+         w.friction = true;
+         return std::unique_ptr<Stage>();
+       }},
+      {"mass_scaling", "setup", {"translation"}, "nothing (scales inverse inertial mass per material)",
+       "inertial mass x factor per material, e.g. {hydrate: 100}; reported, never silent", make_mass_scaling},
+      {"local_damping", "post_force", {"translation"}, "nothing",
+       "Cundall local damping, coefficient in [0, 1)",
+       [](Params& p, World&) { return std::make_unique<LocalDamping>(p.number("coefficient", 0.7, 0, 1, false, true)); }},
+      {"translation", "integrate", {}, "nothing", "leapfrog translation of the fluctuating motion",
+       [](Params&, World&) { return std::make_unique<Translation>(); }},
+      {"rotation", "integrate", {"contact_forces"}, "angular velocity, torque, inertia; per-pair torques",
+       "leapfrog rotation of spheres; enables contact torques",
+       [](Params&, World& w) {
+         w.rotation = true;
+         return std::make_unique<Rotation>();
+       }},
+      {"servo_control", "cell", {"cell_deformation"}, "nothing",
+       "stress servo on diagonal L: stress {x, y, z} targets [Pa], gain, max_strain_rate [1/s]", make_servo},
+      {"cell_deformation", "cell", {}, "nothing",
+       "homogeneous deformation H <- exp(L dt) H; optional initial velocity_gradient (3x3, 1/s)",
+       make_cell_deformation},
+  };
+  return rows;
+}
+
+const EffectRow* find_effect(const std::string& name) {
+  for (const auto& r : effect_table())
+    if (name == r.name) return &r;
+  return nullptr;
+}
+
+Pipeline assemble(const Scene& scene, World& w, const AssembleOptions& opt) {
+  for (const auto& decl : scene.effects) {
+    const EffectRow* row = find_effect(decl.name);
+    for (const char* req : row->requires_effects)
+      if (!scene.declares(req))
+        throw input_error(scene.file, "effects." + decl.name,
+                          std::string("requires effect '") + req + "', which the scene does not declare");
+  }
+  w.table = scene.table;
+  w.friction = false;
+  w.rotation = false;
+  w.mass_scale.assign(w.table.materials.size(), 1.0);
+  for (std::size_t k = 0; k < w.particles.size(); ++k) {
+    if (w.particles.group[k] >= w.table.groups.size())
+      throw input_error(scene.file, "groups", "particle " + std::to_string(k) + " is in a group the scene does not define");
+    w.particles.material[k] = static_cast<std::uint16_t>(w.table.groups[w.particles.group[k]].material);
+  }
+
+  Pipeline pipe;
+  // Table order within a phase: the file's order never changes the step.
+  for (const auto& row : effect_table()) {
+    if (!scene.declares(row.name)) continue;
+    YAML::Node node;
+    for (const auto& d : scene.effects)
+      if (d.name == row.name) node = d.params;
+    Params params(node, scene.file, std::string("effects.") + row.name);
+    auto stage = row.make(params, w);
+    params.finish();
+    if (stage) pipe.add(std::move(stage));
+    else pipe.add_setup_effect(row.name);
+  }
+
+  if (w.rotation) {
+    if (!w.particles.has_rotation()) w.particles.allocate_rotation();
+  } else {
+    w.particles.release_rotation();
+  }
+  assign_masses(w);
+  if (!opt.keep_time_step) w.dt = choose_time_step(w, scene.timestep);
+  pipe.setup(w);
+  if (!scene.declares("neighbor_list")) return pipe;
+  if (w.particles.size() && !w.neighbors.built)
+    w.neighbors.rebuild(w.particles, w.cell, w.pairs, w.rotation);
+  else
+    NeighborList::finish_pairs(w.particles.size(), w.pairs, w.rotation);
+  return pipe;
+}
+
+}  // namespace hydem

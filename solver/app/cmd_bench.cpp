@@ -12,6 +12,7 @@
 #include "app/commands.hpp"
 #include "core/error.hpp"
 #include "core/parallel.hpp"
+#include "core/spatial_order.hpp"
 #include "io/xyzr_text.hpp"
 #include "observables/sample_state.hpp"
 #include "protocols/random_insertion.hpp"
@@ -103,6 +104,7 @@ std::function<int()> register_bench(CLI::App& app) {
     a.cell.H0 = a.cell.H;
     for (std::size_t k = 0; k < tp.x.size(); ++k)
       a.particles.add(tp.x[k], tp.radius[k], 0, static_cast<std::uint16_t>(sand));
+    apply_order(a.particles, morton_order(a.particles, a.cell));
     std::vector<std::pair<std::string, World>> cases = {{"(a) sand packing", a}};
     if (hydrates > 0) {
       World b = a;
@@ -110,6 +112,7 @@ std::function<int()> register_bench(CLI::App& app) {
                                              seed, 200 * hydrates);
       std::printf("scene (b): placed %zu of %zu spheres of radius %.3g m in %zu attempts\n", ins.placed, hydrates,
                   hydrate_radius, ins.attempts);
+      apply_order(b.particles, morton_order(b.particles, b.cell));
       cases.emplace_back("(b) sand + small spheres", std::move(b));
     }
     std::printf("hydem bench: %llu timed steps after %llu warm-up steps; scene %s\n",

@@ -5,6 +5,7 @@
 
 #include "app/commands.hpp"
 #include "core/error.hpp"
+#include "core/spatial_order.hpp"
 #include "io/atomic_output.hpp"
 #include "io/state_file.hpp"
 #include "io/xyzr_text.hpp"
@@ -49,8 +50,9 @@ std::function<int()> register_import(CLI::App& app) {
   auto* cmd = app.add_subcommand("import", "import a '# cell Lx Ly Lz' + 'x y z r' text packing into a state file");
   static std::string in, out, group = "sand";
   static double tolerance = 0.03;
-  static bool overwrite = false;
+  static bool overwrite = false, keep_order = false;
   cmd->add_option("input", in, "text packing")->required();
+  cmd->add_flag("--keep-order", keep_order, "keep the file's sphere order (default: Morton order for cache locality)");
   cmd->add_option("--out", out, "state file to write (.h5)")->required();
   cmd->add_option("--group", group, "group name given to every sphere");
   cmd->add_option("--overlap-tolerance", tolerance, "largest allowed overlap / smaller radius")->check(CLI::Range(0.0, 1.0));
@@ -63,6 +65,8 @@ std::function<int()> register_import(CLI::App& app) {
     w.cell.H0 = w.cell.H;
     for (std::size_t k = 0; k < tp.x.size(); ++k) w.particles.add(tp.x[k], tp.radius[k], 0, 0);
     check_overlaps(w, in, tolerance);
+    // Particle ids follow space (Morton order) unless asked otherwise.
+    if (!keep_order) apply_order(w.particles, morton_order(w.particles, w.cell));
     Simulation s;
     s.world = std::move(w);
     s.meta.group_names = {group};

@@ -18,7 +18,16 @@ void apply_threads(const CommonOptions& o) { parallel::set_threads(o.threads); }
 
 void set_command_line(int argc, char** argv) {
   g_command.clear();
-  for (int k = 0; k < argc; ++k) g_command += (k ? " " : "") + std::string(argv[k]);
+  // --threads is left out: results do not depend on it, so neither does provenance.
+  for (int k = 0; k < argc; ++k) {
+    const std::string a = argv[k];
+    if (a == "--threads") {
+      ++k;
+      continue;
+    }
+    if (a.rfind("--threads=", 0) == 0) continue;
+    g_command += (g_command.empty() ? "" : " ") + a;
+  }
 }
 
 std::string command_line() { return g_command; }

@@ -72,7 +72,7 @@ void NeighborList::rebuild(Particles& p, const PeriodicCell& cell, Pairs& pairs,
 
   // 1. Wrap into the cell and remember the fractional reference positions.
   s_ref.resize(n);
-  parallel::for_range(n, 4096, [&](std::size_t b, std::size_t e) {
+  parallel::for_range(n, parallel::particle_grain, [&](std::size_t b, std::size_t e) {
     for (std::size_t k = b; k < e; ++k) {
       Vec3 s = Hinv * p.x[k];
       for (int a = 0; a < 3; ++a) {
@@ -203,6 +203,7 @@ void NeighborList::rebuild(Particles& p, const PeriodicCell& cell, Pairs& pairs,
   }
   next.ft.assign(total, Vec3::Zero());
   next.normal.assign(total, Vec3::Zero());
+  next.fn.assign(total, 0.0);
   {
     std::size_t a = 0;
     const std::size_t na = pairs.size();
@@ -213,6 +214,7 @@ void NeighborList::rebuild(Particles& p, const PeriodicCell& cell, Pairs& pairs,
       if (a < na && key(pairs.i[a], pairs.j[a]) == kq) {
         next.ft[q] = pairs.ft[a];
         next.normal[q] = pairs.normal[a];
+        next.fn[q] = pairs.fn[a];  // the kernel's "touched last step" marker
       }
     }
   }
@@ -226,15 +228,18 @@ void NeighborList::rebuild(Particles& p, const PeriodicCell& cell, Pairs& pairs,
 }
 
 void NeighborList::finish_pairs(std::size_t n_particles, Pairs& pairs, bool with_torques) {
+  // Arrays already filled (history, fn) keep their values; new ones start at zero.
   const std::size_t m = pairs.size();
-  pairs.force.assign(m, Vec3::Zero());
-  pairs.branch.assign(m, Vec3::Zero());
-  pairs.fn.assign(m, 0.0);
-  pairs.kn.assign(m, 0.0);
-  pairs.sliding.assign(m, 0);
+  pairs.ft.resize(m, Vec3::Zero());
+  pairs.normal.resize(m, Vec3::Zero());
+  pairs.fn.resize(m, 0.0);
+  pairs.force.resize(m, Vec3::Zero());
+  pairs.branch.resize(m, Vec3::Zero());
+  pairs.kn.resize(m, 0.0);
+  pairs.sliding.resize(m, 0);
   if (with_torques) {
-    pairs.torque_i.assign(m, Vec3::Zero());
-    pairs.torque_j.assign(m, Vec3::Zero());
+    pairs.torque_i.resize(m, Vec3::Zero());
+    pairs.torque_j.resize(m, Vec3::Zero());
   } else {
     Vec3Array().swap(pairs.torque_i);
     Vec3Array().swap(pairs.torque_j);

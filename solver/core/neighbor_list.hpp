@@ -41,8 +41,8 @@ class NeighborList {
   bool built = false;
   NeighborStats stats;
 
-  // Rebuilds only the incidence list and result arrays for an already-filled identity
-  // (used after loading a checkpoint).
+  // Sizes the per-pair arrays (keeping values already there) and rebuilds the
+  // incidence list for an already-filled identity (after a rebuild or a load).
   static void finish_pairs(std::size_t n_particles, Pairs& pairs, bool with_torques);
 };
 

@@ -35,7 +35,7 @@ void for_range(std::size_t n, std::size_t grain, const RangeFn& fn) {
   tbb::parallel_for(
       tbb::blocked_range<std::size_t>(0, n, grain),
       [&](const tbb::blocked_range<std::size_t>& r) { fn(r.begin(), r.end()); },
-      tbb::simple_partitioner());
+      tbb::static_partitioner());
 }
 
 }  // namespace hydem::parallel

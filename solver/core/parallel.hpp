@@ -1,6 +1,6 @@
 // The only door to threading. Every parallel loop of the solver goes through here so the
 // rules that keep results bit-identical for any thread count live in one place:
-//  * loops are split into chunks whose boundaries depend only on the problem size;
+//  * a loop body's result never depends on how its range is chunked;
 //  * each index writes only its own slots (no atomics, no per-thread accumulators);
 //  * reductions sum fixed-size blocks, then add the block sums in block order.
 #pragma once
@@ -16,12 +16,17 @@ int threads();
 
 using RangeFn = std::function<void(std::size_t begin, std::size_t end)>;
 
-// Runs fn over [0, n) in chunks of `grain` indices (simple partitioner: chunk bounds are
-// a function of n and grain only).
+// Runs fn over [0, n) in chunks of about `grain` indices or more.
 void for_range(std::size_t n, std::size_t grain, const RangeFn& fn);
 
+// Chunk sizes of per-particle and per-pair loops. Chunks are handed to threads by a
+// static partitioner, so the same particles (and, as pairs are sorted by i, their
+// pairs) stay on the same core step after step. Results never depend on chunking.
+inline constexpr std::size_t particle_grain = 256;
+inline constexpr std::size_t pair_grain = 512;
+
 // Block size of every reduction: independent of thread count by construction.
-inline constexpr std::size_t reduction_block = 2048;
+inline constexpr std::size_t reduction_block = 512;
 
 // Deterministic reduction: block b covers [b*block, min(n,(b+1)*block)); partial(b,e)
 // returns that block's value; the results are combined in ascending block order.

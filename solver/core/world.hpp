@@ -28,6 +28,10 @@ struct World {
   bool friction = false;
   bool rotation = false;
 
+  // True while a run continues from its own checkpoint (initial conditions of
+  // effects, such as a starting velocity gradient, are then not re-applied).
+  bool resumed = false;
+
   // Per-material inertial mass factor (mass scaling effect; 1 = none).
   std::vector<double> mass_scale;
 };

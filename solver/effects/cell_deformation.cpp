@@ -6,13 +6,13 @@
 namespace hydem {
 
 void CellDeformation::setup(World& w) {
-  if (set_L_) w.cell.L = L0_;
+  if (set_L_ && !w.resumed) w.cell.L = L0_;
 }
 
 void CellDeformation::run(World& w) {
   const Mat3 F = w.cell.advance(w.dt);
   Particles& p = w.particles;
-  parallel::for_range(p.size(), 4096, [&](std::size_t b, std::size_t e) {
+  parallel::for_range(p.size(), parallel::particle_grain, [&](std::size_t b, std::size_t e) {
     for (std::size_t k = b; k < e; ++k) p.x[k] = F * p.x[k];
   });
 }

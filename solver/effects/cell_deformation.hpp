@@ -1,6 +1,7 @@
 // Homogeneous deformation of the periodic cell and of space with it: F = exp(L dt),
 // H <- F H, x <- F x. The fluctuating velocities are not changed, so an affine-only
-// motion creates no fluctuating velocity.
+// motion creates no fluctuating velocity. The initial L is applied at setup unless the
+// run resumes from its own checkpoint.
 #pragma once
 #include "core/stage.hpp"
 #include "core/types.hpp"

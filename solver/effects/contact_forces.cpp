@@ -26,7 +26,7 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
   const Mat3 L = w.cell.L;
   const double dt = w.dt;
   const std::size_t n_mat = w.table.materials.size();
-  parallel::for_range(c.size(), 2048, [&](std::size_t b, std::size_t e) {
+  parallel::for_range(c.size(), parallel::pair_grain, [&](std::size_t b, std::size_t e) {
     for (std::size_t q = b; q < e; ++q) {
       const Index i = c.i[q], j = c.j[q];
       const Vec3 d = p.x[j] + H * c.shift[q].cast<double>() - p.x[i];
@@ -35,6 +35,10 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
       const double sum_r = ri + rj;
       const double dist2 = d.squaredNorm();
       if (dist2 >= sum_r * sum_r) {
+        // Slots of separated pairs are already zero unless they touched last step:
+        // skipping the writes keeps the kernel's memory traffic for listed-but-apart
+        // pairs (most pairs in hydrate scenes) to reads only.
+        if (c.fn[q] == 0) continue;
         c.force[q].setZero();
         c.fn[q] = 0;
         c.kn[q] = 0;

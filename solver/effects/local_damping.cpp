@@ -18,7 +18,7 @@ void LocalDamping::run(World& w) {
   Particles& p = w.particles;
   const bool rot = w.rotation;
   const double c = c_;
-  parallel::for_range(p.size(), 4096, [&](std::size_t b, std::size_t e) {
+  parallel::for_range(p.size(), parallel::particle_grain, [&](std::size_t b, std::size_t e) {
     for (std::size_t k = b; k < e; ++k) {
       damp(p.f[k], p.v[k], c);
       if (rot) damp(p.torque[k], p.omega[k], c);

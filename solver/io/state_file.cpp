@@ -95,8 +95,8 @@ void save_state(const std::string& path, const World& w, const StateData& meta) 
     f.write("/contacts/shift", shift, 3);
     f.write("/contacts/ft", flatten(c.ft), 3);
     f.write("/contacts/normal", flatten(c.normal), 3);
-    // Derived per-pair values (not needed to resume; convenient for analysis).
-    f.write("/contacts/fn", c.fn);
+    f.write("/contacts/fn", c.fn);  // > 0: touching at save (the kernel relies on it)
+    // Derived (not needed to resume; convenient for analysis).
     f.write("/contacts/force", flatten(c.force), 3);
 
     f.group("/neighbor");
@@ -197,6 +197,7 @@ StateData load_state(const std::string& path, World& w, const std::vector<std::s
   }
   c.ft = unflatten(f.read_f64("/contacts/ft", m, 3));
   c.normal = unflatten(f.read_f64("/contacts/normal", m, 3));
+  c.fn = f.read_f64("/contacts/fn", m);
 
   w.neighbors.built = f.attr_i64("/neighbor", "built") != 0;
   w.neighbors.skin = f.attr_f64("/neighbor", "skin");

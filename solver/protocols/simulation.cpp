@@ -18,21 +18,21 @@ std::vector<std::string> Simulation::scene_group_names() const {
 }
 
 Simulation Simulation::from_files(const std::string& state_path, const std::string& scene_path,
-                                  const std::vector<std::string>& overrides, bool keep_time_step) {
+                                  const std::vector<std::string>& overrides, bool resume) {
   Simulation s;
   s.scene = load_scene(scene_path, overrides);
   s.meta = load_state(state_path, s.world, s.scene_group_names());
   s.meta.group_names = s.scene_group_names();
-  s.pipeline = assemble(s.scene, s.world, AssembleOptions{keep_time_step});
+  s.pipeline = assemble(s.scene, s.world, AssembleOptions{resume});
   return s;
 }
 
-Simulation Simulation::from_world(World w, Scene scene, bool keep_time_step) {
+Simulation Simulation::from_world(World w, Scene scene, bool resume) {
   Simulation s;
   s.world = std::move(w);
   s.scene = std::move(scene);
   s.meta.group_names = s.scene_group_names();
-  s.pipeline = assemble(s.scene, s.world, AssembleOptions{keep_time_step});
+  s.pipeline = assemble(s.scene, s.world, AssembleOptions{resume});
   return s;
 }
 

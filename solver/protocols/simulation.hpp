@@ -18,9 +18,9 @@ struct Simulation {
 
   // Loads `state_path`, maps its groups onto the scene's, assembles the pipeline.
   static Simulation from_files(const std::string& state_path, const std::string& scene_path,
-                               const std::vector<std::string>& overrides, bool keep_time_step = false);
+                               const std::vector<std::string>& overrides, bool resume = false);
   // Assembles around an existing world (particles already in scene group ids).
-  static Simulation from_world(World w, Scene scene, bool keep_time_step = false);
+  static Simulation from_world(World w, Scene scene, bool resume = false);
 
   void run_steps(std::uint64_t n);
   void save(const std::string& path, const std::string& protocol, const std::string& command, std::int64_t seed = -1);

@@ -136,7 +136,8 @@ Pipeline assemble(const Scene& scene, World& w, const AssembleOptions& opt) {
     w.particles.release_rotation();
   }
   assign_masses(w);
-  if (!opt.keep_time_step) w.dt = choose_time_step(w, scene.timestep);
+  w.resumed = opt.resume;
+  if (!opt.resume) w.dt = choose_time_step(w, scene.timestep);
   pipe.setup(w);
   if (!scene.declares("neighbor_list")) return pipe;
   if (w.particles.size() && !w.neighbors.built)

@@ -31,7 +31,9 @@ const std::vector<EffectRow>& effect_table();
 const EffectRow* find_effect(const std::string& name);
 
 struct AssembleOptions {
-  bool keep_time_step = false;  // resumed state: keep the stored dt
+  // Continuing a run from its own checkpoint: keep the stored dt and the cell's
+  // current L; effects do not re-apply their initial conditions.
+  bool resume = false;
 };
 
 // Validates the declared set (requirements), sets the world's flags and arrays,

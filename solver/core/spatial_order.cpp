@@ -1,0 +1,63 @@
+#include "core/spatial_order.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace hydem {
+namespace {
+
+std::uint64_t spread_bits(std::uint64_t v) {  // 21 bits -> every third bit
+  v &= 0x1fffff;
+  v = (v | v << 32) & 0x1f00000000ffffull;
+  v = (v | v << 16) & 0x1f0000ff0000ffull;
+  v = (v | v << 8) & 0x100f00f00f00f00full;
+  v = (v | v << 4) & 0x10c30c30c30c30c3ull;
+  v = (v | v << 2) & 0x1249249249249249ull;
+  return v;
+}
+
+template <class T>
+void permute(std::vector<T>& a, const std::vector<Index>& order) {
+  if (a.empty()) return;
+  std::vector<T> b(a.size());
+  for (std::size_t k = 0; k < order.size(); ++k) b[k] = a[order[k]];
+  a.swap(b);
+}
+
+}  // namespace
+
+std::vector<Index> morton_order(const Particles& p, const PeriodicCell& cell) {
+  const Mat3 Hinv = cell.inverse();
+  std::vector<std::uint64_t> code(p.size());
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    Vec3 s = Hinv * p.x[k];
+    std::uint64_t c = 0;
+    for (int a = 0; a < 3; ++a) {
+      const double f = s[a] - std::floor(s[a]);
+      const auto b = static_cast<std::uint64_t>(std::min(f * 1048576.0, 1048575.0));
+      c |= spread_bits(b) << a;
+    }
+    code[k] = c;
+  }
+  std::vector<Index> order(p.size());
+  std::iota(order.begin(), order.end(), Index(0));
+  std::stable_sort(order.begin(), order.end(), [&](Index a, Index b) { return code[a] < code[b]; });
+  return order;
+}
+
+void apply_order(Particles& p, const std::vector<Index>& order) {
+  permute(p.x, order);
+  permute(p.v, order);
+  permute(p.f, order);
+  permute(p.radius, order);
+  permute(p.mass, order);
+  permute(p.inv_mass, order);
+  permute(p.material, order);
+  permute(p.group, order);
+  permute(p.omega, order);
+  permute(p.torque, order);
+  permute(p.inv_inertia, order);
+}
+
+}  // namespace hydem

@@ -1,0 +1,95 @@
+// Bit-identical results for any thread count, and exact resume from a saved state.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "core/parallel.hpp"
+#include "io/state_file.hpp"
+#include "observables/sample_state.hpp"
+#include "support/random_gas.hpp"
+
+namespace hydem {
+namespace {
+
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), sizeof(T) * a.size()) == 0);
+}
+
+void expect_identical(const World& a, const World& b) {
+  EXPECT_TRUE(same_bits(a.particles.x, b.particles.x));
+  EXPECT_TRUE(same_bits(a.particles.v, b.particles.v));
+  EXPECT_TRUE(same_bits(a.particles.omega, b.particles.omega));
+  EXPECT_TRUE(same_bits(a.particles.f, b.particles.f));
+  EXPECT_TRUE(same_bits(a.pairs.i, b.pairs.i));
+  EXPECT_TRUE(same_bits(a.pairs.j, b.pairs.j));
+  EXPECT_TRUE(same_bits(a.pairs.ft, b.pairs.ft));
+  EXPECT_EQ(std::memcmp(a.cell.H.data(), b.cell.H.data(), sizeof(double) * 9), 0);
+  EXPECT_EQ(std::memcmp(a.cell.L.data(), b.cell.L.data(), sizeof(double) * 9), 0);
+  EXPECT_EQ(a.step, b.step);
+}
+
+// Runs the gas; returns the simulation and the number of contact-steps seen.
+std::pair<Simulation, std::size_t> run_gas(int threads, int steps) {
+  parallel::set_threads(threads);
+  Simulation s = test::make_sim(test::random_gas(600, 0.35, 7), test::gas_scene());
+  std::size_t contact_steps = 0;
+  for (int k = 0; k < steps; ++k) {
+    s.pipeline.step(s.world);
+    contact_steps += count_contacts(s.world).contacts;
+  }
+  return {std::move(s), contact_steps};
+}
+
+TEST(Determinism, OneTwoAndFourThreadsGiveBitIdenticalStates) {
+  const int steps = 600;
+  auto [one, contact_steps] = run_gas(1, steps);
+  // The run must exercise what the claim is about.
+  ASSERT_GE(one.world.neighbors.stats.builds, 3u) << "no neighbor rebuilds";
+  ASSERT_GT(contact_steps, 5000u) << "too few contacts to test the force sums";
+  for (int t : {2, 4}) {
+    auto [other, ignored] = run_gas(t, steps);
+    SCOPED_TRACE("threads " + std::to_string(t));
+    expect_identical(one.world, other.world);
+  }
+  parallel::set_threads(0);
+}
+
+TEST(Determinism, ParticlesCrossFacesDuringTheInvarianceRun) {
+  // Guards the test above: some particle must leave the cell and be wrapped.
+  parallel::set_threads(1);
+  Simulation s = test::make_sim(test::random_gas(600, 0.35, 7), test::gas_scene());
+  const Vec3Array x0 = s.world.particles.x;
+  s.run_steps(600);
+  std::size_t jumped = 0;
+  const double edge = s.world.cell.H(0, 0);
+  for (std::size_t k = 0; k < x0.size(); ++k) jumped += (s.world.particles.x[k] - x0[k]).norm() > 0.5 * edge;
+  EXPECT_GT(jumped, 0u);
+  parallel::set_threads(0);
+}
+
+TEST(Determinism, ResumeFromASavedStateIsExact) {
+  const int n = 300;
+  parallel::set_threads(2);
+  Simulation straight = test::make_sim(test::random_gas(600, 0.35, 11), test::gas_scene());
+  straight.run_steps(2 * n);
+
+  Simulation first = test::make_sim(test::random_gas(600, 0.35, 11), test::gas_scene());
+  first.run_steps(n);
+  const auto dir = std::filesystem::temp_directory_path() / ("hydem_resume_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string state = (dir / "half.h5").string(), scene = (dir / "scene.yaml").string();
+  std::ofstream(scene) << test::gas_scene();
+  first.save(state, "test", "resume test");
+  Simulation second = Simulation::from_files(state, scene, {}, true);
+  second.run_steps(n);
+  expect_identical(straight.world, second.world);
+  std::filesystem::remove_all(dir);
+  parallel::set_threads(0);
+}
+
+}  // namespace
+}  // namespace hydem

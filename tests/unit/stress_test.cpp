@@ -1,0 +1,71 @@
+// Love–Weber stress and sample measures on hand-computed configurations.
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "effects/contact_forces.hpp"
+#include "observables/sample_state.hpp"
+#include "observables/stress.hpp"
+#include "support/test_world.hpp"
+
+namespace hydem {
+namespace {
+
+using test::cube_world;
+using test::make_sim;
+using test::scene_yaml;
+
+TEST(Stress, LoveWeberOfAHandComputedPair) {
+  // One pair along x with overlap u; with friction off the only contact force is F n.
+  const double edge = 1e-3, R = 1e-4, u = 2e-6;
+  World w = cube_world(edge, {Vec3(5e-4, 5e-4, 5e-4), Vec3(5e-4 + 2 * R - u, 5e-4, 5e-4)}, {R, R});
+  Simulation s = make_sim(std::move(w), scene_yaml("  neighbor_list: {}\n  contact_forces: {}\n"));
+  ContactForces::evaluate(s.world, ContactForces::pair_table(s.world));
+  const double F = s.world.pairs.fn[0];
+  const double d = (s.world.particles.x[1] - s.world.particles.x[0]).norm();
+  const StressState st = love_weber_stress(s.world);
+  EXPECT_NEAR(st.sigma(0, 0), F * d / (edge * edge * edge), 1e-9 * F * d / 1e-9);
+  EXPECT_GT(st.sigma(0, 0), 0);  // compression positive
+  EXPECT_EQ(st.sigma(1, 1), 0);
+  EXPECT_EQ(st.sigma(0, 1), 0);
+  // Stiffness estimate: k_n d_x^4 / |d|^2 / V = k_n d^2 / V.
+  EXPECT_NEAR(st.stiffness[0], s.world.pairs.kn[0] * d * d / 1e-9, 1e-6 * s.world.pairs.kn[0] * d * d / 1e-9);
+}
+
+TEST(Stress, LoveWeberWithTangentialForceAcrossAFace) {
+  // An oblique pair across the x face with a tangential force: sigma = -(1/V) f_i (x) d.
+  const double edge = 1e-3, R = 1e-4;
+  const Vec3 a(9.6e-4, 5e-4, 5e-4);
+  const Vec3 dir = Vec3(1, 0.5, 0.2).normalized();
+  World w = cube_world(edge, {a, a + (2 * R - 3e-6) * dir}, {R, R});
+  w.particles.v[1] = Vec3(0, 0.01, -0.02);
+  Simulation s = make_sim(std::move(w), scene_yaml("  neighbor_list: {}\n  contact_forces: {}\n  coulomb_friction: {}\n"));
+  ContactForces::evaluate(s.world, ContactForces::pair_table(s.world));
+  const Vec3 fi = s.world.pairs.force[0];
+  const Vec3 d = s.world.pairs.branch[0];
+  ASSERT_NEAR(d.norm(), 2 * R - 3e-6, 1e-12);
+  ASSERT_GT(s.world.pairs.ft[0].norm(), 0);
+  const Mat3 expected = -(fi * d.transpose()) / (edge * edge * edge);
+  const StressState st = love_weber_stress(s.world);
+  EXPECT_LT((st.sigma - expected).norm(), 1e-12 * expected.norm());
+}
+
+TEST(SampleState, PorosityCoordinationAndEnergy) {
+  const double edge = 1e-3, R = 1e-4;
+  World w = cube_world(edge, {Vec3(2e-4, 2e-4, 2e-4), Vec3(2e-4 + 2 * R - 1e-6, 2e-4, 2e-4), Vec3(7e-4, 7e-4, 7e-4)},
+                       {R, R, R});
+  w.particles.v[2] = Vec3(0.1, 0, 0);
+  Simulation s = make_sim(std::move(w), scene_yaml("  neighbor_list: {}\n  contact_forces: {}\n"));
+  ContactForces::evaluate(s.world, ContactForces::pair_table(s.world));
+  EXPECT_NEAR(porosity(s.world), 1 - 3 * 4.0 / 3.0 * std::numbers::pi * R * R * R / 1e-9, 1e-15);
+  const ContactCounts cc = count_contacts(s.world);
+  EXPECT_EQ(cc.contacts, 1u);
+  EXPECT_EQ(cc.by_group_pair[0], 1u);
+  const double m = 2600 * 4.0 / 3.0 * std::numbers::pi * R * R * R;
+  EXPECT_NEAR(kinetic_energy(s.world), 0.5 * m * 0.01, 1e-25);
+  // Two touching spheres: each carries the full contact force unbalanced => ratio 1.
+  EXPECT_NEAR(unbalanced_force_ratio(s.world), 1.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace hydem

@@ -15,6 +15,10 @@ option(HYDEM_BUILD_TESTS "Build the GoogleTest suite" ON)
 # Bit-reproducibility: no fast-math, no fused multiply-add contraction, so the same
 # source gives the same rounding on every machine of this architecture.
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off -fno-fast-math)
+# GCC 12 reports false -Wrestrict positives inside std::string (GCC bug 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-restrict)
+endif()
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
   add_compile_options(-O3)
 endif()

@@ -1,5 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+
+# Fast physics and infrastructure tests.
 file(GLOB_RECURSE HYDEM_TEST_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/determinism/*.cpp)
@@ -11,3 +13,20 @@ target_compile_definitions(hydem_tests PRIVATE
   HYDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   HYDEM_BINARY="$<TARGET_FILE:hydem>")
 gtest_discover_tests(hydem_tests DISCOVERY_TIMEOUT 60)
+
+# Protocol tests: they share one small packed sample, made once by a CTest fixture.
+set(HYDEM_TEST_DATA ${CMAKE_BINARY_DIR}/test_data)
+file(GLOB HYDEM_PROTOCOL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/protocols/*.cpp)
+add_executable(hydem_protocol_tests ${HYDEM_PROTOCOL_TEST_SOURCES})
+target_include_directories(hydem_protocol_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hydem_protocol_tests PRIVATE solver GTest::gtest_main)
+add_dependencies(hydem_protocol_tests hydem)
+target_compile_definitions(hydem_protocol_tests PRIVATE
+  HYDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  HYDEM_TEST_DATA="${HYDEM_TEST_DATA}"
+  HYDEM_BINARY="$<TARGET_FILE:hydem>")
+add_test(NAME fixture.pack_sample200
+  COMMAND ${CMAKE_COMMAND} -E env sh -c
+    "mkdir -p ${HYDEM_TEST_DATA} && $<TARGET_FILE:hydem> pack --count 200 --porosity 0.42 --seed 3 --quiet --overwrite --scene ${PROJECT_SOURCE_DIR}/config/scenes/packing.yaml --out ${HYDEM_TEST_DATA}/sample200.h5")
+set_tests_properties(fixture.pack_sample200 PROPERTIES FIXTURES_SETUP sample200)
+gtest_discover_tests(hydem_protocol_tests DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED sample200)

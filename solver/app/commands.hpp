@@ -29,5 +29,7 @@ std::function<int()> register_info(CLI::App& app);
 std::function<int()> register_run(CLI::App& app);
 std::function<int()> register_effects(CLI::App& app);
 std::function<int()> register_bench(CLI::App& app);
+std::function<int()> register_pack(CLI::App& app);
+std::function<int()> register_triaxial(CLI::App& app);
 
 }  // namespace hydem::app

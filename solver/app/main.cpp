@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
   add(app::register_import);
   add(app::register_export);
   add(app::register_info);
+  add(app::register_pack);
+  add(app::register_triaxial);
   add(app::register_run);
   add(app::register_effects);
   add(app::register_bench);

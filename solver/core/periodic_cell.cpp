@@ -45,15 +45,16 @@ Mat3 PeriodicCell::advance(double dt) {
   return F;
 }
 
-double PeriodicCell::axial_strain() const { return -std::log(H(2, 2) / H0(2, 2)); }
+// "0.0 -" turns -0 into +0 for an undeformed cell.
+double PeriodicCell::axial_strain() const { return 0.0 - std::log(H(2, 2) / H0(2, 2)); }
 
 double PeriodicCell::volumetric_strain() const {
-  return -std::log(H.determinant() / H0.determinant());
+  return 0.0 - std::log(H.determinant() / H0.determinant());
 }
 
 Vec3 PeriodicCell::axis_strains() const {
-  return Vec3(-std::log(H(0, 0) / H0(0, 0)), -std::log(H(1, 1) / H0(1, 1)),
-              -std::log(H(2, 2) / H0(2, 2)));
+  return Vec3(0.0 - std::log(H(0, 0) / H0(0, 0)), 0.0 - std::log(H(1, 1) / H0(1, 1)),
+              0.0 - std::log(H(2, 2) / H0(2, 2)));
 }
 
 }  // namespace hydem

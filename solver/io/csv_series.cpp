@@ -44,6 +44,19 @@ void CsvSeries::flush() {
   if (f_ && std::fflush(f_) != 0) throw io_error(path_, "write failed (disk full?)");
 }
 
+long CsvSeries::bytes() {
+  flush();
+  return std::ftell(f_);
+}
+
+void CsvSeries::truncate_partial(const std::string& path, long bytes) {
+  const std::string tmp = partial_name(path);
+  if (!std::filesystem::exists(tmp)) throw io_error(tmp, "partial series to resume is missing");
+  if (static_cast<long>(std::filesystem::file_size(tmp)) < bytes)
+    throw io_error(tmp, "partial series is shorter than the checkpoint says");
+  std::filesystem::resize_file(tmp, static_cast<std::uintmax_t>(bytes));
+}
+
 void CsvSeries::finish() {
   if (!f_) return;
   const bool ok = std::fclose(f_) == 0;

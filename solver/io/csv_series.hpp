@@ -19,6 +19,9 @@ class CsvSeries {
 
   void row(const std::vector<double>& values);
   void flush();
+  long bytes();  // size of the partial file after a flush
+  // Cuts a partial series back to `bytes` (resume from a checkpoint).
+  static void truncate_partial(const std::string& path, long bytes);
   void finish();
   bool open() const { return f_ != nullptr; }
   const std::string& partial_path() const { return tmp_; }

@@ -140,6 +140,18 @@ void File::attr(const std::string& obj, const std::string& name, std::int64_t va
   if (a.id < 0 || H5Awrite(a.id, H5T_NATIVE_INT64, &value) < 0) throw io_error(path_, "cannot write attribute " + obj + ":" + name);
 }
 
+std::vector<std::string> File::attr_names(const std::string& obj) const {
+  std::vector<std::string> names;
+  H5O_info_t info;
+  if (H5Oget_info_by_name2(id_, obj.c_str(), &info, H5O_INFO_NUM_ATTRS, H5P_DEFAULT) < 0) return names;
+  for (hsize_t k = 0; k < info.num_attrs; ++k) {
+    char buf[256];
+    const ssize_t n = H5Aget_name_by_idx(id_, obj.c_str(), H5_INDEX_NAME, H5_ITER_INC, k, buf, sizeof buf, H5P_DEFAULT);
+    if (n > 0) names.emplace_back(buf, static_cast<std::size_t>(std::min<ssize_t>(n, 255)));
+  }
+  return names;
+}
+
 bool File::has_attr(const std::string& obj, const std::string& name) const {
   return H5Aexists_by_name(id_, obj.c_str(), name.c_str(), H5P_DEFAULT) > 0;
 }
@@ -148,8 +160,20 @@ std::string File::attr_string(const std::string& obj, const std::string& name) c
   Handle a{H5Aopen_by_name(id_, obj.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose};
   if (a.id < 0) throw Error(ExitCode::bad_input, path_ + ": missing attribute " + obj + ":" + name);
   Handle type{H5Aget_type(a.id), H5Tclose};
-  if (H5Tget_class(type.id) != H5T_STRING || H5Tis_variable_str(type.id) > 0)
-    throw Error(ExitCode::bad_input, path_ + ": attribute " + obj + ":" + name + " is not a fixed-length string");
+  if (H5Tget_class(type.id) != H5T_STRING)
+    throw Error(ExitCode::bad_input, path_ + ": attribute " + obj + ":" + name + " is not a string");
+  if (H5Tis_variable_str(type.id) > 0) {  // as h5py writes them
+    Handle space{H5Aget_space(a.id), H5Sclose};
+    if (H5Sget_simple_extent_npoints(space.id) != 1)
+      throw Error(ExitCode::bad_input, path_ + ": attribute " + obj + ":" + name + " is not a single string");
+    Handle mem{H5Tcopy(H5T_C_S1), H5Tclose};
+    H5Tset_size(mem.id, H5T_VARIABLE);
+    char* buf = nullptr;
+    if (H5Aread(a.id, mem.id, &buf) < 0 || !buf) throw Error(ExitCode::bad_input, path_ + ": cannot read attribute " + name);
+    std::string s(buf);
+    H5free_memory(buf);
+    return s;
+  }
   std::string s(H5Tget_size(type.id), '\0');
   if (H5Aread(a.id, type.id, s.data()) < 0) throw Error(ExitCode::bad_input, path_ + ": cannot read attribute " + name);
   while (!s.empty() && s.back() == '\0') s.pop_back();

@@ -42,6 +42,7 @@ class File {
   void attr(const std::string& obj, const std::string& name, double value);
   void attr(const std::string& obj, const std::string& name, std::int64_t value);
   bool has_attr(const std::string& obj, const std::string& name) const;
+  std::vector<std::string> attr_names(const std::string& obj) const;
   std::string attr_string(const std::string& obj, const std::string& name) const;
   double attr_f64(const std::string& obj, const std::string& name) const;
   std::int64_t attr_i64(const std::string& obj, const std::string& name) const;

@@ -102,8 +102,12 @@ void save_state(const std::string& path, const World& w, const StateData& meta) 
     f.group("/neighbor");
     f.attr("/neighbor", "built", static_cast<std::int64_t>(w.neighbors.built ? 1 : 0));
     f.attr("/neighbor", "skin", w.neighbors.skin);
+    f.attr("/neighbor", "builds", static_cast<std::int64_t>(w.neighbors.stats.builds));
     f.write("/neighbor/s_ref", flatten(w.neighbors.s_ref), 3);
     f.write("/neighbor/H_ref", flatten(w.neighbors.H_ref), 3);
+
+    f.group("/protocol");
+    for (const auto& [k, v] : meta.protocol) f.attr("/protocol", k, v);
 
     f.group("/provenance");
     const Provenance& pv = meta.provenance;
@@ -198,11 +202,22 @@ StateData load_state(const std::string& path, World& w, const std::vector<std::s
   c.ft = unflatten(f.read_f64("/contacts/ft", m, 3));
   c.normal = unflatten(f.read_f64("/contacts/normal", m, 3));
   c.fn = f.read_f64("/contacts/fn", m);
+  // Last step's forces and branch vectors, so observables of a loaded state are those
+  // of the saved step (the kernel recomputes both before they are used for motion).
+  c.force = unflatten(f.read_f64("/contacts/force", m, 3));
+  c.branch.resize(m);
+  for (std::size_t q = 0; q < m; ++q)
+    c.branch[q] = p.x[c.j[q]] + w.cell.H * c.shift[q].cast<double>() - p.x[c.i[q]];
 
   w.neighbors.built = f.attr_i64("/neighbor", "built") != 0;
   w.neighbors.skin = f.attr_f64("/neighbor", "skin");
+  if (f.has_attr("/neighbor", "builds")) w.neighbors.stats.builds = static_cast<std::size_t>(f.attr_i64("/neighbor", "builds"));
   w.neighbors.H_ref = unflatten_mat(f.read_f64("/neighbor/H_ref", 3, 3));
   w.neighbors.s_ref = unflatten(f.read_f64("/neighbor/s_ref", w.neighbors.built ? n : h5::File::any, 3));
+
+  if (f.exists("/protocol")) {
+    for (const auto& name : f.attr_names("/protocol")) meta.protocol[name] = f.attr_f64("/protocol", name);
+  }
 
   Provenance& pv = meta.provenance;
   pv.hydem_version = f.attr_string("/provenance", "hydem_version");

@@ -3,6 +3,7 @@
 // an interrupted write never leaves a half file under the final name.
 #pragma once
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,9 @@ struct Provenance {
 struct StateData {
   std::vector<std::string> group_names;
   Provenance provenance;
+  // A protocol's own numbers needed to resume it (e.g. the next record strain), and its
+  // settings so a resume can check they did not change. Stored as /protocol attributes.
+  std::map<std::string, double> protocol;
 };
 
 void save_state(const std::string& path, const World& w, const StateData& meta);

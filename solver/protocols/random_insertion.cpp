@@ -36,8 +36,12 @@ struct BinGrid {
 
 }  // namespace
 
-InsertionResult insert_random_spheres(World& w, std::size_t count, double r_min, double r_max, std::uint16_t group,
-                                      std::uint64_t seed, std::size_t max_attempts) {
+namespace {
+
+// Shared loop: next_radius() is asked once per sphere, before its first attempt.
+template <class NextRadius>
+InsertionResult insert_impl(World& w, std::size_t count, double r_max, std::uint16_t group, Random& rng,
+                            std::size_t max_attempts, NextRadius next_radius) {
   const Mat3& H = w.cell.H;
   if (H(0, 1) != 0 || H(0, 2) != 0 || H(1, 0) != 0 || H(1, 2) != 0 || H(2, 0) != 0 || H(2, 1) != 0)
     throw Error(ExitCode::bad_input, "random insertion needs a rectangular cell");
@@ -51,12 +55,11 @@ InsertionResult insert_random_spheres(World& w, std::size_t count, double r_min,
     });
   };
   for (Index k = 0; k < p.size(); ++k) reg(k);
-  Random rng(seed);
   InsertionResult res;
+  double r = count ? next_radius() : 0.0;
   while (res.placed < count && res.attempts < max_attempts) {
     ++res.attempts;
     const Vec3 x(rng.uniform() * len[0], rng.uniform() * len[1], rng.uniform() * len[2]);
-    const double r = r_min == r_max ? r_min : rng.uniform(r_min, r_max);
     bool free = true;
     grid.for_bins(x, r, [&](std::size_t b) {
       if (!free) return;
@@ -74,8 +77,26 @@ InsertionResult insert_random_spheres(World& w, std::size_t count, double r_min,
     p.add(x, r, 0, group);
     reg(static_cast<Index>(p.size() - 1));
     ++res.placed;
+    if (res.placed < count) r = next_radius();
   }
   return res;
+}
+
+}  // namespace
+
+InsertionResult insert_random_spheres(World& w, std::size_t count, double r_min, double r_max, std::uint16_t group,
+                                      std::uint64_t seed, std::size_t max_attempts) {
+  Random rng(seed);
+  return insert_impl(w, count, r_max, group, rng, max_attempts,
+                     [&] { return r_min == r_max ? r_min : rng.uniform(r_min, r_max); });
+}
+
+InsertionResult insert_spheres(World& w, const std::vector<double>& radii, std::uint16_t group, std::uint64_t seed,
+                               std::size_t max_attempts) {
+  Random rng(seed);
+  const double r_max = radii.empty() ? 0.0 : *std::max_element(radii.begin(), radii.end());
+  std::size_t k = 0;
+  return insert_impl(w, radii.size(), r_max, group, rng, max_attempts, [&] { return radii[k++]; });
 }
 
 }  // namespace hydem

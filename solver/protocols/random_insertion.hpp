@@ -15,7 +15,12 @@ struct InsertionResult {
 };
 
 // Radii uniform in [r_min, r_max]; stops after `count` placed or `max_attempts` tries.
+// A sphere keeps its drawn radius until it is placed (no bias toward small radii).
 InsertionResult insert_random_spheres(World& w, std::size_t count, double r_min, double r_max, std::uint16_t group,
                                       std::uint64_t seed, std::size_t max_attempts);
+
+// Places spheres of the given radii, in order, at random free positions.
+InsertionResult insert_spheres(World& w, const std::vector<double>& radii, std::uint16_t group, std::uint64_t seed,
+                               std::size_t max_attempts);
 
 }  // namespace hydem

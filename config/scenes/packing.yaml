@@ -1,0 +1,16 @@
+# Isotropic compaction of a random gas (packing protocol). The protocol sets the servo
+# targets (sigma_iso on x, y, z) and, during the friction search, the sand friction.
+materials:
+  sand: {shear_modulus: 3.0e10, poisson: 0.27, density: 2600, friction: 0.75}
+groups:
+  sand: {material: sand}
+effects:
+  neighbor_list:    {skin: 0.5}
+  contact_forces:   {}
+  coulomb_friction: {}
+  rotation:         {}
+  local_damping:    {coefficient: 0.7}
+  translation:      {}
+  servo_control:    {stress: {x: 1.0e6, y: 1.0e6, z: 1.0e6}, gain: 0.2, max_strain_rate: 100.0}
+  cell_deformation: {}
+timestep: {method: rayleigh, safety: 0.3}

@@ -1,0 +1,71 @@
+// `hydem pack`: the packing protocol (protocols/packing.hpp).
+#include <cstdio>
+
+#include "app/commands.hpp"
+#include "core/error.hpp"
+#include "io/atomic_output.hpp"
+#include "io/csv_series.hpp"
+#include "observables/record.hpp"
+#include "protocols/packing.hpp"
+
+namespace hydem::app {
+
+std::function<int()> register_pack(CLI::App& app) {
+  auto* cmd = app.add_subcommand("pack", "make a periodic sand sample: random gas, isotropic compaction, target porosity");
+  static CommonOptions common;
+  static PackingSettings s;
+  static std::string scene = "config/scenes/packing.yaml", out, series;
+  static double porosity = -1;
+  add_common(cmd, common);
+  cmd->add_option("--scene", scene, "compaction scene (servo on x, y, z)");
+  cmd->add_option("--out", out, "state file to write")->required();
+  cmd->add_option("--series", series, "compaction path CSV");
+  cmd->add_option("--count", s.count, "number of spheres")->check(CLI::Range(2, 100000000));
+  cmd->add_option("--d-min", s.d_min, "smallest diameter [m]")->check(CLI::PositiveNumber);
+  cmd->add_option("--d-max", s.d_max, "largest diameter [m]")->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", s.seed, "random seed");
+  cmd->add_option("--stress", s.stress, "isotropic target stress sigma_iso [Pa], > 0");
+  cmd->add_option("--porosity", porosity, "target porosity after re-equilibration, in (0, 1)");
+  cmd->add_option("--porosity-tolerance", s.porosity_tolerance, "accepted band around the target")
+      ->check(CLI::Range(1e-5, 0.1));
+  cmd->add_option("--initial-porosity", s.initial_porosity, "porosity of the random gas");
+  cmd->add_option("--friction-max", s.friction_max, "upper end of the compaction-friction search (default: material)");
+  cmd->add_option("--unbalanced", s.final_rule.unbalanced, "unbalanced-force ratio of the final equilibrium")
+      ->check(CLI::Range(1e-8, 1.0));
+  cmd->add_option("--max-steps", s.limits.max_steps, "step budget per compaction stage");
+  cmd->add_option("--record-every", s.limits.record_every, "steps between compaction-path rows")->check(CLI::PositiveNumber);
+  return [] {
+    refuse_overwrite(out, common.overwrite);
+    if (!series.empty()) refuse_overwrite(series, common.overwrite);
+    check_writable(out);
+    apply_threads(common);
+    s.has_target = porosity >= 0;
+    s.target_porosity = porosity;
+    CsvSeries csv;
+    if (!series.empty()) {
+      std::vector<std::string> cols = {"trial", "compaction_friction"};
+      for (const auto& c : record_columns()) cols.push_back(c);
+      csv = CsvSeries(series, cols);
+    }
+    const auto record = [&](int trial, double friction, const World& w) {
+      if (!csv.open()) return;
+      std::vector<double> row = {double(trial), friction};
+      for (double v : record_values(w)) row.push_back(v);
+      csv.row(row);
+    };
+    PackingResult r = run_packing(scene, common.overrides, s, record, common.quiet);
+    csv.finish();
+    r.sim.save(out, "pack", command_line(), static_cast<std::int64_t>(s.seed));
+    const auto& w = r.sim.world;
+    if (!common.quiet) {
+      std::printf("pipeline  %s\n", r.sim.pipeline.describe().c_str());
+      std::printf("packed %zu spheres: porosity %.4f at %.4g Pa (compaction friction %.4f, %zu trials), "
+                  "stress error %.2e, unbalanced %.2e, dt %.4g s\n",
+                  w.particles.size(), r.porosity, s.stress, r.compaction_friction, r.trials.size(),
+                  r.final_check.worst_stress_error, r.final_check.unbalanced_ratio, w.dt);
+    }
+    return 0;
+  };
+}
+
+}  // namespace hydem::app

@@ -1,0 +1,43 @@
+// `hydem triaxial`: the triaxial protocol (protocols/triaxial.hpp).
+#include <cstdio>
+#include <filesystem>
+
+#include "app/commands.hpp"
+#include "io/atomic_output.hpp"
+#include "protocols/triaxial.hpp"
+
+namespace hydem::app {
+
+std::function<int()> register_triaxial(CLI::App& app) {
+  auto* cmd = app.add_subcommand("triaxial", "strain-controlled triaxial test with servo-held lateral stress");
+  static CommonOptions common;
+  static TriaxialSettings s;
+  static TriaxialFiles f{"config/scenes/triaxial.yaml", "", "", ""};
+  static bool resume = false;
+  add_common(cmd, common);
+  cmd->add_option("--scene", f.scene, "triaxial scene");
+  cmd->add_option("--in", f.input, "state to test (e.g. from hydem pack)")->required();
+  cmd->add_option("--out", f.output, "final state")->required();
+  cmd->add_option("--series", f.series, "CSV series, one row per record");
+  cmd->add_option("--sigma3", s.sigma3, "lateral stress [Pa], > 0");
+  cmd->add_option("--strain-rate", s.strain_rate, "axial strain rate [1/s], > 0");
+  cmd->add_option("--end-strain", s.end_strain, "stop at this axial strain");
+  cmd->add_option("--record-every", s.record_every, "axial strain between records");
+  cmd->add_option("--checkpoint-every", s.checkpoint_every, "axial strain between checkpoints");
+  cmd->add_flag("--resume", resume, "continue from <out>.checkpoint.h5 if it exists");
+  return [] {
+    if (!resume || !std::filesystem::exists(f.checkpoint())) {
+      refuse_overwrite(f.output, common.overwrite);
+      if (!f.series.empty()) refuse_overwrite(f.series, common.overwrite);
+    }
+    check_writable(f.output);
+    apply_threads(common);
+    const TriaxialSummary r = run_triaxial(f, common.overrides, s, resume, common.quiet, command_line());
+    if (!common.quiet)
+      std::printf("triaxial done: %llu steps, %.1f s wall, I = %.3g%s\n", static_cast<unsigned long long>(r.steps),
+                  r.wall_seconds, r.inertial_number, r.resumed ? " (resumed)" : "");
+    return 0;
+  };
+}
+
+}  // namespace hydem::app

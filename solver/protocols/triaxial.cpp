@@ -1,0 +1,174 @@
+#include "protocols/triaxial.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "core/interrupt.hpp"
+#include "core/progress.hpp"
+#include "io/atomic_output.hpp"
+#include "io/csv_series.hpp"
+#include "observables/record.hpp"
+#include "protocols/simulation.hpp"
+
+namespace hydem {
+namespace {
+
+std::string number(double v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  return s.str();
+}
+
+// Settings stored in a checkpoint; a resume must use the same ones.
+std::map<std::string, double> settings_map(const TriaxialSettings& s) {
+  return {{"sigma3", s.sigma3},
+          {"strain_rate", s.strain_rate},
+          {"end_strain", s.end_strain},
+          {"record_every", s.record_every},
+          {"checkpoint_every", s.checkpoint_every},
+          {"servo_rate_factor", s.servo_rate_factor}};
+}
+
+double inertial_number(const World& w, double strain_rate, double sigma3) {
+  // I = rate * d_mean * sqrt(rho / sigma3) over the spheres of group "sand" (or all).
+  const int sand = w.table.group_index("sand");
+  double dsum = 0, rho = 0;
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < w.particles.size(); ++k) {
+    if (sand >= 0 && w.particles.group[k] != sand) continue;
+    dsum += 2 * w.particles.radius[k];
+    rho = w.table.materials[w.particles.material[k]].density;
+    ++n;
+  }
+  return n ? strain_rate * (dsum / n) * std::sqrt(rho / sigma3) : 0.0;
+}
+
+void validate(const TriaxialSettings& s) {
+  const auto bad = [](const std::string& key, double v, const std::string& range) {
+    return Error(ExitCode::bad_input, "triaxial: " + key + " = " + number(v) + " out of range (allowed: " + range + ")");
+  };
+  if (!(s.sigma3 > 0) || !std::isfinite(s.sigma3)) throw bad("--sigma3", s.sigma3, "(0, inf) Pa");
+  if (!(s.strain_rate > 0) || !std::isfinite(s.strain_rate)) throw bad("--strain-rate", s.strain_rate, "(0, inf) 1/s");
+  if (!(s.end_strain > 0 && s.end_strain < 1)) throw bad("--end-strain", s.end_strain, "(0, 1)");
+  if (!(s.record_every > 0 && s.record_every <= s.end_strain)) throw bad("--record-every", s.record_every, "(0, end strain]");
+  if (!(s.checkpoint_every > 0)) throw bad("--checkpoint-every", s.checkpoint_every, "(0, inf)");
+}
+
+}  // namespace
+
+std::vector<std::string> triaxial_columns() {
+  std::vector<std::string> c = record_columns();
+  c.push_back("record");
+  return c;
+}
+
+TriaxialSummary run_triaxial(const TriaxialFiles& f, const std::vector<std::string>& overrides,
+                             const TriaxialSettings& s, bool resume, bool quiet, const std::string& command) {
+  validate(s);
+  std::vector<std::string> ov = overrides;
+  ov.push_back("effects.servo_control.stress={x: " + number(s.sigma3) + ", y: " + number(s.sigma3) + "}");
+  ov.push_back("effects.servo_control.max_strain_rate=" + number(s.servo_rate_factor * s.strain_rate));
+  ov.push_back("effects.cell_deformation.velocity_gradient=[[0, 0, 0], [0, 0, 0], [0, 0, " + number(-s.strain_rate) + "]]");
+
+  TriaxialSummary sum;
+  const bool from_checkpoint = resume && std::filesystem::exists(f.checkpoint());
+  Simulation sim = from_checkpoint ? Simulation::from_files(f.checkpoint(), f.scene, ov, true)
+                                   : Simulation::from_files(f.input, f.scene, ov, false);
+  World& w = sim.world;
+  std::int64_t next_record = 1, next_checkpoint = 1;
+  CsvSeries csv;
+  if (from_checkpoint) {
+    const auto& pm = sim.meta.protocol;
+    for (const auto& [k, v] : settings_map(s))
+      if (!pm.count(k) || pm.at(k) != v)
+        throw Error(ExitCode::bad_input, f.checkpoint() + ": checkpoint was written with " + k + " = " +
+                                             (pm.count(k) ? number(pm.at(k)) : "(missing)") + ", this run asks " +
+                                             number(v) + "; resume with the same settings or start anew");
+    next_record = static_cast<std::int64_t>(pm.at("next_record"));
+    next_checkpoint = static_cast<std::int64_t>(pm.at("next_checkpoint"));
+    if (!f.series.empty()) {
+      CsvSeries::truncate_partial(f.series, static_cast<long>(pm.at("csv_bytes")));
+      csv = CsvSeries(f.series, triaxial_columns(), true);
+    }
+    sum.resumed = true;
+  } else {
+    if (!f.series.empty()) csv = CsvSeries(f.series, triaxial_columns());
+    w.cell.H0 = w.cell.H;  // strains from the start of the test
+  }
+
+  sum.dt = w.dt;
+  sum.inertial_number = inertial_number(w, s.strain_rate, s.sigma3);
+  if (!quiet) {
+    std::printf("pipeline  %s\n", sim.pipeline.describe().c_str());
+    std::printf("triaxial  sigma3 %.4g Pa, strain rate %.4g 1/s, inertial number I = %.3g, dt %.4g s, to eps_a %.4g%s\n",
+                s.sigma3, s.strain_rate, sum.inertial_number, w.dt, s.end_strain,
+                from_checkpoint ? " (resumed from checkpoint)" : "");
+    std::fflush(stdout);
+  }
+
+  const auto emit = [&](std::int64_t index) {
+    if (!csv.open()) return;
+    std::vector<double> row = record_values(w);
+    row.push_back(static_cast<double>(index));
+    csv.row(row);
+  };
+  const auto checkpoint = [&] {
+    StateData meta = sim.meta;
+    sim.meta.protocol = settings_map(s);
+    sim.meta.protocol["next_record"] = static_cast<double>(next_record);
+    sim.meta.protocol["next_checkpoint"] = static_cast<double>(next_checkpoint);
+    sim.meta.protocol["csv_bytes"] = csv.open() ? static_cast<double>(csv.bytes()) : 0.0;
+    sim.save(f.checkpoint(), "triaxial-checkpoint", command);
+  };
+  if (!from_checkpoint) emit(0);
+
+  Progress progress("triaxial", quiet);
+  const auto t0 = std::chrono::steady_clock::now();
+  const double eps_tol = 1e-12;
+  while (true) {
+    const double ea = w.cell.axial_strain();
+    if (ea >= s.end_strain - eps_tol) break;
+    sim.pipeline.step(w);
+    ++sum.steps;
+    const double e = w.cell.axial_strain();
+    if (e >= next_record * s.record_every - eps_tol || e >= s.end_strain - eps_tol) {
+      emit(next_record);
+      while (next_record * s.record_every <= e + eps_tol) ++next_record;
+    }
+    if (e >= next_checkpoint * s.checkpoint_every - eps_tol && e < s.end_strain - eps_tol) {
+      while (next_checkpoint * s.checkpoint_every <= e + eps_tol) ++next_checkpoint;
+      checkpoint();
+    }
+    if (interrupt_requested()) {
+      checkpoint();
+      sum.interrupted = true;
+      break;
+    }
+    char detail[48];
+    std::snprintf(detail, sizeof detail, "eps_a %.2f %%", 100 * e);
+    progress.update(e / s.end_strain, sum.steps, detail);
+  }
+  progress.done();
+  sum.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (sum.interrupted) {
+    csv.flush();
+    throw Error(ExitCode::interrupted, "triaxial: interrupted; checkpoint " + f.checkpoint() +
+                                           " written, continue with --resume");
+  }
+  csv.finish();
+  sim.meta.protocol = settings_map(s);
+  sim.meta.protocol["inertial_number"] = sum.inertial_number;
+  sim.save(f.output, "triaxial", command);
+  std::filesystem::remove(f.checkpoint());
+  std::string ck_xmf = f.checkpoint();
+  ck_xmf.replace(ck_xmf.size() - 3, 3, ".xmf");
+  std::filesystem::remove(ck_xmf);
+  return sum;
+}
+
+}  // namespace hydem

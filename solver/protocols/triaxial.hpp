@@ -1,0 +1,41 @@
+// The triaxial protocol (SPEC "Triaxial test"): L_zz = -strain_rate (axial compression),
+// L_xx and L_yy driven by the stress servo holding sigma_xx = sigma_yy = sigma3, no shear.
+// Strains are measured from the state at the start (H0 = H). Records every
+// `record_every` of axial strain; checkpoints every `checkpoint_every` so a killed run
+// resumes (`resume`) and reproduces the uninterrupted CSV rows exactly.
+#pragma once
+#include <string>
+#include <vector>
+
+namespace hydem {
+
+struct TriaxialSettings {
+  double sigma3 = 1.0e6;          // [Pa]
+  double strain_rate = 10.0;      // [1/s], axial
+  double end_strain = 0.15;       // axial strain to stop at
+  double record_every = 0.001;    // axial strain between records
+  double checkpoint_every = 0.01; // axial strain between checkpoints
+  double servo_rate_factor = 10;  // lateral servo may strain up to this x strain_rate
+};
+
+struct TriaxialFiles {
+  std::string scene, input, output, series;
+  std::string checkpoint() const { return output + ".checkpoint.h5"; }
+};
+
+struct TriaxialSummary {
+  double inertial_number = 0;
+  double wall_seconds = 0;
+  std::uint64_t steps = 0;
+  double dt = 0;
+  bool interrupted = false;
+  bool resumed = false;
+};
+
+TriaxialSummary run_triaxial(const TriaxialFiles& files, const std::vector<std::string>& overrides,
+                             const TriaxialSettings& s, bool resume, bool quiet, const std::string& command);
+
+// Columns of the triaxial series (record columns + the protocol's own).
+std::vector<std::string> triaxial_columns();
+
+}  // namespace hydem

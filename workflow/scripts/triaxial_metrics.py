@@ -1,0 +1,53 @@
+"""Key numbers of a triaxial series (CSV written by `hydem triaxial`).
+
+Run under Debian's interpreter: /usr/bin/python3 workflow/scripts/triaxial_metrics.py A.csv [B.csv ...]
+Definitions (also in docs/clean-sand.md):
+  peak q            max of q = sigma_zz - sigma3
+  phi_peak          asin((s1 - s3)/(s1 + s3)) at peak q, degrees
+  strain_at_peak    eps_a at peak q
+  stiffness         secant q / eps_a at eps_a = 0.1 % (E_0.1, Pa), interpolated
+  max_dilatancy     max of -d eps_v / d eps_a (central differences over records)
+  eps_v_end         eps_v at the last record (dilation negative)
+  porosity_end      porosity at the last record
+"""
+import math
+import sys
+
+import numpy as np
+import pandas as pd
+
+
+def metrics(df: pd.DataFrame) -> dict:
+    ea = df["eps_a"].to_numpy()
+    ev = df["eps_v"].to_numpy()
+    q = df["q"].to_numpy()
+    s3 = 0.5 * (df["sigma_xx"].to_numpy() + df["sigma_yy"].to_numpy())
+    s1 = df["sigma_zz"].to_numpy()
+    k = int(np.argmax(q))
+    phi = math.degrees(math.asin((s1[k] - s3[k]) / (s1[k] + s3[k])))
+    q01 = float(np.interp(0.001, ea, q)) if ea[-1] >= 0.001 else float("nan")
+    dil = -np.gradient(ev, ea) if len(ea) > 2 else np.array([float("nan")])
+    return {
+        "peak_q": float(q[k]),
+        "phi_peak_deg": phi,
+        "strain_at_peak": float(ea[k]),
+        "stiffness_E01": q01 / 0.001,
+        "max_dilatancy": float(np.nanmax(dil[1:])) if len(dil) > 1 else float("nan"),
+        "eps_v_end": float(ev[-1]),
+        "porosity_end": float(df["porosity"].iloc[-1]),
+        "eps_a_end": float(ea[-1]),
+    }
+
+
+def main(paths):
+    rows = []
+    for p in paths:
+        m = metrics(pd.read_csv(p))
+        m["series"] = p
+        rows.append(m)
+    out = pd.DataFrame(rows).set_index("series")
+    print(out.to_string(float_format=lambda v: f"{v:.5g}"))
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])

@@ -31,5 +31,7 @@ std::function<int()> register_effects(CLI::App& app);
 std::function<int()> register_bench(CLI::App& app);
 std::function<int()> register_pack(CLI::App& app);
 std::function<int()> register_triaxial(CLI::App& app);
+std::function<int()> register_seed(CLI::App& app);
+std::function<int()> register_alpha(CLI::App& app);
 
 }  // namespace hydem::app

@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
   add(app::register_export);
   add(app::register_info);
   add(app::register_pack);
+  add(app::register_seed);
+  add(app::register_alpha);
   add(app::register_triaxial);
   add(app::register_run);
   add(app::register_effects);

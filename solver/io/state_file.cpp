@@ -106,6 +106,24 @@ void save_state(const std::string& path, const World& w, const StateData& meta) 
     f.write("/neighbor/s_ref", flatten(w.neighbors.s_ref), 3);
     f.write("/neighbor/H_ref", flatten(w.neighbors.H_ref), 3);
 
+    if (!meta.hydrates.empty()) {
+      f.group("/hydrates");
+      std::vector<std::uint32_t> part, pi, pj;
+      std::vector<double> theta, ta;
+      for (const auto& h : meta.hydrates) {
+        part.push_back(h.particle);
+        pi.push_back(h.parent_i);
+        pj.push_back(h.parent_j);
+        theta.push_back(h.theta);
+        ta.push_back(h.tan_alpha);
+      }
+      f.write("/hydrates/particle", part);
+      f.write("/hydrates/parent_i", pi);
+      f.write("/hydrates/parent_j", pj);
+      f.write("/hydrates/theta", theta);
+      f.write("/hydrates/tan_alpha", ta);
+    }
+
     f.group("/protocol");
     for (const auto& [k, v] : meta.protocol) f.attr("/protocol", k, v);
 
@@ -215,6 +233,19 @@ StateData load_state(const std::string& path, World& w, const std::vector<std::s
   w.neighbors.H_ref = unflatten_mat(f.read_f64("/neighbor/H_ref", 3, 3));
   w.neighbors.s_ref = unflatten(f.read_f64("/neighbor/s_ref", w.neighbors.built ? n : h5::File::any, 3));
 
+  if (f.exists("/hydrates/particle")) {
+    const std::size_t nh = f.rows("/hydrates/particle");
+    const auto part = f.read_u32("/hydrates/particle", nh);
+    const auto pi = f.read_u32("/hydrates/parent_i", nh);
+    const auto pj = f.read_u32("/hydrates/parent_j", nh);
+    const auto theta = f.read_f64("/hydrates/theta", nh);
+    const auto ta = f.read_f64("/hydrates/tan_alpha", nh);
+    for (std::size_t k = 0; k < nh; ++k) {
+      if (part[k] >= n || pi[k] >= n || pj[k] >= n)
+        throw Error(ExitCode::bad_input, path + ": /hydrates row " + std::to_string(k) + " names a particle that does not exist");
+      meta.hydrates.push_back({part[k], pi[k], pj[k], theta[k], ta[k]});
+    }
+  }
   if (f.exists("/protocol")) {
     for (const auto& name : f.attr_names("/protocol")) meta.protocol[name] = f.attr_f64("/protocol", name);
   }

@@ -23,6 +23,15 @@ struct Provenance {
   std::int64_t threads = 0;
 };
 
+// One seeded hydrate: its particle, the two sand grains it was placed between, its
+// angle on their ring and the ring's critical friction tan(alpha).
+struct HydrateRecord {
+  Index particle = 0;
+  Index parent_i = 0, parent_j = 0;
+  double theta = 0;
+  double tan_alpha = 0;
+};
+
 // Group names are stored so that a scene can map particles onto its own groups.
 struct StateData {
   std::vector<std::string> group_names;
@@ -30,6 +39,7 @@ struct StateData {
   // A protocol's own numbers needed to resume it (e.g. the next record strain), and its
   // settings so a resume can check they did not change. Stored as /protocol attributes.
   std::map<std::string, double> protocol;
+  std::vector<HydrateRecord> hydrates;  // /hydrates, empty for clean sand
 };
 
 void save_state(const std::string& path, const World& w, const StateData& meta);

@@ -1,0 +1,277 @@
+#include "protocols/seeding.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "core/error.hpp"
+#include "core/parallel.hpp"
+#include "protocols/hydrate_ring.hpp"
+
+namespace hydem {
+namespace {
+
+struct Candidate {
+  Vec3 x;
+  double theta;
+};
+
+struct PairRings {
+  Index a = 0, b = 0;  // local sand ids
+  bool in_range = false;
+  bool exists = false;
+  double tan_alpha = 0;
+  std::vector<Candidate> free_of_sand;  // in ring order m = 0, +1, -1, ...
+};
+
+// Periodic hash of equal spheres in fractional coordinates (general cell).
+class HydrateHash {
+ public:
+  HydrateHash(const PeriodicCell& cell, double radius) : H_(cell.H), Hinv_(cell.inverse()), r_(radius) {
+    const Vec3 w = cell.widths();
+    for (int a = 0; a < 3; ++a) n_[a] = std::max(1, static_cast<int>(std::floor(w[a] / (2 * radius))));
+    bins_.resize(static_cast<std::size_t>(n_[0]) * n_[1] * n_[2]);
+  }
+  // True when a sphere at x overlaps one stored (beyond the relative tolerance).
+  bool overlaps(const Vec3& x, double tol) const {
+    const Vec3 s = frac(x);
+    const double lim = 2 * r_ * (1 - tol);
+    int b[3], lo[3], cnt[3];
+    for (int a = 0; a < 3; ++a) {
+      b[a] = static_cast<int>(std::floor(s[a] * n_[a]));
+      lo[a] = n_[a] >= 3 ? -1 : 0;  // grids of 1 or 2 bins: visit each bin once
+      cnt[a] = std::min(3, n_[a]);
+    }
+    for (int dz = lo[2]; dz < lo[2] + cnt[2]; ++dz)
+      for (int dy = lo[1]; dy < lo[1] + cnt[1]; ++dy)
+        for (int dx = lo[0]; dx < lo[0] + cnt[0]; ++dx) {
+          for (const Vec3& y : bins_[index(b[0] + dx, b[1] + dy, b[2] + dz)]) {
+            Vec3 ds = Hinv_ * (y - x);
+            for (int a = 0; a < 3; ++a) ds[a] -= std::round(ds[a]);
+            if ((H_ * ds).squaredNorm() < lim * lim) return true;
+          }
+        }
+    return false;
+  }
+  void insert(const Vec3& x) {
+    const Vec3 s = frac(x);
+    bins_[index(static_cast<int>(std::floor(s[0] * n_[0])), static_cast<int>(std::floor(s[1] * n_[1])),
+                static_cast<int>(std::floor(s[2] * n_[2])))]
+        .push_back(x);
+  }
+
+ private:
+  Vec3 frac(const Vec3& x) const {
+    Vec3 s = Hinv_ * x;
+    for (int a = 0; a < 3; ++a) s[a] -= std::floor(s[a]);
+    return s;
+  }
+  std::size_t index(int x, int y, int z) const {
+    x = ((x % n_[0]) + n_[0]) % n_[0];
+    y = ((y % n_[1]) + n_[1]) % n_[1];
+    z = ((z % n_[2]) + n_[2]) % n_[2];
+    return (static_cast<std::size_t>(z) * n_[1] + y) * n_[0] + x;
+  }
+  Mat3 H_, Hinv_;
+  double r_;
+  int n_[3];
+  std::vector<std::vector<Vec3>> bins_;
+};
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const double pos = q * static_cast<double>(v.size() - 1);
+  const std::size_t lo = static_cast<std::size_t>(std::floor(pos));
+  const std::size_t hi = std::min(v.size() - 1, lo + 1);
+  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+}  // namespace
+
+double hydrate_saturation(const World& w, int hydrate_group) {
+  double vh = 0, vs = 0;
+  for (std::size_t k = 0; k < w.particles.size(); ++k) {
+    const double r = w.particles.radius[k];
+    (w.particles.group[k] == hydrate_group ? vh : vs) += 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  }
+  return vh / (w.cell.volume() - vs);
+}
+
+SeedingStats seed_hydrates(World& w, StateData& meta, int sand_group, int hydrate_group, const SeedingSettings& s) {
+  if (!(s.k > 0) || !std::isfinite(s.k))
+    throw Error(ExitCode::bad_input, "seed: --k must be positive (allowed: (0, inf)); R_hyd = k * 0.1 mm");
+  const double Rh = s.k * s.radius_unit;
+  SeedingStats st;
+  st.hydrate_radius = Rh;
+
+  // Sand-only copy for the pair search (the world itself is not touched until the end).
+  std::vector<Index> global;
+  World sand;
+  sand.cell = w.cell;
+  for (std::size_t k = 0; k < w.particles.size(); ++k)
+    if (w.particles.group[k] == sand_group) {
+      global.push_back(static_cast<Index>(k));
+      sand.particles.add(w.particles.x[k], w.particles.radius[k], 0, 0);
+    }
+  st.sand = global.size();
+  if (global.empty()) throw Error(ExitCode::bad_input, "seed: the state holds no sand grains (group 'sand' is empty)");
+  // Cutoff R_a + R_b + 2 R_h = Gamma: exactly the pairs that can hold a ring, and every
+  // grain that can touch a hydrate of a pair's ring is a neighbour of one of the two.
+  const double r_max = *std::max_element(sand.particles.radius.begin(), sand.particles.radius.end());
+  const double min_width = sand.cell.widths().minCoeff();
+  if (2 * (2 * r_max + 2 * Rh) >= min_width)
+    throw Error(ExitCode::bad_input, "seed: --k " + std::to_string(s.k) + " makes hydrates too large for this cell "
+                                     "(allowed: k < " + std::to_string((min_width / 4 - r_max) / s.radius_unit) + ")");
+  NeighborList nl;
+  nl.skin = 2 * Rh;
+  Pairs pairs;
+  nl.rebuild(sand.particles, sand.cell, pairs, false);
+  const Particles& sp = sand.particles;
+  const Mat3 H = sand.cell.H;
+
+  // Phase 1 (parallel, per pair): ring, theta0, candidates free of sand.
+  std::vector<PairRings> rings(pairs.size());
+  parallel::for_range(pairs.size(), 64, [&](std::size_t b0, std::size_t b1) {
+    for (std::size_t q = b0; q < b1; ++q) {
+      PairRings& pr = rings[q];
+      pr.a = pairs.i[q];
+      pr.b = pairs.j[q];
+      const Vec3 c1 = sp.x[pr.a];
+      const Vec3 c2 = c1 + (sp.x[pr.b] + H * pairs.shift[q].cast<double>() - sp.x[pr.a]);
+      const double R1 = sp.radius[pr.a], R2 = sp.radius[pr.b];
+      pr.in_range = (c2 - c1).norm() < R1 + R2 + 2 * Rh;
+      const hydrate_ring::Ring ring = hydrate_ring::ring(c1, R1, c2, R2, Rh);
+      if (!ring.exists) continue;
+      pr.exists = true;
+      pr.tan_alpha = ring.tan_alpha;
+      // Third grains: neighbours of a (images relative to c1) and of b (relative to c2).
+      std::vector<std::pair<Vec3, double>> thirds;
+      const auto gather = [&](Index p, const Vec3& cp) {
+        for (Index e = pairs.offset[p]; e < pairs.offset[p + 1]; ++e) {
+          const Index entry = pairs.incident[e];
+          const Index qq = entry & ~Pairs::j_side;
+          const bool j_side = entry & Pairs::j_side;
+          const Index other = j_side ? pairs.i[qq] : pairs.j[qq];
+          if (other == pr.a || other == pr.b) continue;
+          const Vec3 d = sp.x[pairs.j[qq]] + H * pairs.shift[qq].cast<double>() - sp.x[pairs.i[qq]];
+          thirds.emplace_back(cp + (j_side ? Vec3(-d) : d), sp.radius[other]);
+        }
+      };
+      gather(pr.a, c1);
+      gather(pr.b, c2);
+      double theta0 = 0, best = INFINITY;
+      for (const auto& [ct, rt] : thirds) {
+        const double th = hydrate_ring::nearest_angle(ring, ct);
+        const double gap = (hydrate_ring::point(ring, th) - ct).norm() - rt - Rh;
+        if (gap < best) {
+          best = gap;
+          theta0 = th;
+        }
+      }
+      const int slots = static_cast<int>(std::floor(2 * std::numbers::pi / ring.dtheta + 1e-9));
+      for (int c = 0; c < slots; ++c) {
+        const int m = (c % 2 == 1) ? (c + 1) / 2 : -(c / 2);  // 0, +1, -1, +2, -2, ...
+        const double th = theta0 + m * ring.dtheta;
+        const Vec3 h = hydrate_ring::point(ring, th);
+        bool free = true;
+        for (const auto& [ct, rt] : thirds) {
+          const double lim = (rt + Rh) * (1 - s.overlap_tolerance);
+          if ((h - ct).squaredNorm() < lim * lim) {
+            free = false;
+            break;
+          }
+        }
+        if (free) pr.free_of_sand.push_back({h, th});
+      }
+    }
+  });
+
+  // Phase 2 (sequential, fixed order): accept candidates free of earlier hydrates.
+  HydrateHash hash(sand.cell, Rh);
+  const std::size_t first = w.particles.size();
+  for (const PairRings& pr : rings) {
+    st.pairs_in_range += pr.in_range;
+    if (!pr.exists) continue;
+    ++st.qualifying_pairs;
+    bool seeded = false;
+    for (const Candidate& c : pr.free_of_sand) {
+      if (hash.overlaps(c.x, s.overlap_tolerance)) continue;
+      hash.insert(c.x);
+      meta.hydrates.push_back({static_cast<Index>(w.particles.size()), global[pr.a], global[pr.b], c.theta, pr.tan_alpha});
+      w.particles.add(c.x, Rh, 0, static_cast<std::uint16_t>(hydrate_group));
+      seeded = true;
+    }
+    st.rings_seeded += seeded;
+  }
+  st.hydrates = w.particles.size() - first;
+  if (st.hydrates == 0)
+    throw Error(ExitCode::bad_input, "seed: no hydrate of radius " + std::to_string(Rh) + " m (k = " + std::to_string(s.k) +
+                                         ") fits: " + std::to_string(st.qualifying_pairs) +
+                                         " rings, every position overlaps sand (lower --k)");
+  if (st.hydrates > 0) w.neighbors.built = false;  // the next scene rebuilds, keeping sand history
+
+  if (s.remove_pore_filling) st.removed_pore_filling = remove_pore_filling(w, meta, s.delta);
+  st.hydrates = 0;
+  std::vector<double> ta;
+  for (const auto& h : meta.hydrates) ta.push_back(h.tan_alpha);
+  st.hydrates = ta.size();
+  for (double q : {0.0, 0.1, 0.25, 0.5, 0.75, 0.9, 1.0}) st.tan_alpha_quantiles.push_back(quantile(ta, q));
+  st.saturation = hydrate_saturation(w, hydrate_group);
+  return st;
+}
+
+std::size_t remove_pore_filling(World& w, StateData& meta, double delta) {
+  std::vector<char> drop(w.particles.size(), 0);
+  std::size_t removed = 0;
+  for (const auto& h : meta.hydrates)
+    if (h.tan_alpha > delta) {
+      drop[h.particle] = 1;
+      ++removed;
+    }
+  if (removed == 0) return 0;
+  // Monotone old -> new map keeps every order (particles, pairs sorted by (i, j)).
+  std::vector<Index> map(w.particles.size());
+  std::vector<Index> keep;
+  for (Index k = 0; k < w.particles.size(); ++k) {
+    map[k] = static_cast<Index>(keep.size());
+    if (!drop[k]) keep.push_back(k);
+  }
+  Particles& p = w.particles;
+  const auto filter = [&](auto& v) {
+    if (v.empty()) return;
+    std::remove_reference_t<decltype(v)> out;
+    out.reserve(keep.size());
+    for (Index k : keep) out.push_back(v[k]);
+    v.swap(out);
+  };
+  filter(p.x), filter(p.v), filter(p.f), filter(p.radius), filter(p.mass), filter(p.inv_mass);
+  filter(p.material), filter(p.group), filter(p.omega), filter(p.torque), filter(p.inv_inertia);
+  Pairs& c = w.pairs;
+  Pairs next;
+  for (std::size_t q = 0; q < c.size(); ++q) {
+    if (drop[c.i[q]] || drop[c.j[q]]) continue;
+    next.i.push_back(map[c.i[q]]);
+    next.j.push_back(map[c.j[q]]);
+    next.shift.push_back(c.shift[q]);
+    next.ft.push_back(c.ft[q]);
+    next.normal.push_back(c.normal[q]);
+    next.fn.push_back(c.fn[q]);
+  }
+  c = std::move(next);
+  NeighborList::finish_pairs(keep.size(), c, p.has_rotation());
+  std::vector<HydrateRecord> kept;
+  for (auto h : meta.hydrates) {
+    if (drop[h.particle]) continue;
+    h.particle = map[h.particle];
+    h.parent_i = map[h.parent_i];
+    h.parent_j = map[h.parent_j];
+    kept.push_back(h);
+  }
+  meta.hydrates.swap(kept);
+  w.neighbors.built = false;
+  w.neighbors.s_ref.clear();
+  return removed;
+}
+
+}  // namespace hydem

@@ -1,0 +1,48 @@
+// The seeding protocol (SPEC "Hydrate seeding"): on a stressed, frozen sand skeleton,
+// every sand pair with centre distance N < Gamma (minimum image) gets a ring of
+// hydrates touching both grains, starting at the ring angle nearest a third grain and
+// continuing at theta0 +- m dtheta. A hydrate is accepted only if it overlaps no sand
+// grain and no hydrate placed before (periodic images included). Pairs are processed in
+// ascending (i, j) order of sand indices; within a ring, m = 0, +1, -1, +2, -2, ...
+// Sand positions and contact history are not touched; hydrates touch their parents
+// with zero overlap.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/world.hpp"
+#include "io/state_file.hpp"
+
+namespace hydem {
+
+struct SeedingSettings {
+  double k = 0.2;                    // R_hyd = k * radius_unit
+  double radius_unit = 1.0e-4;       // 0.1 mm: the paper's mean sand radius
+  double overlap_tolerance = 1e-9;   // relative: a touch within this is not an overlap
+  bool remove_pore_filling = false;  // delete hydrates with tan(alpha) > delta
+  double delta = 0.75;
+};
+
+struct SeedingStats {
+  std::size_t sand = 0;
+  std::size_t qualifying_pairs = 0;  // N < Gamma and a ring exists (rho > R_hyd)
+  std::size_t pairs_in_range = 0;    // N < Gamma
+  std::size_t rings_seeded = 0;      // rings with at least one hydrate
+  std::size_t hydrates = 0;
+  std::size_t removed_pore_filling = 0;
+  double saturation = 0;             // S_h = V_hyd / (V_cell - V_sand)
+  double hydrate_radius = 0;
+  std::vector<double> tan_alpha_quantiles;  // at 0, 0.1, 0.25, 0.5, 0.75, 0.9, 1
+};
+
+// Appends hydrates (group `hydrate_group`) to w and their records to meta.hydrates.
+SeedingStats seed_hydrates(World& w, StateData& meta, int sand_group, int hydrate_group, const SeedingSettings& s);
+
+// Deletes the hydrates with tan(alpha) > delta, keeping ids of everything else in order
+// and the contact history of surviving pairs.
+std::size_t remove_pore_filling(World& w, StateData& meta, double delta);
+
+double hydrate_saturation(const World& w, int hydrate_group);
+
+}  // namespace hydem

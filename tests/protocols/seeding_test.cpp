@@ -1,0 +1,164 @@
+// Seeding on the fixture sample: contacts, overlaps, determinism, removal, bad input.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "core/error.hpp"
+#include "core/parallel.hpp"
+#include "effects/contact_forces.hpp"
+#include "io/state_file.hpp"
+#include "protocols/hydrate_ring.hpp"
+#include "protocols/seeding.hpp"
+#include "scene/effect_registry.hpp"
+#include "scene/scene.hpp"
+
+namespace hydem {
+namespace {
+
+const std::string sample = std::string(HYDEM_TEST_DATA) + "/sample200.h5";
+
+struct Seeded {
+  World w;
+  StateData meta;
+  SeedingStats st;
+};
+
+Seeded seed(double k, int threads = 2, bool remove = false, double delta = 0.75) {
+  parallel::set_threads(threads);
+  Seeded s;
+  s.meta = load_state(sample, s.w);
+  s.meta.group_names.push_back("hydrate");
+  SeedingSettings set;
+  set.k = k;
+  set.remove_pore_filling = remove;
+  set.delta = delta;
+  s.st = seed_hydrates(s.w, s.meta, 0, 1, set);
+  parallel::set_threads(0);
+  return s;
+}
+
+Vec3 min_image(const World& w, const Vec3& d) {
+  Vec3 s = w.cell.inverse() * d;
+  for (int a = 0; a < 3; ++a) s[a] -= std::round(s[a]);
+  return w.cell.H * s;
+}
+
+TEST(Seeding, HydratesTouchBothParentsAndOverlapNothingAcrossFaces) {
+  const Seeded s = seed(0.2);
+  ASSERT_GT(s.st.hydrates, 500u);
+  const Particles& p = s.w.particles;
+  const double Rh = 0.2e-4;
+  for (const auto& h : s.meta.hydrates) {
+    for (Index par : {h.parent_i, h.parent_j}) {
+      const double gap = min_image(s.w, p.x[h.particle] - p.x[par]).norm() - p.radius[par] - Rh;
+      ASSERT_LT(std::abs(gap), 1e-9 * p.radius[par]) << "hydrate " << h.particle;
+    }
+  }
+  // Brute force over all pairs with minimum image: nothing overlaps beyond round-off.
+  std::size_t across = 0;
+  for (std::size_t a = 0; a < p.size(); ++a)
+    for (std::size_t b = a + 1; b < p.size(); ++b) {
+      if (p.group[a] == 0 && p.group[b] == 0) continue;  // sand-sand contacts are the skeleton's
+      const Vec3 raw = p.x[b] - p.x[a];
+      const Vec3 d = min_image(s.w, raw);
+      const double gap = d.norm() - p.radius[a] - p.radius[b];
+      ASSERT_GT(gap, -1e-9 * Rh) << a << " " << b;
+      if ((raw - d).norm() > 1e-12 && gap < 1e-9 * Rh) ++across;
+    }
+  EXPECT_GT(across, 0u) << "no contact across a periodic face was exercised";
+}
+
+TEST(Seeding, StoredTanAlphaIsTheVectorDefinition) {
+  const Seeded s = seed(0.25);
+  const Particles& p = s.w.particles;
+  for (const auto& h : s.meta.hydrates) {
+    const Vec3 x = p.x[h.particle];
+    const Vec3 c1 = x + min_image(s.w, p.x[h.parent_i] - x), c2 = x + min_image(s.w, p.x[h.parent_j] - x);
+    EXPECT_NEAR(hydrate_ring::tan_alpha_vector(x, c1, c2, 0.25e-4), h.tan_alpha, 1e-9 * h.tan_alpha);
+  }
+}
+
+TEST(Seeding, IdenticalAcrossRunsAndThreadCountsAndSandUntouched) {
+  const Seeded a = seed(0.2, 1), b = seed(0.2, 2);
+  ASSERT_EQ(a.w.particles.size(), b.w.particles.size());
+  EXPECT_EQ(std::memcmp(a.w.particles.x.data(), b.w.particles.x.data(), sizeof(Vec3) * a.w.particles.size()), 0);
+  World before;
+  load_state(sample, before);
+  for (std::size_t k = 0; k < before.particles.size(); ++k) EXPECT_EQ(a.w.particles.x[k], before.particles.x[k]);
+  EXPECT_EQ(a.w.pairs.i, before.pairs.i);
+  EXPECT_EQ(a.w.pairs.ft, before.pairs.ft);
+  EXPECT_EQ(a.w.pairs.fn, before.pairs.fn);
+}
+
+TEST(Seeding, SandContactForcesAreUnchangedBySeeding) {
+  // Forces from the kernel on the seeded sample equal the clean sample's forces on sand.
+  const std::string yaml =
+      "materials:\n  sand: {shear_modulus: 3.0e10, poisson: 0.27, density: 2600, friction: 0.75}\n"
+      "  hydrate: {shear_modulus: 3.3e9, poisson: 0.317, density: 900, friction: 0.75}\n"
+      "groups:\n  sand: {material: sand}\n  hydrate: {material: hydrate}\n"
+      "effects:\n  neighbor_list: {}\n  contact_forces: {}\n  coulomb_friction: {}\n  rotation: {}\n  translation: {}\n";
+  const Scene scene = parse_scene(yaml, "test");
+  World clean;
+  load_state(sample, clean);
+  assemble(scene, clean);
+  ContactForces::evaluate(clean, ContactForces::pair_table(clean));
+  Seeded s = seed(0.2);
+  assemble(scene, s.w);
+  s.w.dt = clean.dt;  // hydrates shorten the stable step; compare one identical step
+  ContactForces::evaluate(s.w, ContactForces::pair_table(s.w));
+  double scale = 0;
+  for (const auto& f : clean.pairs.force) scale = std::max(scale, f.norm());
+  ASSERT_GT(scale, 0);
+  // Every sand-sand contact force is the same; hydrates add (essentially) nothing.
+  std::size_t q2 = 0, compared = 0;
+  for (std::size_t q = 0; q < clean.pairs.size(); ++q) {
+    if (clean.pairs.fn[q] <= 0) continue;
+    while (q2 < s.w.pairs.size() && (s.w.pairs.i[q2] < clean.pairs.i[q] ||
+                                     (s.w.pairs.i[q2] == clean.pairs.i[q] && s.w.pairs.j[q2] < clean.pairs.j[q])))
+      ++q2;
+    ASSERT_LT(q2, s.w.pairs.size());
+    ASSERT_EQ(s.w.pairs.j[q2], clean.pairs.j[q]);
+    EXPECT_LT((s.w.pairs.force[q2] - clean.pairs.force[q]).norm(), 1e-12 * scale) << q;
+    ++compared;
+  }
+  EXPECT_GT(compared, 100u);
+  for (std::size_t k = 0; k < clean.particles.size(); ++k)
+    EXPECT_LT((s.w.particles.f[k] - clean.particles.f[k]).norm(), 1e-9 * scale) << k;
+}
+
+TEST(Seeding, PoreFillingRemovalKeepsOnlyParticipatingHydrates) {
+  const Seeded all = seed(0.2);
+  const Seeded kept = seed(0.2, 2, true, 0.6);
+  ASSERT_GT(kept.st.removed_pore_filling, 0u);
+  EXPECT_EQ(kept.st.hydrates + kept.st.removed_pore_filling, all.st.hydrates);
+  for (const auto& h : kept.meta.hydrates) {
+    EXPECT_LE(h.tan_alpha, 0.6);
+    EXPECT_EQ(kept.w.particles.group[h.particle], 1);
+  }
+  EXPECT_EQ(kept.w.particles.size(), all.w.particles.size() - kept.st.removed_pore_filling);
+  EXPECT_LT(kept.st.saturation, all.st.saturation);
+}
+
+TEST(Seeding, BadInputIsRejected) {
+  EXPECT_THROW(seed(0.0), Error);
+  EXPECT_THROW(seed(-0.1), Error);
+  try {
+    seed(20.0);  // hydrates larger than the cell allows
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("--k"), std::string::npos) << e.what();
+  }
+  try {
+    seed(1.5);  // hydrates larger than every pore: nothing fits
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("no hydrate"), std::string::npos) << e.what();
+  }
+  World w;
+  StateData meta = load_state(sample, w);
+  for (auto& g : w.particles.group) g = 1;  // no sand left
+  EXPECT_THROW(seed_hydrates(w, meta, 0, 1, SeedingSettings()), Error);
+}
+
+}  // namespace
+}  // namespace hydem

@@ -41,6 +41,8 @@ std::function<int()> register_info(CLI::App& app) {
       std::printf("  group %-10s %8zu spheres, radius %.4g .. %.4g m\n", meta.group_names[g].c_str(), v.first,
                   v.second.first, v.second.second);
     std::printf("porosity    %.6f (all spheres)\n", porosity(w));
+    if (!meta.hydrates.empty()) std::printf("hydrates    %zu records (/hydrates)\n", meta.hydrates.size());
+    for (const auto& [k, v] : meta.protocol) std::printf("  %-22s %.6g\n", k.c_str(), v);
     std::size_t touching = 0;
     for (double fn : w.pairs.fn) touching += fn > 0;
     std::printf("pairs       %zu listed, %zu touching at save\n", w.pairs.size(), touching);

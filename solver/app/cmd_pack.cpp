@@ -55,6 +55,15 @@ std::function<int()> register_pack(CLI::App& app) {
     };
     PackingResult r = run_packing(scene, common.overrides, s, record, common.quiet);
     csv.finish();
+    auto& pm = r.sim.meta.protocol;
+    pm["count"] = static_cast<double>(s.count);
+    pm["stress"] = s.stress;
+    pm["porosity"] = r.porosity;
+    pm["target_porosity"] = s.has_target ? s.target_porosity : -1.0;
+    pm["compaction_friction"] = r.compaction_friction;
+    pm["trials"] = static_cast<double>(r.trials.size());
+    pm["unbalanced"] = r.final_check.unbalanced_ratio;
+    pm["stress_error"] = r.final_check.worst_stress_error;
     r.sim.save(out, "pack", command_line(), static_cast<std::int64_t>(s.seed));
     const auto& w = r.sim.world;
     if (!common.quiet) {

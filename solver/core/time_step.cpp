@@ -21,6 +21,22 @@ double rayleigh_time_step(const World& w) {
   return t;
 }
 
+int rayleigh_limiting_material(const World& w) {
+  const Particles& p = w.particles;
+  double t = std::numeric_limits<double>::infinity();
+  int mat = -1;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const Material& m = w.table.materials[p.material[k]];
+    const double scale = p.material[k] < w.mass_scale.size() ? w.mass_scale[p.material[k]] : 1.0;
+    const double tk = hertz_mindlin::rayleigh_time(p.radius[k], m.density * scale, m.shear_modulus, m.poisson);
+    if (tk < t) {
+      t = tk;
+      mat = p.material[k];
+    }
+  }
+  return mat;
+}
+
 double choose_time_step(const World& w, const TimeStepSettings& s) {
   if (s.method == "fixed") return s.fixed;
   return s.safety * rayleigh_time_step(w);

@@ -16,6 +16,7 @@ struct TimeStepSettings {
 };
 
 double rayleigh_time_step(const World& w);           // min Rayleigh time [s], unscaled safety
+int rayleigh_limiting_material(const World& w);     // material whose spheres set that minimum
 double choose_time_step(const World& w, const TimeStepSettings& s);
 double stiffness_limit(const World& w);              // [s], +inf without contacts
 

@@ -12,7 +12,7 @@ const std::vector<std::string>& record_columns() {
   static const std::vector<std::string> cols = {
       "step", "time", "eps_a", "eps_v", "eps_x", "eps_y", "eps_z", "sigma_xx", "sigma_yy", "sigma_zz",
       "q", "p", "stress_ratio", "phi_mob_deg", "porosity", "coordination", "sliding_fraction",
-      "kinetic_energy", "unbalanced_force", "neighbor_builds"};
+      "kinetic_energy", "unbalanced_force", "neighbor_builds", "z_sand_sand", "z_sand_hydrate", "hydrates_loaded"};
   return cols;
 }
 
@@ -25,6 +25,8 @@ std::vector<double> record_values(const World& w) {
   const double ratio = s3 != 0 ? sz / s3 : 0.0;
   const double phi = (sz + s3) > 0 ? std::asin(std::clamp(q / (sz + s3), -1.0, 1.0)) * 180.0 / M_PI : 0.0;
   const ContactCounts cc = count_contacts(w);
+  const int sand = w.table.group_index("sand");
+  const GroupContacts gc = group_contacts(w, w.table.group_index("sand"), w.table.group_index("hydrate"));
   const Vec3 e = w.cell.axis_strains();
   const double n = static_cast<double>(w.particles.size());
   return {static_cast<double>(w.step),
@@ -41,12 +43,15 @@ std::vector<double> record_values(const World& w) {
           p,
           ratio,
           phi,
-          porosity(w),
+          sand >= 0 ? porosity(w, {sand}) : porosity(w),
           n > 0 ? 2.0 * static_cast<double>(cc.contacts) / n : 0.0,
           cc.contacts ? static_cast<double>(cc.sliding) / static_cast<double>(cc.contacts) : 0.0,
           kinetic_energy(w),
           unbalanced_force_ratio(w),
-          static_cast<double>(w.neighbors.stats.builds)};
+          static_cast<double>(w.neighbors.stats.builds),
+          gc.n_sand ? 2.0 * static_cast<double>(gc.sand_sand) / static_cast<double>(gc.n_sand) : 0.0,
+          gc.n_sand ? static_cast<double>(gc.sand_hydrate) / static_cast<double>(gc.n_sand) : 0.0,
+          static_cast<double>(gc.hydrates_loaded)};
 }
 
 }  // namespace hydem

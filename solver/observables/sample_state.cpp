@@ -43,6 +43,29 @@ ContactCounts count_contacts(const World& w) {
   return out;
 }
 
+GroupContacts group_contacts(const World& w, int sand_group, int hydrate_group) {
+  const Pairs& c = w.pairs;
+  const Particles& p = w.particles;
+  GroupContacts g;
+  std::vector<std::uint8_t> touching(hydrate_group >= 0 ? p.size() : 0, 0);
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    g.n_sand += p.group[k] == sand_group;
+    g.n_hydrate += p.group[k] == hydrate_group;
+  }
+  for (std::size_t q = 0; q < c.size(); ++q) {
+    if (c.fn[q] <= 0) continue;
+    const int a = p.group[c.i[q]], b = p.group[c.j[q]];
+    const bool sa = a == sand_group, sb = b == sand_group, ha = a == hydrate_group, hb = b == hydrate_group;
+    if (sa && sb) ++g.sand_sand;
+    else if ((sa && hb) || (ha && sb)) ++g.sand_hydrate;
+    else if (ha && hb) ++g.hydrate_hydrate;
+    if (ha && touching[c.i[q]] < 2) ++touching[c.i[q]];
+    if (hb && touching[c.j[q]] < 2) ++touching[c.j[q]];
+  }
+  for (auto t : touching) g.hydrates_loaded += t >= 2;
+  return g;
+}
+
 double unbalanced_force_ratio(const World& w) {
   const Pairs& c = w.pairs;
   const Particles& p = w.particles;

@@ -20,6 +20,14 @@ struct ContactCounts {
 };
 ContactCounts count_contacts(const World& w);
 
+// Contacts by the study's two groups (a group index < 0 means absent).
+struct GroupContacts {
+  std::size_t n_sand = 0, n_hydrate = 0;
+  std::size_t sand_sand = 0, sand_hydrate = 0, hydrate_hydrate = 0;
+  std::size_t hydrates_loaded = 0;  // hydrates with at least two touching contacts
+};
+GroupContacts group_contacts(const World& w, int sand_group, int hydrate_group);
+
 // Mean |sum of contact forces on a particle| over particles with contacts, divided by
 // the mean contact force magnitude (YADE's definition). Computed from the pair results,
 // so it is the undamped resultant.

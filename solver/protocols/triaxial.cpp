@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
 #include "core/progress.hpp"
+#include "core/time_step.hpp"
 #include "io/atomic_output.hpp"
 #include "io/csv_series.hpp"
 #include "observables/record.hpp"
@@ -105,9 +106,16 @@ TriaxialSummary run_triaxial(const TriaxialFiles& f, const std::vector<std::stri
   sum.inertial_number = inertial_number(w, s.strain_rate, s.sigma3);
   if (!quiet) {
     std::printf("pipeline  %s\n", sim.pipeline.describe().c_str());
-    std::printf("triaxial  sigma3 %.4g Pa, strain rate %.4g 1/s, inertial number I = %.3g, dt %.4g s, to eps_a %.4g%s\n",
-                s.sigma3, s.strain_rate, sum.inertial_number, w.dt, s.end_strain,
+    std::printf("triaxial  sigma3 %.4g Pa, strain rate %.4g 1/s, inertial number I = %.3g, to eps_a %.4g%s\n",
+                s.sigma3, s.strain_rate, sum.inertial_number, s.end_strain,
                 from_checkpoint ? " (resumed from checkpoint)" : "");
+    const int lim = rayleigh_limiting_material(w);
+    std::printf("time step %.4g s = %s; limited by the Rayleigh time of '%s' spheres (%.4g s)", w.dt,
+                sim.scene.timestep.method == "fixed" ? "fixed" : ("safety " + std::to_string(sim.scene.timestep.safety).substr(0, 5)).c_str(),
+                lim >= 0 ? w.table.materials[lim].name.c_str() : "?", rayleigh_time_step(w));
+    for (std::size_t m = 0; m < w.mass_scale.size(); ++m)
+      if (w.mass_scale[m] != 1.0) std::printf("; mass of '%s' scaled x%.4g", w.table.materials[m].name.c_str(), w.mass_scale[m]);
+    std::printf("\n");
     std::fflush(stdout);
   }
 
@@ -163,6 +171,7 @@ TriaxialSummary run_triaxial(const TriaxialFiles& f, const std::vector<std::stri
   csv.finish();
   sim.meta.protocol = settings_map(s);
   sim.meta.protocol["inertial_number"] = sum.inertial_number;
+  sim.meta.protocol["dt"] = w.dt;  // (wall time is printed, not stored: files stay reproducible)
   sim.save(f.output, "triaxial", command);
   std::filesystem::remove(f.checkpoint());
   std::string ck_xmf = f.checkpoint();

@@ -1,0 +1,41 @@
+# The full study at the paper's scale (Figs. 4-9 now; 10-12 need clumps, issue 6).
+# Every value the paper does not give is chosen here, with the reason.
+preset: paper
+threads: 2                 # threads per hydem job (results do not depend on it)
+build_dir: build
+sand:
+  count: 1300              # paper 3.1
+  d_min: 1.5e-4            # diameters uniform in [0.15, 0.25] mm (paper 3.1) [m]
+  d_max: 2.5e-4
+  seed: 1                  # not given by the paper; one sample per density and stress
+packing:
+  initial_porosity: 0.7    # "high porosity" random gas (paper 3.1 gives no value)
+densities:                 # name -> target porosity at the sample's stress (paper 3.1)
+  loose: 0.42
+  dense: 0.37
+triaxial:
+  strain_rate: 25.0        # [1/s]; inertial number 2.6e-4. Not in the paper: chosen from
+                           # the quasi-static study (docs/clean-sand.md): 25 vs 12.5 /s
+                           # differ by < 3 % in peak q
+  end_strain: 0.15         # paper figures run to 15 %
+  record_every: 0.001      # 0.1 % axial strain
+  checkpoint_every: 0.01
+  safety: 0.3              # time-step safety on the Rayleigh time (docs/clean-sand.md)
+  damping: 0.7             # local damping (PFC's default; the paper used PFC3D)
+  hydrate_mass_scaling: 1  # 1 = off (accurate); issue 7 studies what scaling costs
+extra_runs:                # runs not in a figure but in the paper's text
+  - [dense_1MPa, clean]    # phi ~ 32 deg for dense spheres (paper 3.3.4)
+figures:
+  fig04: {densities: [loose, dense], stress_mpa: 1, k: [0.15, 0.2, 0.25, 0.3, 0.35]}
+  fig05:                   # the paper shows six delta values between 0 and 0.75
+    {density: loose, stress_mpa: 1, k: 0.2, delta: [0.0, 0.15, 0.3, 0.45, 0.6, 0.75]}
+  fig06:                   # five k values (paper: S_h 18-22 %); these are its Fig. 4 k
+    {density: loose, stress_mpa: 1, delta: 0.75, k: [0.15, 0.2, 0.25, 0.3, 0.35]}
+  fig07: {density: loose, stress_mpa: 1, participation: 0.5, k: [0.15, 0.2, 0.25],
+          paper_delta: [0.54, 0.63, 0.72]}
+  fig08: {density: loose, stress_mpa: 1, participation: 0.5, k: [0.15, 0.2, 0.25]}
+  fig09:                   # sigma3 list not given by the paper: 0.5-4 MPa spans a decade
+    {density: loose, stress_mpa: [0.5, 1, 2, 4], delta: 0.75, k: [0.15, 0.2, 0.25, 0.3, 0.35]}
+  fig10: {enabled: false, note: "clumped sand, issue 6"}
+  fig11: {enabled: false, note: "hydrate rotation lock, issue 6"}
+  fig12: {enabled: false, note: "Rowe plots of clumped samples, issue 6"}

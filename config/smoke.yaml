@@ -1,0 +1,27 @@
+# The paper's DAG at tiny scale for CI (2 cores, well under 10 minutes): 200 grains,
+# 1.5 % axial strain, fewer k and delta values. Numbers are not meant to match the paper.
+preset: smoke
+threads: 1                 # two jobs side by side on the 2 CI cores
+build_dir: build
+sand: {count: 200, d_min: 1.5e-4, d_max: 2.5e-4, seed: 3}
+packing: {initial_porosity: 0.7}
+densities: {loose: 0.42, dense: 0.37}
+triaxial:
+  strain_rate: 100.0
+  end_strain: 0.015
+  record_every: 0.001
+  checkpoint_every: 0.005
+  safety: 0.3
+  damping: 0.7
+  hydrate_mass_scaling: 1
+extra_runs: []
+figures:
+  fig04: {densities: [loose, dense], stress_mpa: 1, k: [0.2, 0.3]}
+  fig05: {density: loose, stress_mpa: 1, k: 0.2, delta: [0.0, 0.75]}
+  fig06: {density: loose, stress_mpa: 1, delta: 0.75, k: [0.2, 0.3]}
+  fig07: {density: loose, stress_mpa: 1, participation: 0.5, k: [0.2, 0.3], paper_delta: [0.63]}
+  fig08: {density: loose, stress_mpa: 1, participation: 0.5, k: [0.2, 0.3]}
+  fig09: {density: loose, stress_mpa: [0.5, 1, 2], delta: 0.75, k: [0.2]}
+  fig10: {enabled: false, note: "clumped sand, issue 6"}
+  fig11: {enabled: false, note: "hydrate rotation lock, issue 6"}
+  fig12: {enabled: false, note: "Rowe plots of clumped samples, issue 6"}

@@ -1,0 +1,15 @@
+"""Fig. 8: the Fig. 7 samples with (solid) and without (dashed) pore-filling hydrates."""
+import sys
+
+sys.path.insert(0, snakemake.scriptdir)  # noqa: F821  (shared style.py beside this script)
+import matplotlib.pyplot as plt  # noqa: E402
+from style import COLORS, panel_letters, run_label, save, stress_strain_panels  # noqa: E402
+
+sm = snakemake  # noqa: F821
+styles = []
+for i, label in enumerate(sm.params.labels):
+    styles.append({"color": COLORS[2 * (i // 2)], "linestyle": "--" if label.endswith("_pf0") else "-"})
+fig, (a, b) = plt.subplots(1, 2, figsize=(8, 3.4))
+stress_strain_panels(a, b, sm.input.series, [run_label(l) for l in sm.params.labels], styles)
+panel_letters((a, b))
+save(fig, sm.output.png, sm.output.pdf, f"Fig. 8 ({sm.params.preset}): with and without pore-filling hydrates")

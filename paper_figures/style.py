@@ -1,0 +1,99 @@
+"""Shared figure style and helpers for the paper figures (run by Snakemake's script:).
+
+Byte-stable output: Agg backend, fixed hash salt, no creation dates in PDF/PNG metadata.
+"""
+import math
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+
+plt.rcParams.update({
+    "figure.dpi": 110,
+    "savefig.dpi": 150,
+    "font.size": 9,
+    "axes.grid": True,
+    "grid.alpha": 0.3,
+    "legend.fontsize": 7,
+    "legend.frameon": False,
+    "lines.linewidth": 1.3,
+    "svg.hashsalt": "hydem",
+})
+
+COLORS = plt.cm.viridis(np.linspace(0.0, 0.9, 8))
+
+
+def read_series(path):
+    d = pd.read_csv(path)
+    d["eps_a_pct"] = 100 * d["eps_a"]
+    d["eps_v_pct"] = 100 * d["eps_v"]
+    d["q_mpa"] = d["q"] / 1e6
+    return d
+
+
+def stress_strain_panels(ax_q, ax_v, series, labels, styles=None):
+    """(a) q vs axial strain, (b) volumetric vs axial strain (compression positive)."""
+    palette = plt.cm.viridis(np.linspace(0.0, 0.85, max(2, len(series))))
+    for k, (path, label) in enumerate(zip(series, labels)):
+        d = read_series(path)
+        st = dict(styles[k]) if styles else {}
+        st.setdefault("color", "k" if "clean" in label else palette[k])
+        ax_q.plot(d["eps_a_pct"], d["q_mpa"], label=label, **st)
+        ax_v.plot(d["eps_a_pct"], d["eps_v_pct"], label=label, **st)
+    ax_q.set_xlabel(r"axial strain $\varepsilon_a$ [%]")
+    ax_q.set_ylabel(r"deviatoric stress $q$ [MPa]")
+    ax_v.set_xlabel(r"axial strain $\varepsilon_a$ [%]")
+    ax_v.set_ylabel(r"volumetric strain $\varepsilon_v$ [%] (compression +)")
+    ax_q.legend(loc="lower right")
+    ax_v.legend(loc="lower left")
+
+
+def panel_letters(axes):
+    for letter, ax in zip("abcdefgh", axes):
+        ax.set_title(f"({letter})", loc="left", fontsize=9)
+
+
+def save(fig, png, pdf, title=None):
+    if title:
+        fig.suptitle(title, fontsize=9)
+    fig.tight_layout()
+    Path(png).parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(png, metadata={"Software": None})
+    fig.savefig(pdf, metadata={"CreationDate": None, "ModDate": None, "Producer": None, "Creator": None})
+    plt.close(fig)
+
+
+def run_label(label, metrics_like=None):
+    """'loose_1MPa/k0.2_d0.3' -> 'k = 0.2, δ = 0.3'."""
+    variant = label.split("/")[-1]
+    if variant == "clean":
+        return r"clean sand ($S_h$ = 0)"
+    parts = variant.split("_")
+    out = [f"k = {parts[0][1:]}"]
+    for p in parts[1:]:
+        if p == "pf0":
+            out.append("0 % pore filling")
+        elif p.startswith("d"):
+            out.append(rf"$\delta$ = {p[1:]}")
+        elif p.startswith("p"):
+            out.append(f"P = {float(p[1:]):.0%}")
+    return ", ".join(out)
+
+
+def delta_from(path):
+    return float(Path(path).read_text().strip())
+
+
+def fit_mohr_coulomb(s1, s3):
+    """Least squares of t = (s1-s3)/2 on s = (s1+s3)/2: t = a + s sin(phi); c = a / cos(phi)."""
+    s = (np.asarray(s1) + np.asarray(s3)) / 2
+    t = (np.asarray(s1) - np.asarray(s3)) / 2
+    if len(s) < 2:
+        return float("nan"), float("nan")
+    slope, a = np.polyfit(s, t, 1)
+    phi = math.asin(min(1.0, max(-1.0, slope)))
+    return math.degrees(phi), a / math.cos(phi)

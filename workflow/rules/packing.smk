@@ -1,0 +1,22 @@
+rule pack:
+    input:
+        hydem=ancient(HYDEM),
+        scene="config/scenes/packing.yaml",
+    output:
+        state=f"{RES}/packing/{{sample}}.h5",
+        path=f"{RES}/packing/{{sample}}.csv",
+    log:
+        f"{RES}/logs/packing/{{sample}}.log",
+    wildcard_constraints:
+        sample=r"[a-z]+_[0-9.]+MPa",
+    threads: THREADS
+    params:
+        porosity=lambda w: sample_params(w.sample)[0],
+        stress=lambda w: sample_params(w.sample)[1],
+        sand=config["sand"],
+        initial=config["packing"]["initial_porosity"],
+    shell:
+        "{input.hydem} pack --scene {input.scene} --count {params.sand[count]} "
+        "--d-min {params.sand[d_min]} --d-max {params.sand[d_max]} --seed {params.sand[seed]} "
+        "--porosity {params.porosity} --stress {params.stress} --initial-porosity {params.initial} "
+        "--threads {threads} --overwrite --out {output.state} --series {output.path} > {log} 2>&1"

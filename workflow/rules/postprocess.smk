@@ -1,0 +1,44 @@
+rule run_metrics:
+    """Key numbers of one triaxial run (one CSV row)."""
+    input:
+        series=f"{RES}/triaxial/{{sample}}/{{variant}}.csv",
+        state=f"{RES}/triaxial/{{sample}}/{{variant}}.h5",
+    output:
+        f"{RES}/postprocess/metrics/{{sample}}/{{variant}}.csv",
+    log:
+        f"{RES}/logs/postprocess/{{sample}}/{{variant}}.log",
+    script:
+        "../scripts/run_metrics.py"
+
+
+rule summary:
+    """Table of key numbers per run (CSV and Markdown); wall times in timing.csv."""
+    input:
+        metrics=[metrics(r) for r in all_runs()],
+        timings=[f"{RES}/logs/triaxial/{r[0]}/{r[1]}.time.tsv" for r in all_runs()],
+    output:
+        csv=f"{RES}/postprocess/summary.csv",
+        md=f"{RES}/postprocess/summary.md",
+        timing=f"{RES}/postprocess/timing.csv",
+    log:
+        f"{RES}/logs/postprocess/summary.log",
+    script:
+        "../scripts/summary.py"
+
+
+rule paper_vs_ours:
+    """Each number and trend the paper states next to ours (generated, never typed)."""
+    input:
+        summary=f"{RES}/postprocess/summary.csv",
+        deltas=[f"{RES}/seeding/{sample_id(FIG['fig07']['density'], FIG['fig07']['stress_mpa'])}/k{fmt(k)}_p{fmt(FIG['fig07']['participation'])}.delta"
+                for k in FIG["fig07"]["k"]],
+        seeds=[f"{RES}/seeding/{sample_id(FIG['fig06']['density'], FIG['fig06']['stress_mpa'])}/k{fmt(k)}.h5"
+               for k in FIG["fig06"]["k"]],
+    output:
+        f"{RES}/postprocess/paper-vs-ours.md",
+    params:
+        config=config,
+    log:
+        f"{RES}/logs/postprocess/paper-vs-ours.log",
+    script:
+        "../scripts/paper_vs_ours.py"

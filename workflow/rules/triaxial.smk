@@ -1,0 +1,61 @@
+import re
+
+VARIANT = re.compile(r"^(clean|k(?P<k>[0-9.]+)_(d(?P<d>[0-9.]+)|p(?P<p>[0-9.]+)(?P<pf0>_pf0)?))$")
+
+
+def triaxial_inputs(w):
+    m = VARIANT.match(w.variant)
+    if not m:
+        raise ValueError(f"triaxial: variant '{w.variant}' is not clean | k<K>_d<DELTA> | k<K>_p<P>[_pf0]")
+    ins = {"hydem": ancient(HYDEM)}
+    if m.group(1) == "clean":
+        ins["state"] = f"{RES}/packing/{w.sample}.h5"
+        ins["scene"] = "config/scenes/triaxial.yaml"
+        return ins
+    k = m.group("k")
+    ins["scene"] = ("config/scenes/triaxial_hydrate.yaml" if TX["hydrate_mass_scaling"] == 1
+                    else "config/scenes/triaxial_hydrate_massscaled.yaml")
+    if m.group("d") is not None:
+        ins["state"] = f"{RES}/seeding/{w.sample}/k{k}.h5"
+    else:
+        p = m.group("p")
+        ins["delta"] = f"{RES}/seeding/{w.sample}/k{k}_p{p}.delta"
+        ins["state"] = (f"{RES}/seeding/{w.sample}/k{k}_p{p}_pf0.h5" if m.group("pf0")
+                        else f"{RES}/seeding/{w.sample}/k{k}.h5")
+    return ins
+
+
+def triaxial_sets(w, input):
+    m = VARIANT.match(w.variant)
+    sets = [f"timestep.safety={TX['safety']}", f"effects.local_damping.coefficient={TX['damping']}"]
+    if m.group(1) != "clean":
+        delta = m.group("d") if m.group("d") is not None else "$(cat " + input.delta + ")"
+        sets.append(f"materials.hydrate.friction={delta}")
+        if TX["hydrate_mass_scaling"] != 1:
+            sets.append(f"effects.mass_scaling.hydrate={TX['hydrate_mass_scaling']}")
+    return " ".join(f"--set {s}" for s in sets)
+
+
+rule triaxial:
+    input:
+        unpack(triaxial_inputs),
+    output:
+        series=f"{RES}/triaxial/{{sample}}/{{variant}}.csv",
+        state=f"{RES}/triaxial/{{sample}}/{{variant}}.h5",
+    log:
+        f"{RES}/logs/triaxial/{{sample}}/{{variant}}.log",
+    benchmark:
+        f"{RES}/logs/triaxial/{{sample}}/{{variant}}.time.tsv"
+    wildcard_constraints:
+        sample=r"[a-z]+_[0-9.]+MPa",
+    threads: THREADS
+    params:
+        sets=lambda w, input: triaxial_sets(w, input),
+        tx=TX,
+        sigma3=lambda w: sample_params(w.sample)[1],
+    shell:
+        "{input.hydem} triaxial --scene {input.scene} --in {input.state} --sigma3 {params.sigma3} "
+        "--strain-rate {params.tx[strain_rate]} --end-strain {params.tx[end_strain]} "
+        "--record-every {params.tx[record_every]} --checkpoint-every {params.tx[checkpoint_every]} "
+        "{params.sets} --threads {threads} --resume --overwrite --out {output.state} --series {output.series} "
+        "> {log} 2>&1"

@@ -1,0 +1,105 @@
+$schema: "http://json-schema.org/draft-07/schema#"
+description: hydem study configuration (config/README.md documents every key)
+type: object
+additionalProperties: false
+required: [preset, threads, sand, packing, densities, triaxial, figures]
+definitions:
+  pos: {type: number, exclusiveMinimum: 0}
+  klist: {type: array, items: {type: number, exclusiveMinimum: 0, maximum: 2}, minItems: 1}
+  density: {type: string, pattern: "^[a-z]+$"}
+properties:
+  preset: {type: string, pattern: "^[a-z0-9_-]+$"}
+  threads: {type: integer, minimum: 1, maximum: 256}
+  build_dir: {type: string}
+  sand:
+    type: object
+    additionalProperties: false
+    required: [count, d_min, d_max, seed]
+    properties:
+      count: {type: integer, minimum: 2}
+      d_min: {$ref: "#/definitions/pos"}
+      d_max: {$ref: "#/definitions/pos"}
+      seed: {type: integer, minimum: 0}
+  packing:
+    type: object
+    additionalProperties: false
+    required: [initial_porosity]
+    properties:
+      initial_porosity: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+  densities:
+    type: object
+    additionalProperties: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+  triaxial:
+    type: object
+    additionalProperties: false
+    required: [strain_rate, end_strain, record_every, checkpoint_every, safety, damping, hydrate_mass_scaling]
+    properties:
+      strain_rate: {$ref: "#/definitions/pos"}
+      end_strain: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+      record_every: {$ref: "#/definitions/pos"}
+      checkpoint_every: {$ref: "#/definitions/pos"}
+      safety: {type: number, exclusiveMinimum: 0, maximum: 1}
+      damping: {type: number, minimum: 0, exclusiveMaximum: 1}
+      hydrate_mass_scaling: {type: number, minimum: 1}
+  extra_runs:
+    type: array
+    items: {type: array, items: {type: string}, minItems: 2, maxItems: 2}
+  figures:
+    type: object
+    additionalProperties: false
+    required: [fig04, fig05, fig06, fig07, fig08, fig09]
+    properties:
+      fig04:
+        type: object
+        additionalProperties: false
+        required: [densities, stress_mpa, k]
+        properties:
+          enabled: {type: boolean}
+          densities: {type: array, items: {$ref: "#/definitions/density"}, minItems: 1}
+          stress_mpa: {$ref: "#/definitions/pos"}
+          k: {$ref: "#/definitions/klist"}
+      fig05:
+        type: object
+        additionalProperties: false
+        required: [density, stress_mpa, k, delta]
+        properties:
+          enabled: {type: boolean}
+          density: {$ref: "#/definitions/density"}
+          stress_mpa: {$ref: "#/definitions/pos"}
+          k: {type: number, exclusiveMinimum: 0}
+          delta: {type: array, items: {type: number, minimum: 0}, minItems: 1}
+      fig06:
+        type: object
+        additionalProperties: false
+        required: [density, stress_mpa, k, delta]
+        properties:
+          enabled: {type: boolean}
+          density: {$ref: "#/definitions/density"}
+          stress_mpa: {$ref: "#/definitions/pos"}
+          k: {$ref: "#/definitions/klist"}
+          delta: {type: number, minimum: 0}
+      fig07: &participation
+        type: object
+        additionalProperties: false
+        required: [density, stress_mpa, participation, k]
+        properties:
+          enabled: {type: boolean}
+          density: {$ref: "#/definitions/density"}
+          stress_mpa: {$ref: "#/definitions/pos"}
+          participation: {type: number, exclusiveMinimum: 0, maximum: 1}
+          k: {$ref: "#/definitions/klist"}
+          paper_delta: {type: array, items: {type: number}}
+      fig08: *participation
+      fig09:
+        type: object
+        additionalProperties: false
+        required: [density, stress_mpa, k, delta]
+        properties:
+          enabled: {type: boolean}
+          density: {$ref: "#/definitions/density"}
+          stress_mpa: {type: array, items: {$ref: "#/definitions/pos"}, minItems: 2}
+          k: {$ref: "#/definitions/klist"}
+          delta: {type: number, minimum: 0}
+      fig10: &later {type: object, properties: {enabled: {type: boolean}, note: {type: string}}}
+      fig11: *later
+      fig12: *later

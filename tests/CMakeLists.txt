@@ -30,3 +30,13 @@ add_test(NAME fixture.pack_sample200
     "mkdir -p ${HYDEM_TEST_DATA} && $<TARGET_FILE:hydem> pack --count 200 --porosity 0.42 --seed 3 --quiet --overwrite --scene ${PROJECT_SOURCE_DIR}/config/scenes/packing.yaml --out ${HYDEM_TEST_DATA}/sample200.h5")
 set_tests_properties(fixture.pack_sample200 PROPERTIES FIXTURES_SETUP sample200)
 gtest_discover_tests(hydem_protocol_tests DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED sample200)
+
+# Workflow tests (pytest under Debian's interpreter): the DAG plan, and the smoke run.
+add_test(NAME workflow.plan
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_workflow_plan.py
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME workflow.smoke_end_to_end
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_smoke_workflow.py
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(workflow.smoke_end_to_end PROPERTIES RUN_SERIAL TRUE TIMEOUT 1500)
+set_tests_properties(workflow.plan PROPERTIES TIMEOUT 600)

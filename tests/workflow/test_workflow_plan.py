@@ -1,0 +1,89 @@
+"""The workflow's DAG: every figure is planned, each figure target pulls in only its own
+runs, and the config schema rejects a bad key. Dry runs only (fast)."""
+import re
+import subprocess
+from pathlib import Path
+
+import pytest
+import yaml
+
+ROOT = Path(__file__).resolve().parents[2]
+PAPER = yaml.safe_load((ROOT / "config/paper.yaml").read_text())
+
+
+def planned_jobs(*args):
+    """rule -> count from a dry run's job table, into a preset folder that does not exist
+    (so every job is planned whatever results/ holds)."""
+    r = subprocess.run(["snakemake", "-n", "--cores", "2", *args, "--config", "preset=plan-test"], cwd=ROOT,
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stdout + r.stderr
+    jobs = {}
+    table = r.stdout.split("Job stats:")[1].split("\n\n")[0]
+    for line in table.splitlines():
+        m = re.match(r"^(\w+)\s+(\d+)\s+\d+\s+\d+\s*$", line.strip())
+        if m:
+            jobs[m.group(1)] = int(m.group(2))
+    return jobs
+
+
+def enabled(cfg):
+    return [k for k, v in cfg["figures"].items() if v.get("enabled", True)]
+
+
+def test_paper_config_plans_every_enabled_figure_and_the_summary():
+    jobs = planned_jobs("all")
+    for fig in enabled(PAPER):
+        assert jobs.get(fig) == 1, f"{fig} not planned: {jobs}"
+    assert jobs.get("summary") == 1 and jobs.get("paper_vs_ours") == 1
+    # 1300-grain samples: one per density/stress the figures need.
+    assert jobs["pack"] == 5
+
+
+def expected_triaxial(fig):
+    f = PAPER["figures"][fig]
+    count = {
+        "fig04": lambda: 0,
+        "fig05": lambda: 1 + len(f["delta"]),
+        "fig06": lambda: 1 + len(f["k"]),
+        "fig07": lambda: len(f["k"]),
+        "fig08": lambda: 2 * len(f["k"]),
+        "fig09": lambda: len(f["stress_mpa"]) * (1 + len(f["k"])),
+    }
+    return count[fig]()
+
+
+@pytest.mark.parametrize("fig", ["fig04", "fig05", "fig06", "fig07", "fig08", "fig09"])
+def test_each_figure_target_pulls_in_only_its_runs(fig):
+    jobs = planned_jobs(fig)
+    assert jobs.get(fig) == 1
+    assert jobs.get("triaxial", 0) == expected_triaxial(fig), jobs
+    others = [f for f in enabled(PAPER) if f != fig]
+    assert not any(jobs.get(o) for o in others), jobs
+    assert "summary" not in jobs
+    if fig == "fig04":
+        assert jobs.get("seed") == len(PAPER["figures"]["fig04"]["k"]) * 2
+        assert jobs.get("pack") == 2
+
+
+def test_schema_rejects_a_bad_key_with_a_clear_message():
+    r = subprocess.run(["snakemake", "-n", "--cores", "1", "--config", "strain_rat=5"], cwd=ROOT,
+                       capture_output=True, text=True)
+    assert r.returncode != 0
+    out = r.stdout + r.stderr
+    assert "strain_rat" in out and "Additional properties" in out, out
+
+
+def test_schema_rejects_an_out_of_range_value():
+    r = subprocess.run(["snakemake", "-n", "--cores", "1", "--config", "threads=0"], cwd=ROOT,
+                       capture_output=True, text=True)
+    assert r.returncode != 0
+    assert "threads" in (r.stdout + r.stderr)
+
+
+def test_smoke_config_is_the_same_dag_at_small_scale():
+    smoke = yaml.safe_load((ROOT / "config/smoke.yaml").read_text())
+    assert enabled(smoke) == enabled(PAPER)
+    assert smoke["sand"]["count"] < PAPER["sand"]["count"]
+    jobs = planned_jobs("all", "--configfile", "config/smoke.yaml")
+    for fig in enabled(smoke):
+        assert jobs.get(fig) == 1

@@ -1,22 +1,12 @@
 #!/usr/bin/env bash
-# The README's main job: install what is missing, build, and run the current default
-# reproduction. Until the workflow exists (issue 5) this is the demonstration of the
-# solver core: import the 1300-grain YADE packing, re-equilibrate it isotropically at
-# 1 MPa, then load it axially with the lateral stress servo-held, printing the path.
+# The README's main job: install what is missing, build, and regenerate every figure
+# of the paper at paper scale (config/paper.yaml) with the Snakemake workflow.
+# Progress: Snakemake prints each job as it starts and "N of M steps done"; each run's
+# own progress is in results/paper/logs/. A killed run continues where it stopped when
+# the command is given again (finished jobs are kept, triaxial tests resume from their
+# last checkpoint). Extra arguments go to snakemake (e.g. a figure target: fig05).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/setup-debian.sh
 bash tools/build.sh
-packing=${PACKING:-../shared/data/sand1300_loose.txt}
-[ -f "$packing" ] || { echo "main: packing $packing not found (set PACKING=...)" >&2; exit 2; }
-out=results/demo
-mkdir -p "$out"
-hydem=build/hydem
-$hydem import "$packing" --out "$out/imported.h5" --overwrite
-echo "== isotropic re-equilibration at 1 MPa"
-$hydem run --scene config/scenes/isotropic_hold.yaml --in "$out/imported.h5" --out "$out/isotropic.h5" \
-  --steps 6000 --series "$out/isotropic.csv" --overwrite
-echo "== axial compression to 1 % with lateral stress held at 1 MPa"
-$hydem run --scene config/scenes/triaxial_demo.yaml --in "$out/isotropic.h5" --out "$out/loaded.h5" \
-  --until-axial-strain 0.01 --reset-strain --every 2000 --series "$out/loaded.csv" --overwrite
-echo "main: results in $out (open $out/loaded.xmf in ParaView)"
+exec snakemake --cores "$(nproc)" --rerun-incomplete "$@"

@@ -1,0 +1,11 @@
+# Snakemake 7 profile for a SLURM cluster: snakemake --profile workflow/profiles/slurm
+# Each job stays one process using TBB threads on one node (threads: from the rule).
+slurm: true
+jobs: 50                      # jobs queued at once
+default-resources:
+  - slurm_partition=compute   # set to your partition
+  - runtime=240               # minutes per job (paper-scale hydrate runs take < 1 h on 2 cores)
+  - mem_mb=4000
+latency-wait: 60
+rerun-incomplete: true        # a job killed by the scheduler is rerun (triaxial resumes from its checkpoint)
+printshellcmds: true

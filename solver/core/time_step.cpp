@@ -10,18 +10,10 @@
 
 namespace hydem {
 
-double rayleigh_time_step(const World& w) {
-  const Particles& p = w.particles;
-  double t = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k < p.size(); ++k) {
-    const Material& m = w.table.materials[p.material[k]];
-    const double scale = p.material[k] < w.mass_scale.size() ? w.mass_scale[p.material[k]] : 1.0;
-    t = std::min(t, hertz_mindlin::rayleigh_time(p.radius[k], m.density * scale, m.shear_modulus, m.poisson));
-  }
-  return t;
-}
-
-int rayleigh_limiting_material(const World& w) {
+namespace {
+// Smallest Rayleigh time over the spheres (inertial density includes mass scaling) and
+// the material of the sphere that sets it.
+std::pair<double, int> smallest_rayleigh(const World& w) {
   const Particles& p = w.particles;
   double t = std::numeric_limits<double>::infinity();
   int mat = -1;
@@ -34,8 +26,12 @@ int rayleigh_limiting_material(const World& w) {
       mat = p.material[k];
     }
   }
-  return mat;
+  return {t, mat};
 }
+}  // namespace
+
+double rayleigh_time_step(const World& w) { return smallest_rayleigh(w).first; }
+int rayleigh_limiting_material(const World& w) { return smallest_rayleigh(w).second; }
 
 double choose_time_step(const World& w, const TimeStepSettings& s) {
   if (s.method == "fixed") return s.fixed;

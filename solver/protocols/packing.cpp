@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/format.hpp"
 #include "core/random.hpp"
 #include "core/spatial_order.hpp"
 #include "observables/sample_state.hpp"
@@ -13,13 +14,6 @@
 
 namespace hydem {
 namespace {
-
-std::string number(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
 
 struct Compactor {
   const std::string& scene_path;
@@ -31,7 +25,7 @@ struct Compactor {
 
   Simulation make(const World& start, double friction, bool set_friction) const {
     std::vector<std::string> ov = base;
-    if (set_friction) ov.push_back(friction_key + "=" + number(friction));
+    if (set_friction) ov.push_back(friction_key + "=" + exact_number(friction));
     return Simulation::from_world(start, load_scene(scene_path, ov));
   }
 
@@ -65,7 +59,7 @@ World random_sand_gas(const PackingSettings& s, int sand_group) {
   if (res.placed < s.count)
     throw Error(ExitCode::bad_input, "pack: could place only " + std::to_string(res.placed) + " of " +
                                          std::to_string(s.count) + " spheres at initial porosity " +
-                                         number(s.initial_porosity) + " (raise --initial-porosity)");
+                                         exact_number(s.initial_porosity) + " (raise --initial-porosity)");
   apply_order(w.particles, morton_order(w.particles, w.cell));
   return w;
 }
@@ -74,7 +68,7 @@ PackingResult run_packing(const std::string& scene_path, const std::vector<std::
                           const PackingSettings& s, const PackingRecordFn& record, bool quiet) {
   if (!(s.stress > 0)) throw Error(ExitCode::bad_input, "pack: --stress must be positive (allowed: (0, inf) Pa)");
   if (s.has_target && !(s.target_porosity > 0 && s.target_porosity < 1))
-    throw Error(ExitCode::bad_input, "pack: --porosity " + number(s.target_porosity) + " out of range (allowed: (0, 1))");
+    throw Error(ExitCode::bad_input, "pack: --porosity " + exact_number(s.target_porosity) + " out of range (allowed: (0, 1))");
   if (!(s.initial_porosity > 0 && s.initial_porosity < 1))
     throw Error(ExitCode::bad_input, "pack: --initial-porosity out of range (allowed: (0, 1))");
 
@@ -88,7 +82,7 @@ PackingResult run_packing(const std::string& scene_path, const std::vector<std::
   const double mu_hi = s.friction_max >= 0 ? s.friction_max : mu_final;
 
   Compactor c{scene_path, overrides, "materials." + sand_mat.name + ".friction", s, record, quiet};
-  const std::string st = number(s.stress);
+  const std::string st = exact_number(s.stress);
   c.base.push_back("effects.servo_control.stress={x: " + st + ", y: " + st + ", z: " + st + "}");
 
   const World gas = random_sand_gas(s, sand);
@@ -110,8 +104,8 @@ PackingResult run_packing(const std::string& scene_path, const std::vector<std::
     if (!o.converged)
       throw Error(ExitCode::runtime, "pack: compaction trial " + std::to_string(idx) + " did not reach equilibrium in " +
                                          std::to_string(s.limits.max_steps) + " steps (stress error " +
-                                         number(o.last.worst_stress_error) + ", unbalanced " +
-                                         number(o.last.unbalanced_ratio) + ")");
+                                         exact_number(o.last.worst_stress_error) + ", unbalanced " +
+                                         exact_number(o.last.unbalanced_ratio) + ")");
     return std::make_pair(t, std::move(sim.world));
   };
 
@@ -169,8 +163,8 @@ PackingResult run_packing(const std::string& scene_path, const std::vector<std::
     }
     if (!have)
       throw Error(ExitCode::runtime, "pack: no compaction friction in " + std::to_string(s.max_trials) +
-                                         " trials gave porosity " + number(s.target_porosity) + " +- " +
-                                         number(s.trial_tolerance) + " (see the trial lines)");
+                                         " trials gave porosity " + exact_number(s.target_porosity) + " +- " +
+                                         exact_number(s.trial_tolerance) + " (see the trial lines)");
   }
 
   // Restore the material's friction and re-equilibrate at sigma_iso.
@@ -178,16 +172,16 @@ PackingResult run_packing(const std::string& scene_path, const std::vector<std::
   const StageOutcome o = c.settle(fin, s.final_rule, -1, mu_final);
   if (o.interrupted) throw Error(ExitCode::interrupted, "pack: interrupted during re-equilibration");
   if (!o.converged)
-    throw Error(ExitCode::runtime, "pack: re-equilibration with friction " + number(mu_final) +
+    throw Error(ExitCode::runtime, "pack: re-equilibration with friction " + exact_number(mu_final) +
                                        " did not converge in " + std::to_string(s.limits.max_steps) + " steps");
   out.porosity = porosity(fin.world);
   out.compaction_friction = mu_used;
   out.final_steps = o.steps;
   out.final_check = o.last;
   if (s.has_target && std::abs(out.porosity - s.target_porosity) > s.porosity_tolerance)
-    throw Error(ExitCode::runtime, "pack: porosity after re-equilibration " + number(out.porosity) +
-                                       " left the band " + number(s.target_porosity) + " +- " +
-                                       number(s.porosity_tolerance));
+    throw Error(ExitCode::runtime, "pack: porosity after re-equilibration " + exact_number(out.porosity) +
+                                       " left the band " + exact_number(s.target_porosity) + " +- " +
+                                       exact_number(s.porosity_tolerance));
   fin.world.cell.H0 = fin.world.cell.H;
   out.sim = std::move(fin);
   return out;

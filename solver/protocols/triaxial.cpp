@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/format.hpp"
 #include "core/interrupt.hpp"
 #include "core/progress.hpp"
 #include "core/time_step.hpp"
@@ -17,13 +18,6 @@
 
 namespace hydem {
 namespace {
-
-std::string number(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
 
 // Settings stored in a checkpoint; a resume must use the same ones.
 std::map<std::string, double> settings_map(const TriaxialSettings& s) {
@@ -51,7 +45,7 @@ double inertial_number(const World& w, double strain_rate, double sigma3) {
 
 void validate(const TriaxialSettings& s) {
   const auto bad = [](const std::string& key, double v, const std::string& range) {
-    return Error(ExitCode::bad_input, "triaxial: " + key + " = " + number(v) + " out of range (allowed: " + range + ")");
+    return Error(ExitCode::bad_input, "triaxial: " + key + " = " + exact_number(v) + " out of range (allowed: " + range + ")");
   };
   if (!(s.sigma3 > 0) || !std::isfinite(s.sigma3)) throw bad("--sigma3", s.sigma3, "(0, inf) Pa");
   if (!(s.strain_rate > 0) || !std::isfinite(s.strain_rate)) throw bad("--strain-rate", s.strain_rate, "(0, inf) 1/s");
@@ -72,9 +66,9 @@ TriaxialSummary run_triaxial(const TriaxialFiles& f, const std::vector<std::stri
                              const TriaxialSettings& s, bool resume, bool quiet, const std::string& command) {
   validate(s);
   std::vector<std::string> ov = overrides;
-  ov.push_back("effects.servo_control.stress={x: " + number(s.sigma3) + ", y: " + number(s.sigma3) + "}");
-  ov.push_back("effects.servo_control.max_strain_rate=" + number(s.servo_rate_factor * s.strain_rate));
-  ov.push_back("effects.cell_deformation.velocity_gradient=[[0, 0, 0], [0, 0, 0], [0, 0, " + number(-s.strain_rate) + "]]");
+  ov.push_back("effects.servo_control.stress={x: " + exact_number(s.sigma3) + ", y: " + exact_number(s.sigma3) + "}");
+  ov.push_back("effects.servo_control.max_strain_rate=" + exact_number(s.servo_rate_factor * s.strain_rate));
+  ov.push_back("effects.cell_deformation.velocity_gradient=[[0, 0, 0], [0, 0, 0], [0, 0, " + exact_number(-s.strain_rate) + "]]");
 
   TriaxialSummary sum;
   const bool from_checkpoint = resume && std::filesystem::exists(f.checkpoint());
@@ -88,8 +82,8 @@ TriaxialSummary run_triaxial(const TriaxialFiles& f, const std::vector<std::stri
     for (const auto& [k, v] : settings_map(s))
       if (!pm.count(k) || pm.at(k) != v)
         throw Error(ExitCode::bad_input, f.checkpoint() + ": checkpoint was written with " + k + " = " +
-                                             (pm.count(k) ? number(pm.at(k)) : "(missing)") + ", this run asks " +
-                                             number(v) + "; resume with the same settings or start anew");
+                                             (pm.count(k) ? exact_number(pm.at(k)) : "(missing)") + ", this run asks " +
+                                             exact_number(v) + "; resume with the same settings or start anew");
     next_record = static_cast<std::int64_t>(pm.at("next_record"));
     next_checkpoint = static_cast<std::int64_t>(pm.at("next_checkpoint"));
     if (!f.series.empty()) {

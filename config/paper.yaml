@@ -37,5 +37,7 @@ figures:
   fig09:                   # sigma3 list not given by the paper: 0.5-4 MPa spans a decade
     {density: loose, stress_mpa: [0.5, 1, 2, 4], delta: 0.75, k: [0.15, 0.2, 0.25, 0.3, 0.35]}
   fig10: {enabled: false, note: "clumped sand, issue 6"}
-  fig11: {enabled: false, note: "hydrate rotation lock, issue 6"}
+  fig11:                   # rotation free vs locked; the paper finds relaxation largest for
+                           # small hydrates at large strain, so the smallest k at delta 0.75
+    {density: loose, stress_mpa: 1, k: 0.15, delta: 0.75}
   fig12: {enabled: false, note: "Rowe plots of clumped samples, issue 6"}

@@ -23,5 +23,7 @@ figures:
   fig08: {density: loose, stress_mpa: 1, participation: 0.5, k: [0.2, 0.3]}
   fig09: {density: loose, stress_mpa: [0.5, 1, 2], delta: 0.75, k: [0.2]}
   fig10: {enabled: false, note: "clumped sand, issue 6"}
-  fig11: {enabled: false, note: "hydrate rotation lock, issue 6"}
+  fig11:                   # rotation free vs locked; the paper finds relaxation largest for
+                           # small hydrates at large strain, so the smallest k at delta 0.75
+    {density: loose, stress_mpa: 1, k: 0.2, delta: 0.75}
   fig12: {enabled: false, note: "Rowe plots of clumped samples, issue 6"}

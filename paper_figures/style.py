@@ -77,6 +77,8 @@ def run_label(label, metrics_like=None):
     for p in parts[1:]:
         if p == "pf0":
             out.append("0 % pore filling")
+        elif p == "lock":
+            out.append(r"hydrate rotation locked ($\omega$ = 0)")
         elif p.startswith("d"):
             out.append(rf"$\delta$ = {p[1:]}")
         elif p.startswith("p"):

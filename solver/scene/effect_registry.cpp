@@ -9,6 +9,7 @@
 #include "effects/local_damping.hpp"
 #include "effects/neighbor_update.hpp"
 #include "effects/rotation.hpp"
+#include "effects/rotation_lock.hpp"
 #include "effects/servo_control.hpp"
 #include "effects/translation.hpp"
 #include "scene/scene.hpp"
@@ -82,6 +83,14 @@ const std::vector<EffectRow>& effect_table() {
        [](Params&, World& w) {
          w.rotation = true;
          return std::make_unique<Rotation>();
+       }},
+      {"rotation_lock", "integrate", {"rotation"}, "list of locked particle ids",
+       "spheres of the listed groups translate only (omega = 0 every step): groups [names]",
+       [](Params& p, World&) {
+         auto groups = p.texts("groups");
+         if (groups.empty())
+           throw input_error(p.file(), p.key_path("groups"), "name at least one group to lock, e.g. [hydrate]");
+         return std::make_unique<RotationLock>(std::move(groups));
        }},
       {"servo_control", "cell", {"cell_deformation"}, "nothing",
        "stress servo on diagonal L: stress {x, y, z} targets [Pa], gain, max_strain_rate [1/s]", make_servo},

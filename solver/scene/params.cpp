@@ -111,6 +111,19 @@ std::vector<std::vector<double>> Params::matrix(const std::string& key, int rows
   return m;
 }
 
+std::vector<std::string> Params::texts(const std::string& key) {
+  used_.insert(key);
+  std::vector<std::string> out;
+  if (!has(key)) return out;
+  const YAML::Node n = node_[key];
+  if (!n.IsSequence()) throw input_error(file_, key_path(key), "must be a list of names, e.g. [hydrate]");
+  for (const auto& item : n) {
+    if (!item.IsScalar()) throw input_error(file_, key_path(key), "must be a list of names, e.g. [hydrate]");
+    out.push_back(item.Scalar());
+  }
+  return out;
+}
+
 Params Params::child(const std::string& key) {
   used_.insert(key);
   return Params(has(key) ? node_[key] : YAML::Node(), file_, key_path(key));

@@ -23,6 +23,7 @@ class Params {
   bool flag(const std::string& key, bool fallback);
   std::string text(const std::string& key, const std::string& fallback, const std::vector<std::string>& allowed);
   std::vector<std::vector<double>> matrix(const std::string& key, int rows, int cols);
+  std::vector<std::string> texts(const std::string& key);  // a list of strings (empty if absent)
   Params child(const std::string& key);  // a nested mapping (empty if absent)
   std::vector<std::string> keys() const;  // in file order
 

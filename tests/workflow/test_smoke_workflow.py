@@ -12,7 +12,7 @@ import pandas as pd
 ROOT = Path(__file__).resolve().parents[2]
 PRESET = "smoke-ci"
 RES = ROOT / "results" / PRESET
-FIGS = ["fig04", "fig05", "fig06", "fig07", "fig08", "fig09"]
+FIGS = ["fig04", "fig05", "fig06", "fig07", "fig08", "fig09", "fig11"]
 
 
 def run_smoke():

@@ -48,11 +48,12 @@ def expected_triaxial(fig):
         "fig07": lambda: len(f["k"]),
         "fig08": lambda: 2 * len(f["k"]),
         "fig09": lambda: len(f["stress_mpa"]) * (1 + len(f["k"])),
+        "fig11": lambda: 3,
     }
     return count[fig]()
 
 
-@pytest.mark.parametrize("fig", ["fig04", "fig05", "fig06", "fig07", "fig08", "fig09"])
+@pytest.mark.parametrize("fig", ["fig04", "fig05", "fig06", "fig07", "fig08", "fig09", "fig11"])
 def test_each_figure_target_pulls_in_only_its_runs(fig):
     jobs = planned_jobs(fig)
     assert jobs.get(fig) == 1

@@ -54,7 +54,11 @@ def runs_for(name):
             runs.append((s, "clean"))
             runs += [(s, f"k{fmt(k)}_d{fmt(f['delta'])}") for k in f["k"]]
         return runs
-    return []  # fig04 needs seeding only; figs 10-12 wait for clumps (issue 6)
+    if name == "fig11":
+        s = sample_id(f["density"], f["stress_mpa"])
+        v = f"k{fmt(f['k'])}_d{fmt(f['delta'])}"
+        return [(s, "clean"), (s, v), (s, v + "_lock")]
+    return []  # fig04 needs seeding only; figs 10 and 12 wait for clumps (issue 6)
 
 
 def seedings_for(name):

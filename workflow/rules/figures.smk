@@ -129,3 +129,21 @@ rule fig09:
         f"{RES}/logs/figures/fig09.log",
     script:
         "../../paper_figures/fig09_mohr_coulomb.py"
+
+
+rule fig11:
+    input:
+        series=fig_runs("fig11"),
+        alpha=[],
+        deltas=[],
+    output:
+        png=f"{RES}/figures/fig11.png",
+        pdf=f"{RES}/figures/fig11.pdf",
+    params:
+        labels=fig_labels("fig11"),
+        spec=FIG["fig11"],
+        preset=PRESET,
+    log:
+        f"{RES}/logs/figures/fig11.log",
+    script:
+        "../../paper_figures/fig11_rotation_lock.py"

@@ -1,20 +1,21 @@
 import re
 
-VARIANT = re.compile(r"^(clean|k(?P<k>[0-9.]+)_(d(?P<d>[0-9.]+)|p(?P<p>[0-9.]+)(?P<pf0>_pf0)?))$")
+# clean | k<K>_d<DELTA>[_lock] | k<K>_p<P>[_pf0][_lock]; _lock: hydrates translate only
+VARIANT = re.compile(r"^(clean|k(?P<k>[0-9.]+)_(d(?P<d>[0-9.]+)|p(?P<p>[0-9.]+)(?P<pf0>_pf0)?)(?P<lock>_lock)?)$")
 
 
 def triaxial_inputs(w):
     m = VARIANT.match(w.variant)
     if not m:
-        raise ValueError(f"triaxial: variant '{w.variant}' is not clean | k<K>_d<DELTA> | k<K>_p<P>[_pf0]")
+        raise ValueError(f"triaxial: variant '{w.variant}' is not clean | k<K>_d<DELTA>[_lock] | k<K>_p<P>[_pf0][_lock]")
     ins = {"hydem": ancient(HYDEM)}
     if m.group(1) == "clean":
         ins["state"] = f"{RES}/packing/{w.sample}.h5"
         ins["scene"] = "config/scenes/triaxial.yaml"
         return ins
     k = m.group("k")
-    ins["scene"] = ("config/scenes/triaxial_hydrate.yaml" if TX["hydrate_mass_scaling"] == 1
-                    else "config/scenes/triaxial_hydrate_massscaled.yaml")
+    ins["scene"] = ("config/scenes/triaxial_hydrate_locked.yaml" if m.group("lock")
+                    else "config/scenes/triaxial_hydrate.yaml")
     if m.group("d") is not None:
         ins["state"] = f"{RES}/seeding/{w.sample}/k{k}.h5"
     else:
@@ -31,8 +32,8 @@ def triaxial_sets(w, input):
     if m.group(1) != "clean":
         delta = m.group("d") if m.group("d") is not None else "$(cat " + input.delta + ")"
         sets.append(f"materials.hydrate.friction={delta}")
-        if TX["hydrate_mass_scaling"] != 1:
-            sets.append(f"effects.mass_scaling.hydrate={TX['hydrate_mass_scaling']}")
+        if TX["hydrate_mass_scaling"] != 1:  # declares the effect (whole entry)
+            sets.append(f"'effects.mass_scaling={{hydrate: {TX['hydrate_mass_scaling']}}}'")
     return " ".join(f"--set {s}" for s in sets)
 
 

@@ -47,7 +47,7 @@ properties:
   figures:
     type: object
     additionalProperties: false
-    required: [fig04, fig05, fig06, fig07, fig08, fig09]
+    required: [fig04, fig05, fig06, fig07, fig08, fig09, fig11]
     properties:
       fig04:
         type: object
@@ -101,5 +101,15 @@ properties:
           k: {$ref: "#/definitions/klist"}
           delta: {type: number, minimum: 0}
       fig10: &later {type: object, properties: {enabled: {type: boolean}, note: {type: string}}}
-      fig11: *later
+      fig11:
+        type: object
+        additionalProperties: false
+        required: [density, stress_mpa, k, delta]
+        properties:
+          enabled: {type: boolean}
+          note: {type: string}
+          density: {$ref: "#/definitions/density"}
+          stress_mpa: {$ref: "#/definitions/pos"}
+          k: {type: number, exclusiveMinimum: 0}
+          delta: {type: number, minimum: 0}
       fig12: *later

@@ -83,6 +83,14 @@ def main(sm):
         diffs = [abs(b.stiffness_E01 - a.stiffness_E01) / a.stiffness_E01 for a, b in rows8]
         lines.append(f"| removing pore-filling hydrates leaves the small-strain stiffness similar | E_0.1 changes "
                      f"{', '.join(f'{100 * x:.1f} %' for x in diffs)} | {'yes' if max(diffs) < 0.2 else 'no'} (within 20 %) |")
+    f11 = F.get("fig11", {})
+    if f11.get("enabled", True) and "k" in f11:
+        s11 = f"{f11['density']}_{fmt(f11['stress_mpa'])}MPa"
+        v = f"k{fmt(f11['k'])}_d{fmt(f11['delta'])}"
+        free, locked = run(s11, v), run(s11, v + "_lock")
+        if free is not None and locked is not None:
+            lines.append(f"| locking hydrate rotation (ω = 0) raises q | peak q {free.peak_q:.3g} free vs {locked.peak_q:.3g} locked | "
+                         f"{'yes' if locked.peak_q > free.peak_q else 'no'} |")
     Path(sm.output[0]).write_text("\n".join(lines) + "\n")
 
 

@@ -64,7 +64,8 @@ bool NeighborList::needs_rebuild(const Particles& p, const PeriodicCell& cell) c
   return 2.0 * std::sqrt(max_disp) + affine >= skin;
 }
 
-void NeighborList::rebuild(Particles& p, const PeriodicCell& cell, Pairs& pairs, bool with_torques) {
+void NeighborList::rebuild(Particles& p, const PeriodicCell& cell, Pairs& pairs, bool with_torques,
+                           const std::vector<std::int32_t>* same_body) {
   const std::size_t n = p.size();
   const Mat3 H = cell.H;
   const Mat3 Hinv = cell.inverse();
@@ -168,6 +169,7 @@ void NeighborList::rebuild(Particles& p, const PeriodicCell& cell, Pairs& pairs,
                 for (Index m = g.bin_start[bin]; m < g.bin_start[bin + 1]; ++m) {
                   const Index j = g.members[m];
                   if (j <= i) continue;
+                  if (same_body && (*same_body)[i] >= 0 && (*same_body)[i] == (*same_body)[j]) continue;
                   const Vec3 ds = s_ref[j] - si;
                   const Vec3i sh(-static_cast<int>(std::lround(ds[0])), -static_cast<int>(std::lround(ds[1])),
                                  -static_cast<int>(std::lround(ds[2])));

@@ -33,7 +33,9 @@ class NeighborList {
   // Wraps positions into the cell, rebuilds the pairs (sorted by (i, j)), carries the
   // tangential history of surviving pairs over, and rebuilds the incidence list.
   // `with_torques` sizes the per-pair torque arrays.
-  void rebuild(Particles& p, const PeriodicCell& cell, Pairs& pairs, bool with_torques);
+  // `same_body` (per particle, -1 = single): pairs of one rigid body are not listed.
+  void rebuild(Particles& p, const PeriodicCell& cell, Pairs& pairs, bool with_torques,
+               const std::vector<std::int32_t>* same_body = nullptr);
 
   // Reference state of the last build (saved in checkpoints for exact resume).
   Vec3Array s_ref;

@@ -20,6 +20,11 @@ void assign_masses(World& w) {
   }
 }
 
+void rebuild_neighbors(World& w) {
+  w.neighbors.rebuild(w.particles, w.cell, w.pairs, w.rotation, w.has_clumps() ? &w.clump_of : nullptr);
+  if (!w.clumps.empty()) w.clumps.rewrap(w.particles, w.cell);
+}
+
 void gather_pair_forces(World& w) {
   Particles& p = w.particles;
   const Pairs& c = w.pairs;

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <string>
 
+#include "core/clumps.hpp"
 #include "core/contacts.hpp"
 #include "core/materials.hpp"
 #include "core/neighbor_list.hpp"
@@ -32,6 +33,18 @@ struct World {
   // effects, such as a starting velocity gradient, are then not re-applied).
   bool resumed = false;
 
+  // Rigid clumps (allocated only by the `clumps` effect or a state that holds clumps):
+  // clump_of[k] is the clump of particle k, -1 for a single sphere; body_offset[k] is
+  // x_k minus its clump's centre (zero for singles), set when members are placed.
+  Clumps clumps;
+  std::vector<std::int32_t> clump_of;
+  Vec3Array body_offset;
+  bool has_clumps() const { return !clump_of.empty(); }
+
+  // Local damping coefficient in force (set by the local_damping effect; rigid bodies
+  // apply it to their gathered force and torque).
+  double local_damping = 0;
+
   // Per-material inertial mass factor (mass scaling effect; 1 = none).
   std::vector<double> mass_scale;
 };
@@ -39,6 +52,10 @@ struct World {
 // Fills mass from radius and material density, and inverse inertial mass with the
 // mass-scaling factor; rotational inertia too when rotation is allocated.
 void assign_masses(World& w);
+
+// Rebuilds the Verlet list (pairs inside one clump excluded) and re-anchors clumps to
+// the wrapped member positions.
+void rebuild_neighbors(World& w);
 
 // Sums the pair results into particle forces (and torques), each particle adding its
 // incident slots in ascending order: thread-count independent by construction.

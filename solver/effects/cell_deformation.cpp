@@ -15,6 +15,7 @@ void CellDeformation::run(World& w) {
   parallel::for_range(p.size(), parallel::particle_grain, [&](std::size_t b, std::size_t e) {
     for (std::size_t k = b; k < e; ++k) p.x[k] = F * p.x[k];
   });
+  for (auto& X : w.clumps.X) X = F * X;  // clump centres move with space too
 }
 
 }  // namespace hydem

@@ -14,12 +14,17 @@ inline void damp(Vec3& f, const Vec3& v, double c) {
 }
 }  // namespace
 
+void LocalDamping::setup(World& w) { w.local_damping = c_; }
+
 void LocalDamping::run(World& w) {
   Particles& p = w.particles;
   const bool rot = w.rotation;
   const double c = c_;
+  // Clump members are damped as one rigid body by the clumps effect, after gathering.
+  const std::int32_t* body = w.has_clumps() ? w.clump_of.data() : nullptr;
   parallel::for_range(p.size(), parallel::particle_grain, [&](std::size_t b, std::size_t e) {
     for (std::size_t k = b; k < e; ++k) {
+      if (body && body[k] >= 0) continue;
       damp(p.f[k], p.v[k], c);
       if (rot) damp(p.torque[k], p.omega[k], c);
     }

@@ -11,6 +11,7 @@ class LocalDamping final : public Stage {
   explicit LocalDamping(double coefficient) : c_(coefficient) {}
   std::string name() const override { return "local_damping"; }
   Phase phase() const override { return Phase::post_force; }
+  void setup(World& w) override;
   void run(World& w) override;
   double coefficient() const { return c_; }
 

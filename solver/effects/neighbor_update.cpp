@@ -13,8 +13,7 @@ void NeighborUpdate::setup(World& w) {
 }
 
 void NeighborUpdate::run(World& w) {
-  if (w.neighbors.needs_rebuild(w.particles, w.cell))
-    w.neighbors.rebuild(w.particles, w.cell, w.pairs, w.rotation);
+  if (w.neighbors.needs_rebuild(w.particles, w.cell)) rebuild_neighbors(w);
 }
 
 }  // namespace hydem

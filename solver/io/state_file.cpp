@@ -124,6 +124,25 @@ void save_state(const std::string& path, const World& w, const StateData& meta) 
       f.write("/hydrates/tan_alpha", ta);
     }
 
+    if (!w.clumps.empty()) {
+      const Clumps& cl = w.clumps;
+      f.group("/clumps");
+      std::vector<double> q4;
+      for (const auto& q : cl.q) q4.insert(q4.end(), {q.w(), q.x(), q.y(), q.z()});
+      std::vector<std::int32_t> img;
+      for (const auto& i : cl.image) img.insert(img.end(), {i[0], i[1], i[2]});
+      f.write("/clumps/X", flatten(cl.X), 3);
+      f.write("/clumps/V", flatten(cl.V), 3);
+      f.write("/clumps/L", flatten(cl.L), 3);
+      f.write("/clumps/q", q4, 4);
+      f.write("/clumps/inertia", flatten(cl.inertia), 3);
+      f.write("/clumps/mass", cl.mass);
+      f.write("/clumps/start", cl.start);
+      f.write("/clumps/member", cl.member);
+      f.write("/clumps/offset", flatten(cl.offset), 3);
+      f.write("/clumps/image", img, 3);
+    }
+
     f.group("/protocol");
     for (const auto& [k, v] : meta.protocol) f.attr("/protocol", k, v);
 
@@ -245,6 +264,32 @@ StateData load_state(const std::string& path, World& w, const std::vector<std::s
         throw Error(ExitCode::bad_input, path + ": /hydrates row " + std::to_string(k) + " names a particle that does not exist");
       meta.hydrates.push_back({part[k], pi[k], pj[k], theta[k], ta[k]});
     }
+  }
+  if (f.exists("/clumps/X")) {
+    Clumps& cl = w.clumps;
+    const std::size_t nc = f.rows("/clumps/X");
+    cl.X = unflatten(f.read_f64("/clumps/X", nc, 3));
+    cl.V = unflatten(f.read_f64("/clumps/V", nc, 3));
+    cl.L = unflatten(f.read_f64("/clumps/L", nc, 3));
+    const auto q4 = f.read_f64("/clumps/q", nc, 4);
+    for (std::size_t k = 0; k < nc; ++k) cl.q.emplace_back(q4[4 * k], q4[4 * k + 1], q4[4 * k + 2], q4[4 * k + 3]);
+    cl.inertia = unflatten(f.read_f64("/clumps/inertia", nc, 3));
+    cl.mass = f.read_f64("/clumps/mass", nc);
+    cl.start = f.read_u32("/clumps/start", nc + 1);
+    const std::size_t ne = f.rows("/clumps/member");
+    cl.member = f.read_u32("/clumps/member", ne);
+    cl.offset = unflatten(f.read_f64("/clumps/offset", ne, 3));
+    const auto img = f.read_i32("/clumps/image", ne, 3);
+    for (std::size_t e = 0; e < ne; ++e) cl.image.emplace_back(img[3 * e], img[3 * e + 1], img[3 * e + 2]);
+    cl.F.assign(nc, Vec3::Zero());
+    cl.T.assign(nc, Vec3::Zero());
+    w.clump_of.assign(n, -1);
+    for (std::size_t k = 0; k < nc; ++k)
+      for (Index e = cl.start[k]; e < cl.start[k + 1]; ++e) {
+        if (e >= ne || cl.member[e] >= n)
+          throw Error(ExitCode::bad_input, path + ": /clumps row " + std::to_string(k) + " names a particle that does not exist");
+        w.clump_of[cl.member[e]] = static_cast<std::int32_t>(k);
+      }
   }
   if (f.exists("/protocol")) {
     for (const auto& name : f.attr_names("/protocol")) meta.protocol[name] = f.attr_f64("/protocol", name);

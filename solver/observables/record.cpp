@@ -28,7 +28,10 @@ std::vector<double> record_values(const World& w) {
   const int sand = w.table.group_index("sand");
   const GroupContacts gc = group_contacts(w, w.table.group_index("sand"), w.table.group_index("hydrate"));
   const Vec3 e = w.cell.axis_strains();
-  const double n = static_cast<double>(w.particles.size());
+  // Bodies: single spheres plus clumps (members of one clump never touch each other).
+  std::size_t members = 0;
+  for (auto c : w.clump_of) members += c >= 0;
+  const double n = static_cast<double>(w.particles.size() - members + w.clumps.size());
   return {static_cast<double>(w.step),
           w.time,
           w.cell.axial_strain(),

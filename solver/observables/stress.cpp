@@ -9,6 +9,7 @@ namespace hydem {
 
 StressState love_weber_stress(const World& w) {
   const Pairs& c = w.pairs;
+  const bool clumped = w.has_clumps() && w.body_offset.size() == w.particles.size();
   struct Acc {
     Mat3 s = Mat3::Zero();
     Vec3 k = Vec3::Zero();
@@ -21,6 +22,9 @@ StressState love_weber_stress(const World& w) {
           if (c.fn[q] <= 0) continue;
           const Vec3& d = c.branch[q];
           a.s -= c.force[q] * d.transpose();  // force on j is -force[q]
+          // Rigid bodies: lever arms from the body's centre, not the sphere's (the
+          // members' internal forces never appear as contacts).
+          if (clumped) a.s -= c.force[q] * (w.body_offset[c.i[q]] - w.body_offset[c.j[q]]).transpose();
           const double d2 = d.squaredNorm();
           const Vec3 d4 = d.array().square().square();
           a.k += (c.kn[q] / d2) * d4;

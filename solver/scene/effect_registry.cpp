@@ -5,6 +5,7 @@
 #include "core/error.hpp"
 #include "core/world.hpp"
 #include "effects/cell_deformation.hpp"
+#include "effects/clump_dynamics.hpp"
 #include "effects/contact_forces.hpp"
 #include "effects/local_damping.hpp"
 #include "effects/neighbor_update.hpp"
@@ -76,6 +77,9 @@ const std::vector<EffectRow>& effect_table() {
       {"local_damping", "post_force", {"translation"}, "nothing",
        "Cundall local damping, coefficient in [0, 1)",
        [](Params& p, World&) { return std::make_unique<LocalDamping>(p.number("coefficient", 0.7, 0, 1, false, true)); }},
+      {"clumps", "integrate", {"translation", "rotation"}, "per-clump centre, momenta, orientation, inverse masses; per-particle body offsets",
+       "rigid multi-sphere bodies: gather member forces, rigid-body leapfrog, place members",
+       [](Params&, World&) { return std::make_unique<ClumpDynamics>(); }},
       {"translation", "integrate", {}, "nothing", "leapfrog translation of the fluctuating motion",
        [](Params&, World&) { return std::make_unique<Translation>(); }},
       {"rotation", "integrate", {"contact_forces"}, "angular velocity, torque, inertia; per-pair torques",
@@ -115,6 +119,9 @@ Pipeline assemble(const Scene& scene, World& w, const AssembleOptions& opt) {
         throw input_error(scene.file, "effects." + decl.name,
                           std::string("requires effect '") + req + "', which the scene does not declare");
   }
+  if (!w.clumps.empty() && !scene.declares("clumps"))
+    throw input_error(scene.file, "effects", "the state holds " + std::to_string(w.clumps.size()) +
+                                                 " clumps: declare the clumps effect (or its members would move apart)");
   w.table = scene.table;
   w.friction = false;
   w.rotation = false;
@@ -150,7 +157,7 @@ Pipeline assemble(const Scene& scene, World& w, const AssembleOptions& opt) {
   pipe.setup(w);
   if (!scene.declares("neighbor_list")) return pipe;
   if (w.particles.size() && !w.neighbors.built)
-    w.neighbors.rebuild(w.particles, w.cell, w.pairs, w.rotation);
+    rebuild_neighbors(w);
   else
     NeighborList::finish_pairs(w.particles.size(), w.pairs, w.rotation);
   return pipe;

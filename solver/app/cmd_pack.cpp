@@ -29,6 +29,8 @@ std::function<int()> register_pack(CLI::App& app) {
   cmd->add_option("--porosity-tolerance", s.porosity_tolerance, "accepted band around the target")
       ->check(CLI::Range(1e-5, 0.1));
   cmd->add_option("--initial-porosity", s.initial_porosity, "porosity of the random gas");
+  cmd->add_option("--clump-fraction", s.clump_fraction,
+                  "fraction of spheres paired into rigid two-sphere clumps (paper 3.3.4: 0.88; the scene must declare clumps)");
   cmd->add_option("--friction-max", s.friction_max, "upper end of the compaction-friction search (default: material)");
   cmd->add_option("--unbalanced", s.final_rule.unbalanced, "unbalanced-force ratio of the final equilibrium")
       ->check(CLI::Range(1e-8, 1.0));
@@ -64,6 +66,8 @@ std::function<int()> register_pack(CLI::App& app) {
     pm["trials"] = static_cast<double>(r.trials.size());
     pm["unbalanced"] = r.final_check.unbalanced_ratio;
     pm["stress_error"] = r.final_check.worst_stress_error;
+    pm["clump_fraction"] = s.clump_fraction;
+    pm["clumps"] = static_cast<double>(r.sim.world.clumps.size());
     r.sim.save(out, "pack", command_line(), static_cast<std::int64_t>(s.seed));
     const auto& w = r.sim.world;
     if (!common.quiet) {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numeric>
 
+#include "core/world.hpp"
+
 namespace hydem {
 namespace {
 
@@ -58,6 +60,33 @@ void apply_order(Particles& p, const std::vector<Index>& order) {
   permute(p.omega, order);
   permute(p.torque, order);
   permute(p.inv_inertia, order);
+}
+
+void apply_order(World& w, const std::vector<Index>& order) {
+  apply_order(w.particles, order);
+  if (w.clump_of.empty()) return;
+  std::vector<Index> new_id(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) new_id[order[k]] = static_cast<Index>(k);
+  permute(w.clump_of, order);
+  Clumps& c = w.clumps;
+  for (std::size_t b = 0; b < c.size(); ++b) {
+    for (Index e = c.start[b]; e < c.start[b + 1]; ++e) c.member[e] = new_id[c.member[e]];
+    // Keep members ascending (with their offsets and images) so gathers stay in id order.
+    std::vector<Index> idx(c.start[b + 1] - c.start[b]);
+    std::iota(idx.begin(), idx.end(), c.start[b]);
+    std::sort(idx.begin(), idx.end(), [&](Index x, Index y) { return c.member[x] < c.member[y]; });
+    std::vector<Index> m;
+    Vec3Array off;
+    std::vector<Vec3i> img;
+    for (Index e : idx) {
+      m.push_back(c.member[e]);
+      off.push_back(c.offset[e]);
+      img.push_back(c.image[e]);
+    }
+    std::copy(m.begin(), m.end(), c.member.begin() + c.start[b]);
+    std::copy(off.begin(), off.end(), c.offset.begin() + c.start[b]);
+    std::copy(img.begin(), img.end(), c.image.begin() + c.start[b]);
+  }
 }
 
 }  // namespace hydem

@@ -14,5 +14,8 @@ namespace hydem {
 std::vector<Index> morton_order(const Particles& p, const PeriodicCell& cell);
 // Reorders every allocated per-particle array by `order` (new k = old order[k]).
 void apply_order(Particles& p, const std::vector<Index>& order);
+// The same, keeping clump membership (member ids renumbered, ascending per clump).
+struct World;
+void apply_order(World& w, const std::vector<Index>& order);
 
 }  // namespace hydem

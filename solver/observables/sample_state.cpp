@@ -86,21 +86,29 @@ double unbalanced_force_ratio(const World& w) {
         return a;
       },
       add);
-  const Acc resultant = parallel::reduce(
+  // Resultant contact force of each particle (touching contacts only).
+  const auto resultant_of = [&](std::size_t k, bool& touching) {
+    Vec3 f = Vec3::Zero();
+    for (Index s = c.offset[k]; s < c.offset[k + 1]; ++s) {
+      const Index entry = c.incident[s];
+      const Index q = entry & ~Pairs::j_side;
+      if (c.fn[q] <= 0) continue;
+      touching = true;
+      if (entry & Pairs::j_side) f -= c.force[q];
+      else f += c.force[q];
+    }
+    return f;
+  };
+  // Per body: a clump's members share one resultant (their bond forces are internal).
+  const bool clumped = w.has_clumps();
+  const Acc singles = parallel::reduce(
       p.size(), Acc{},
       [&](std::size_t b, std::size_t e) {
         Acc a;
         for (std::size_t k = b; k < e; ++k) {
-          Vec3 f = Vec3::Zero();
+          if (clumped && w.clump_of[k] >= 0) continue;
           bool touching = false;
-          for (Index s = c.offset[k]; s < c.offset[k + 1]; ++s) {
-            const Index entry = c.incident[s];
-            const Index q = entry & ~Pairs::j_side;
-            if (c.fn[q] <= 0) continue;
-            touching = true;
-            if (entry & Pairs::j_side) f -= c.force[q];
-            else f += c.force[q];
-          }
+          const Vec3 f = resultant_of(k, touching);
           if (touching) {
             a.sum += f.norm();
             a.n += 1;
@@ -109,6 +117,24 @@ double unbalanced_force_ratio(const World& w) {
         return a;
       },
       add);
+  const Clumps& cl = w.clumps;
+  const Acc bodies = parallel::reduce(
+      cl.size(), Acc{},
+      [&](std::size_t b, std::size_t e) {
+        Acc a;
+        for (std::size_t k = b; k < e; ++k) {
+          Vec3 f = Vec3::Zero();
+          bool touching = false;
+          for (Index m = cl.start[k]; m < cl.start[k + 1]; ++m) f += resultant_of(cl.member[m], touching);
+          if (touching) {
+            a.sum += f.norm();
+            a.n += 1;
+          }
+        }
+        return a;
+      },
+      add);
+  const Acc resultant = add(singles, bodies);
   if (contact.n == 0 || contact.sum == 0) return 0.0;
   return (resultant.sum / resultant.n) / (contact.sum / contact.n);
 }

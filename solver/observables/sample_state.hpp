@@ -28,9 +28,9 @@ struct GroupContacts {
 };
 GroupContacts group_contacts(const World& w, int sand_group, int hydrate_group);
 
-// Mean |sum of contact forces on a particle| over particles with contacts, divided by
-// the mean contact force magnitude (YADE's definition). Computed from the pair results,
-// so it is the undamped resultant.
+// Mean |sum of contact forces on a body| over bodies with contacts, divided by the mean
+// contact force magnitude (YADE's definition); a clump is one body. Computed from the
+// pair results, so it is the undamped resultant.
 double unbalanced_force_ratio(const World& w);
 
 // Kinetic energy of the fluctuating motion with physical (unscaled) masses [J].

@@ -55,12 +55,21 @@ World random_sand_gas(const PackingSettings& s, int sand_group) {
   World w;
   w.cell.H = Mat3::Identity() * edge;
   w.cell.H0 = w.cell.H;
-  const auto res = insert_spheres(w, radii, static_cast<std::uint16_t>(sand_group), rng.next(), 5000 * s.count);
-  if (res.placed < s.count)
-    throw Error(ExitCode::bad_input, "pack: could place only " + std::to_string(res.placed) + " of " +
+  // Paired spheres first (radii drawn from the same distribution, consecutive draws
+  // form a pair), inserted as rigid bodies; then the single spheres.
+  const std::size_t paired = 2 * static_cast<std::size_t>(std::llround(s.clump_fraction * s.count / 2.0));
+  std::vector<std::pair<double, double>> pairs;
+  for (std::size_t k = 0; k + 1 < paired; k += 2) pairs.emplace_back(radii[k], radii[k + 1]);
+  const std::vector<double> singles(radii.begin() + static_cast<long>(paired), radii.end());
+  std::size_t placed = 0;
+  if (!pairs.empty())
+    placed += 2 * insert_sphere_pairs(w, pairs, static_cast<std::uint16_t>(sand_group), rng.next(), 5000 * s.count).placed;
+  placed += insert_spheres(w, singles, static_cast<std::uint16_t>(sand_group), rng.next(), 5000 * s.count).placed;
+  if (placed < s.count)
+    throw Error(ExitCode::bad_input, "pack: could place only " + std::to_string(placed) + " of " +
                                          std::to_string(s.count) + " spheres at initial porosity " +
                                          exact_number(s.initial_porosity) + " (raise --initial-porosity)");
-  apply_order(w.particles, morton_order(w.particles, w.cell));
+  apply_order(w, morton_order(w.particles, w.cell));
   return w;
 }
 
@@ -69,6 +78,8 @@ PackingResult run_packing(const std::string& scene_path, const std::vector<std::
   if (!(s.stress > 0)) throw Error(ExitCode::bad_input, "pack: --stress must be positive (allowed: (0, inf) Pa)");
   if (s.has_target && !(s.target_porosity > 0 && s.target_porosity < 1))
     throw Error(ExitCode::bad_input, "pack: --porosity " + exact_number(s.target_porosity) + " out of range (allowed: (0, 1))");
+  if (!(s.clump_fraction >= 0 && s.clump_fraction <= 1))
+    throw Error(ExitCode::bad_input, "pack: --clump-fraction out of range (allowed: [0, 1])");
   if (!(s.initial_porosity > 0 && s.initial_porosity < 1))
     throw Error(ExitCode::bad_input, "pack: --initial-porosity out of range (allowed: (0, 1))");
 

@@ -21,6 +21,7 @@ struct PackingSettings {
   double d_min = 0.15e-3, d_max = 0.25e-3;  // [m]
   std::uint64_t seed = 1;
   double initial_porosity = 0.7;             // of the random gas
+  double clump_fraction = 0;                 // fraction of spheres paired into two-sphere clumps
   double stress = 1.0e6;                     // sigma_iso [Pa]
   bool has_target = false;
   double target_porosity = 0.42;

@@ -19,6 +19,11 @@ struct InsertionResult {
 InsertionResult insert_random_spheres(World& w, std::size_t count, double r_min, double r_max, std::uint16_t group,
                                       std::uint64_t seed, std::size_t max_attempts);
 
+// Places two-sphere clumps (radii pairs, touching, random orientation) at random free
+// positions, each pair as one rigid body in w.clumps; members are sand of `group`.
+InsertionResult insert_sphere_pairs(World& w, const std::vector<std::pair<double, double>>& radii, std::uint16_t group,
+                                    std::uint64_t seed, std::size_t max_attempts);
+
 // Places spheres of the given radii, in order, at random free positions.
 InsertionResult insert_spheres(World& w, const std::vector<double>& radii, std::uint16_t group, std::uint64_t seed,
                                std::size_t max_attempts);

@@ -140,6 +140,9 @@ SeedingStats seed_hydrates(World& w, StateData& meta, int sand_group, int hydrat
       const Vec3 c1 = sp.x[pr.a];
       const Vec3 c2 = c1 + (sp.x[pr.b] + H * pairs.shift[q].cast<double>() - sp.x[pr.a]);
       const double R1 = sp.radius[pr.a], R2 = sp.radius[pr.b];
+      // Two members of one clump are bonded: no hydrate around that bond (paper 3.3.4).
+      if (!w.clump_of.empty() && w.clump_of[global[pr.a]] >= 0 && w.clump_of[global[pr.a]] == w.clump_of[global[pr.b]])
+        continue;
       pr.in_range = (c2 - c1).norm() < R1 + R2 + 2 * Rh;
       const hydrate_ring::Ring ring = hydrate_ring::ring(c1, R1, c2, R2, Rh);
       if (!ring.exists) continue;
@@ -205,6 +208,7 @@ SeedingStats seed_hydrates(World& w, StateData& meta, int sand_group, int hydrat
     st.rings_seeded += seeded;
   }
   st.hydrates = w.particles.size() - first;
+  if (!w.clump_of.empty()) w.clump_of.resize(w.particles.size(), -1);  // hydrates are single bodies
   if (st.hydrates == 0)
     throw Error(ExitCode::bad_input, "seed: no hydrate of radius " + std::to_string(Rh) + " m (k = " + std::to_string(s.k) +
                                          ") fits: " + std::to_string(st.qualifying_pairs) +
@@ -247,6 +251,7 @@ std::size_t remove_pore_filling(World& w, StateData& meta, double delta) {
   };
   filter(p.x), filter(p.v), filter(p.f), filter(p.radius), filter(p.mass), filter(p.inv_mass);
   filter(p.material), filter(p.group), filter(p.omega), filter(p.torque), filter(p.inv_inertia);
+  filter(w.clump_of), filter(w.body_offset);  // only hydrates (never clump members) are removed
   Pairs& c = w.pairs;
   Pairs next;
   for (std::size_t q = 0; q < c.size(); ++q) {

@@ -59,6 +59,33 @@ TEST(Packing, SmallSampleReachesTargetStressAndPorosityBand) {
   EXPECT_EQ(r.sim.world.particles.size(), 200u);
 }
 
+TEST(Packing, ClumpedSampleHasTheRequestedPairingAndPorosity) {
+  PackingSettings s = small(3);
+  s.clump_fraction = 0.88;
+  s.has_target = true;
+  s.target_porosity = 0.45;
+  parallel::set_threads(2);
+  const PackingResult r = run_packing(std::string(HYDEM_SOURCE_DIR) + "/config/scenes/packing_clumped.yaml", {}, s, {}, true);
+  parallel::set_threads(0);
+  const World& w = r.sim.world;
+  EXPECT_EQ(w.clumps.size(), 88u);  // 176 of 200 spheres paired
+  EXPECT_NEAR(r.porosity, 0.45, 0.005);
+  std::size_t members = 0;
+  for (std::size_t c = 0; c < w.clumps.size(); ++c) {
+    ASSERT_EQ(w.clumps.start[c + 1] - w.clumps.start[c], 2u);
+    const Index a = w.clumps.member[w.clumps.start[c]], b = w.clumps.member[w.clumps.start[c] + 1];
+    EXPECT_LT(a, b);
+    // Members still touch (rigid body): distance = sum of radii, up to round-off.
+    Vec3 d = w.particles.x[b] - w.particles.x[a];
+    const Vec3 s3 = w.cell.inverse() * d;
+    d = w.cell.H * (s3 - s3.array().round().matrix());
+    EXPECT_NEAR(d.norm(), w.particles.radius[a] + w.particles.radius[b], 1e-12);
+    members += 2;
+  }
+  EXPECT_EQ(members, 176u);
+  EXPECT_LT(unbalanced_force_ratio(w), 1e-3);
+}
+
 TEST(Packing, DiametersAreUniformInTheRequestedRange) {
   const World gas = random_sand_gas(small(9), 0);
   double lo = 1, hi = 0, mean = 0;

@@ -1,7 +1,9 @@
 // Seeding on the fixture sample: contacts, overlaps, determinism, removal, bad input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
+#include <map>
 
 #include "core/error.hpp"
 #include "core/parallel.hpp"
@@ -137,6 +139,28 @@ TEST(Seeding, PoreFillingRemovalKeepsOnlyParticipatingHydrates) {
   }
   EXPECT_EQ(kept.w.particles.size(), all.w.particles.size() - kept.st.removed_pore_filling);
   EXPECT_LT(kept.st.saturation, all.st.saturation);
+}
+
+TEST(Seeding, NoHydratesAroundTheBondOfAClump) {
+  Seeded s = seed(0.2);  // clean: count hydrates whose parents we will pair into a clump
+  World w;
+  StateData meta = load_state(sample, w);
+  meta.group_names.push_back("hydrate");
+  // Bond the two grains of the most-seeded pair into a clump, then seed again.
+  std::map<std::pair<Index, Index>, int> per_pair;
+  for (const auto& h : s.meta.hydrates) ++per_pair[{h.parent_i, h.parent_j}];
+  const auto best = std::max_element(per_pair.begin(), per_pair.end(),
+                                     [](const auto& a, const auto& b) { return a.second < b.second; });
+  ASSERT_GT(best->second, 0);
+  w.clump_of.assign(w.particles.size(), -1);
+  w.clumps.add({best->first.first, best->first.second}, w.clump_of);
+  SeedingSettings set;
+  set.k = 0.2;
+  seed_hydrates(w, meta, 0, 1, set);
+  for (const auto& h : meta.hydrates)
+    EXPECT_FALSE(h.parent_i == best->first.first && h.parent_j == best->first.second);
+  EXPECT_EQ(w.clump_of.size(), w.particles.size());
+  EXPECT_LT(meta.hydrates.size(), s.meta.hydrates.size());
 }
 
 TEST(Seeding, BadInputIsRejected) {

@@ -10,9 +10,12 @@ sand:
   seed: 1                  # not given by the paper; one sample per density and stress
 packing:
   initial_porosity: 0.7    # "high porosity" random gas (paper 3.1 gives no value)
-densities:                 # name -> target porosity at the sample's stress (paper 3.1)
+densities:                 # name -> target porosity at the sample's stress (paper 3.1, 3.3.4)
   loose: 0.42
   dense: 0.37
+  clumped: 0.45            # two-sphere clumps make looser stable samples (paper 3.3.4)
+clump_fraction:            # density name -> fraction of spheres paired into clumps
+  clumped: 0.88            # "the major fraction (88 %) of sand spheres were bonded"
 triaxial:
   strain_rate: 25.0        # [1/s]; inertial number 2.6e-4. Not in the paper: chosen from
                            # the quasi-static study (docs/clean-sand.md): 25 vs 12.5 /s
@@ -36,8 +39,10 @@ figures:
   fig08: {density: loose, stress_mpa: 1, participation: 0.5, k: [0.15, 0.2, 0.25]}
   fig09:                   # sigma3 list not given by the paper: 0.5-4 MPa spans a decade
     {density: loose, stress_mpa: [0.5, 1, 2, 4], delta: 0.75, k: [0.15, 0.2, 0.25, 0.3, 0.35]}
-  fig10: {enabled: false, note: "clumped sand, issue 6"}
+  fig10:                   # Fig. 8 on clumped sand, plus clean clumped sand
+    {density: clumped, stress_mpa: 1, participation: 0.5, k: [0.15, 0.2, 0.25]}
   fig11:                   # rotation free vs locked; the paper finds relaxation largest for
                            # small hydrates at large strain, so the smallest k at delta 0.75
     {density: loose, stress_mpa: 1, k: 0.15, delta: 0.75}
-  fig12: {enabled: false, note: "Rowe plots of clumped samples, issue 6"}
+  fig12:                   # Rowe plots of the Fig. 10 hydrate runs (50 % and 0 % pore filling)
+    {density: clumped, stress_mpa: 1, participation: 0.5}

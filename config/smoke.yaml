@@ -5,7 +5,8 @@ threads: 1                 # two jobs side by side on the 2 CI cores
 build_dir: build
 sand: {count: 200, d_min: 1.5e-4, d_max: 2.5e-4, seed: 3}
 packing: {initial_porosity: 0.7}
-densities: {loose: 0.42, dense: 0.37}
+densities: {loose: 0.42, dense: 0.37, clumped: 0.45}
+clump_fraction: {clumped: 0.88}
 triaxial:
   strain_rate: 100.0
   end_strain: 0.015
@@ -22,8 +23,10 @@ figures:
   fig07: {density: loose, stress_mpa: 1, participation: 0.5, k: [0.2, 0.3], paper_delta: [0.63]}
   fig08: {density: loose, stress_mpa: 1, participation: 0.5, k: [0.2, 0.3]}
   fig09: {density: loose, stress_mpa: [0.5, 1, 2], delta: 0.75, k: [0.2]}
-  fig10: {enabled: false, note: "clumped sand, issue 6"}
+  fig10:                   # Fig. 8 on clumped sand, plus clean clumped sand
+    {density: clumped, stress_mpa: 1, participation: 0.5, k: [0.2, 0.3]}
   fig11:                   # rotation free vs locked; the paper finds relaxation largest for
                            # small hydrates at large strain, so the smallest k at delta 0.75
     {density: loose, stress_mpa: 1, k: 0.2, delta: 0.75}
-  fig12: {enabled: false, note: "Rowe plots of clumped samples, issue 6"}
+  fig12:                   # Rowe plots of the Fig. 10 hydrate runs (50 % and 0 % pore filling)
+    {density: clumped, stress_mpa: 1, participation: 0.5}

@@ -12,7 +12,7 @@ import pandas as pd
 ROOT = Path(__file__).resolve().parents[2]
 PRESET = "smoke-ci"
 RES = ROOT / "results" / PRESET
-FIGS = ["fig04", "fig05", "fig06", "fig07", "fig08", "fig09", "fig11"]
+FIGS = ["fig04", "fig05", "fig06", "fig07", "fig08", "fig09", "fig10", "fig11", "fig12"]
 
 
 def run_smoke():

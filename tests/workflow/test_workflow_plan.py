@@ -36,7 +36,7 @@ def test_paper_config_plans_every_enabled_figure_and_the_summary():
         assert jobs.get(fig) == 1, f"{fig} not planned: {jobs}"
     assert jobs.get("summary") == 1 and jobs.get("paper_vs_ours") == 1
     # 1300-grain samples: one per density/stress the figures need.
-    assert jobs["pack"] == 5
+    assert jobs["pack"] == 6
 
 
 def expected_triaxial(fig):
@@ -48,16 +48,19 @@ def expected_triaxial(fig):
         "fig07": lambda: len(f["k"]),
         "fig08": lambda: 2 * len(f["k"]),
         "fig09": lambda: len(f["stress_mpa"]) * (1 + len(f["k"])),
+        "fig10": lambda: 1 + 2 * len(f["k"]),
         "fig11": lambda: 3,
+        "fig12": lambda: 2 * len(PAPER["figures"]["fig10"]["k"]),
     }
     return count[fig]()
 
 
-@pytest.mark.parametrize("fig", ["fig04", "fig05", "fig06", "fig07", "fig08", "fig09", "fig11"])
+@pytest.mark.parametrize("fig", ["fig04", "fig05", "fig06", "fig07", "fig08", "fig09", "fig10", "fig11", "fig12"])
 def test_each_figure_target_pulls_in_only_its_runs(fig):
     jobs = planned_jobs(fig)
     assert jobs.get(fig) == 1
     assert jobs.get("triaxial", 0) == expected_triaxial(fig), jobs
+    # fig12 is drawn from fig10's runs, so fig10's own figure is not pulled in.
     others = [f for f in enabled(PAPER) if f != fig]
     assert not any(jobs.get(o) for o in others), jobs
     assert "summary" not in jobs

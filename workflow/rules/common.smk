@@ -43,10 +43,13 @@ def runs_for(name):
     if name == "fig07":
         s = sample_id(f["density"], f["stress_mpa"])
         return [(s, f"k{fmt(k)}_p{fmt(f['participation'])}") for k in f["k"]]
-    if name == "fig08":
+    if name in ("fig08", "fig10"):
         s = sample_id(f["density"], f["stress_mpa"])
         p = fmt(f["participation"])
-        return [(s, f"k{fmt(k)}_p{p}{pf}") for k in f["k"] for pf in ("", "_pf0")]
+        runs = [(s, f"k{fmt(k)}_p{p}{pf}") for k in f["k"] for pf in ("", "_pf0")]
+        return runs if name == "fig08" else [(s, "clean")] + runs
+    if name == "fig12":
+        return [r for r in runs_for("fig10") if r[1] != "clean"]
     if name == "fig09":
         runs = []
         for st in f["stress_mpa"]:
@@ -86,6 +89,10 @@ def series(run):
 
 def metrics(run):
     return f"{RES}/postprocess/metrics/{run[0]}/{run[1]}.csv"
+
+
+def clump_fraction(sample):
+    return config.get("clump_fraction", {}).get(sample.rsplit("_", 1)[0], 0.0)
 
 
 def sample_params(sample):

@@ -22,7 +22,7 @@ def fig_alpha(name):
 
 
 def fig_deltas(name):
-    if name in ("fig07", "fig08"):
+    if name in ("fig07", "fig08", "fig10"):
         p = fmt(FIG[name]["participation"])
         return [f"{RES}/seeding/{fig_sample(name)}/k{fmt(k)}_p{p}.delta" for k in FIG[name]["k"]]
     return []
@@ -147,3 +147,39 @@ rule fig11:
         f"{RES}/logs/figures/fig11.log",
     script:
         "../../paper_figures/fig11_rotation_lock.py"
+
+
+rule fig10:
+    input:
+        series=fig_runs("fig10"),
+        alpha=[],
+        deltas=fig_deltas("fig10"),
+    output:
+        png=f"{RES}/figures/fig10.png",
+        pdf=f"{RES}/figures/fig10.pdf",
+    params:
+        labels=fig_labels("fig10"),
+        spec=FIG["fig10"],
+        preset=PRESET,
+    log:
+        f"{RES}/logs/figures/fig10.log",
+    script:
+        "../../paper_figures/fig10_clumped_pore_filling.py"
+
+
+rule fig12:
+    input:
+        series=fig_runs("fig12"),
+        alpha=[],
+        deltas=fig_deltas("fig12"),
+    output:
+        png=f"{RES}/figures/fig12.png",
+        pdf=f"{RES}/figures/fig12.pdf",
+    params:
+        labels=fig_labels("fig12"),
+        spec=FIG["fig12"],
+        preset=PRESET,
+    log:
+        f"{RES}/logs/figures/fig12.log",
+    script:
+        "../../paper_figures/fig12_rowe.py"

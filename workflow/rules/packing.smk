@@ -1,7 +1,8 @@
 rule pack:
     input:
         hydem=ancient(HYDEM),
-        scene="config/scenes/packing.yaml",
+        scene=lambda w: ("config/scenes/packing_clumped.yaml" if clump_fraction(w.sample) > 0
+                         else "config/scenes/packing.yaml"),
     output:
         state=f"{RES}/packing/{{sample}}.h5",
         path=f"{RES}/packing/{{sample}}.csv",
@@ -15,8 +16,10 @@ rule pack:
         stress=lambda w: sample_params(w.sample)[1],
         sand=config["sand"],
         initial=config["packing"]["initial_porosity"],
+        clumps=lambda w: clump_fraction(w.sample),
     shell:
         "{input.hydem} pack --scene {input.scene} --count {params.sand[count]} "
         "--d-min {params.sand[d_min]} --d-max {params.sand[d_max]} --seed {params.sand[seed]} "
         "--porosity {params.porosity} --stress {params.stress} --initial-porosity {params.initial} "
+        "--clump-fraction {params.clumps} "
         "--threads {threads} --overwrite --out {output.state} --series {output.path} > {log} 2>&1"

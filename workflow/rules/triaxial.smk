@@ -9,13 +9,16 @@ def triaxial_inputs(w):
     if not m:
         raise ValueError(f"triaxial: variant '{w.variant}' is not clean | k<K>_d<DELTA>[_lock] | k<K>_p<P>[_pf0][_lock]")
     ins = {"hydem": ancient(HYDEM)}
+    clumped = "_clumped" if clump_fraction(w.sample) > 0 else ""
     if m.group(1) == "clean":
         ins["state"] = f"{RES}/packing/{w.sample}.h5"
-        ins["scene"] = "config/scenes/triaxial.yaml"
+        ins["scene"] = f"config/scenes/triaxial{clumped}.yaml"
         return ins
     k = m.group("k")
+    if m.group("lock") and clumped:
+        raise ValueError("triaxial: the rotation lock on clumped samples has no scene yet")
     ins["scene"] = ("config/scenes/triaxial_hydrate_locked.yaml" if m.group("lock")
-                    else "config/scenes/triaxial_hydrate.yaml")
+                    else f"config/scenes/triaxial_hydrate{clumped}.yaml")
     if m.group("d") is not None:
         ins["state"] = f"{RES}/seeding/{w.sample}/k{k}.h5"
     else:

@@ -29,6 +29,9 @@ properties:
   densities:
     type: object
     additionalProperties: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+  clump_fraction:
+    type: object
+    additionalProperties: {type: number, minimum: 0, maximum: 1}
   triaxial:
     type: object
     additionalProperties: false
@@ -47,7 +50,7 @@ properties:
   figures:
     type: object
     additionalProperties: false
-    required: [fig04, fig05, fig06, fig07, fig08, fig09, fig11]
+    required: [fig04, fig05, fig06, fig07, fig08, fig09, fig10, fig11, fig12]
     properties:
       fig04:
         type: object
@@ -100,7 +103,7 @@ properties:
           stress_mpa: {type: array, items: {$ref: "#/definitions/pos"}, minItems: 2}
           k: {$ref: "#/definitions/klist"}
           delta: {type: number, minimum: 0}
-      fig10: &later {type: object, properties: {enabled: {type: boolean}, note: {type: string}}}
+      fig10: *participation
       fig11:
         type: object
         additionalProperties: false
@@ -112,4 +115,12 @@ properties:
           stress_mpa: {$ref: "#/definitions/pos"}
           k: {type: number, exclusiveMinimum: 0}
           delta: {type: number, minimum: 0}
-      fig12: *later
+      fig12:
+        type: object
+        additionalProperties: false
+        required: [density, stress_mpa, participation]
+        properties:
+          enabled: {type: boolean}
+          density: {$ref: "#/definitions/density"}
+          stress_mpa: {$ref: "#/definitions/pos"}
+          participation: {type: number, exclusiveMinimum: 0, maximum: 1}

@@ -83,6 +83,16 @@ def main(sm):
         diffs = [abs(b.stiffness_E01 - a.stiffness_E01) / a.stiffness_E01 for a, b in rows8]
         lines.append(f"| removing pore-filling hydrates leaves the small-strain stiffness similar | E_0.1 changes "
                      f"{', '.join(f'{100 * x:.1f} %' for x in diffs)} | {'yes' if max(diffs) < 0.2 else 'no'} (within 20 %) |")
+    f10 = F.get("fig10", {})
+    if f10.get("enabled", True) and "k" in f10:
+        s10 = f"{f10['density']}_{fmt(f10['stress_mpa'])}MPa"
+        p10 = fmt(f10["participation"])
+        rows10 = [run(s10, f"k{fmt(k)}_p{p10}{pf}") for k in f10["k"] for pf in ("", "_pf0")]
+        if all(r is not None for r in rows10):
+            e = [r.stiffness_E01 for r in rows10]
+            spread = (max(e) - min(e)) / (sum(e) / len(e))
+            lines.append(f"| clumped sand, P = 50 %: initial stiffness indifferent to (k, δ) and pore filling | E_0.1 spread "
+                         f"{100 * spread:.1f} % over {len(e)} runs | {'yes' if spread < 0.2 else 'no'} (within 20 %) |")
     f11 = F.get("fig11", {})
     if f11.get("enabled", True) and "k" in f11:
         s11 = f"{f11['density']}_{fmt(f11['stress_mpa'])}MPa"

@@ -16,7 +16,8 @@ gtest_discover_tests(hydem_tests DISCOVERY_TIMEOUT 60)
 
 # Protocol tests: they share one small packed sample, made once by a CTest fixture.
 set(HYDEM_TEST_DATA ${CMAKE_BINARY_DIR}/test_data)
-file(GLOB HYDEM_PROTOCOL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/protocols/*.cpp)
+file(GLOB HYDEM_PROTOCOL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/protocols/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/stability/*.cpp)
 add_executable(hydem_protocol_tests ${HYDEM_PROTOCOL_TEST_SOURCES})
 target_include_directories(hydem_protocol_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hydem_protocol_tests PRIVATE solver GTest::gtest_main)

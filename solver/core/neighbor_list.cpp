@@ -206,6 +206,7 @@ void NeighborList::rebuild(Particles& p, const PeriodicCell& cell, Pairs& pairs,
   next.ft.assign(total, Vec3::Zero());
   next.normal.assign(total, Vec3::Zero());
   next.fn.assign(total, 0.0);
+  next.force.assign(total, Vec3::Zero());
   {
     std::size_t a = 0;
     const std::size_t na = pairs.size();
@@ -217,9 +218,16 @@ void NeighborList::rebuild(Particles& p, const PeriodicCell& cell, Pairs& pairs,
         next.ft[q] = pairs.ft[a];
         next.normal[q] = pairs.normal[a];
         next.fn[q] = pairs.fn[a];  // the kernel's "touched last step" marker
+        next.force[q] = pairs.force[a];  // last forces: observables of a fresh list stay valid
       }
     }
   }
+  // Branch vectors of the new list (observables may be read before the next force step).
+  next.branch.resize(total);
+  parallel::for_range(total, parallel::pair_grain, [&](std::size_t b, std::size_t e) {
+    for (std::size_t q = b; q < e; ++q)
+      next.branch[q] = p.x[next.j[q]] + H * next.shift[q].cast<double>() - p.x[next.i[q]];
+  });
   pairs = std::move(next);
   finish_pairs(n, pairs, with_torques);
 

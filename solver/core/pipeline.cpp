@@ -35,6 +35,16 @@ void Pipeline::step(World& w) {
     const auto t0 = clock::now();
     stages_[k]->run(w);
     seconds_[k] += std::chrono::duration<double>(clock::now() - t0).count();
+    // Guards at the end of the force and integrate phases (cheap: one pass over particles).
+    if (!guards.enabled) continue;
+    const bool phase_end = k + 1 == stages_.size() || stages_[k + 1]->phase() != stages_[k]->phase();
+    if (!phase_end) continue;
+    if (stages_[k]->phase() == Phase::force) {
+      check_forces_finite(w, stages_[k]->name());
+      if (guards.every > 0 && w.step % static_cast<std::uint64_t>(guards.every) == 0) check_overlaps(w, guards);
+    } else if (stages_[k]->phase() == Phase::integrate) {
+      check_motion_finite(w, stages_[k]->name());
+    }
   }
   w.time += w.dt;
   ++w.step;

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/guards.hpp"
 #include "core/stage.hpp"
 
 namespace hydem {
@@ -27,6 +28,8 @@ class Pipeline {
   // Accumulated wall time per stage [s], same order as stage_names().
   const std::vector<double>& stage_seconds() const { return seconds_; }
   void reset_timers();
+
+  GuardSettings guards;
 
  private:
   std::vector<std::unique_ptr<Stage>> stages_;

@@ -133,6 +133,7 @@ Pipeline assemble(const Scene& scene, World& w, const AssembleOptions& opt) {
   }
 
   Pipeline pipe;
+  pipe.guards = scene.guards;
   // Table order within a phase: the file's order never changes the step.
   for (const auto& row : effect_table()) {
     if (!scene.declares(row.name)) continue;

@@ -131,6 +131,12 @@ Scene parse_scene(const std::string& yaml_text, const std::string& label, const 
     throw input_error(label, "timestep.dt", "is required when timestep.method is fixed (allowed: (0, inf))");
   ts.finish();
 
+  Params gd = top.child("guards");
+  s.guards.enabled = gd.flag("enabled", true);
+  s.guards.max_overlap = gd.number("max_overlap", 0.1, 0, 1, true);
+  s.guards.every = static_cast<int>(gd.integer("every", 10, 0, 1000000));
+  gd.finish();
+
   top.finish();
   return s;
 }

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/guards.hpp"
 #include "core/materials.hpp"
 #include "core/time_step.hpp"
 
@@ -22,6 +23,7 @@ struct Scene {
   MaterialTable table;
   std::vector<EffectDecl> effects;  // as declared
   TimeStepSettings timestep;
+  GuardSettings guards;
   YAML::Node root;                  // resolved tree (after overrides)
 
   bool declares(const std::string& effect) const;

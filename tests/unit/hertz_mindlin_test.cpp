@@ -44,6 +44,16 @@ TEST(HertzMindlin, EffectiveModuliFollowTheDocumentedForms) {
   EXPECT_EQ(c.friction, 0.3);
 }
 
+TEST(HertzMindlin, HydrateFrictionAboveTheSandsActsAsTheSandsOnSandHydrateContacts) {
+  const Material sand{"sand", 3.0e10, 0.27, 2600, 0.75};
+  for (double delta : {0.75, 1.0, 2.0}) {
+    const Material hyd{"hydrate", 3.3e9, 0.317, 900, delta};
+    EXPECT_EQ(hertz_mindlin::combine(sand, hyd).friction, 0.75);
+    EXPECT_EQ(hertz_mindlin::combine(hyd, sand).friction, 0.75);
+    EXPECT_EQ(hertz_mindlin::combine(hyd, hyd).friction, delta);  // hydrate-hydrate: their own
+  }
+}
+
 TEST(HertzMindlin, TangentialStiffnessIsMindlin) {
   // One step with a purely tangential relative velocity: F_t = k_t v dt.
   const double R = 1.0e-4, u = 1e-6;

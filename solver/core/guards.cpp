@@ -1,0 +1,68 @@
+#include "core/guards.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "core/error.hpp"
+#include "core/parallel.hpp"
+#include "core/world.hpp"
+
+namespace hydem {
+namespace {
+
+constexpr std::size_t none = std::numeric_limits<std::size_t>::max();
+
+template <class Bad>
+std::size_t first_bad(std::size_t n, Bad bad) {
+  return parallel::reduce(
+      n, none,
+      [&](std::size_t b, std::size_t e) {
+        for (std::size_t k = b; k < e; ++k)
+          if (bad(k)) return k;
+        return none;
+      },
+      [](std::size_t a, std::size_t b) { return std::min(a, b); });
+}
+
+bool finite(const Vec3& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
+
+[[noreturn]] void fail(const World& w, const std::string& stage, const std::string& what) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, " (dt %.4g s; a time step too large for the contacts is the usual cause)", w.dt);
+  throw Error(ExitCode::unstable, "numerical instability at step " + std::to_string(w.step) + " after stage '" + stage +
+                                      "': " + what + buf);
+}
+
+}  // namespace
+
+void check_forces_finite(const World& w, const std::string& stage) {
+  const Particles& p = w.particles;
+  const std::size_t k = first_bad(p.size(), [&](std::size_t i) { return !finite(p.f[i]); });
+  if (k != none) fail(w, stage, "particle " + std::to_string(k) + " has a non-finite force");
+}
+
+void check_motion_finite(const World& w, const std::string& stage) {
+  const Particles& p = w.particles;
+  const std::size_t k = first_bad(p.size(), [&](std::size_t i) { return !finite(p.x[i]) || !finite(p.v[i]); });
+  if (k != none) fail(w, stage, "particle " + std::to_string(k) + " has a non-finite position or velocity");
+}
+
+void check_overlaps(const World& w, const GuardSettings& s) {
+  const Pairs& c = w.pairs;
+  const Particles& p = w.particles;
+  const std::size_t q = first_bad(c.size(), [&](std::size_t i) {
+    if (c.fn[i] <= 0) return false;
+    const double ri = p.radius[c.i[i]], rj = p.radius[c.j[i]];
+    return (ri + rj - c.branch[i].norm()) > s.max_overlap * std::min(ri, rj);
+  });
+  if (q == none) return;
+  const double ri = p.radius[c.i[q]], rj = p.radius[c.j[q]];
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "particles %u and %u overlap by %.3g of the smaller radius (watchdog limit %.3g)",
+                c.i[q], c.j[q], (ri + rj - c.branch[q].norm()) / std::min(ri, rj), s.max_overlap);
+  fail(w, "contact_forces", buf);
+}
+
+}  // namespace hydem

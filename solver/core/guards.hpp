@@ -15,7 +15,7 @@ struct World;
 
 struct GuardSettings {
   bool enabled = true;
-  double max_overlap = 0.1;  // relative to the smaller radius of the pair
+  double max_overlap = 0.25; // relative to the smaller radius of the pair (see docs/robustness.md)
   int every = 10;            // steps between overlap checks
 };
 

@@ -46,3 +46,34 @@ figures:
     {density: loose, stress_mpa: 1, k: 0.15, delta: 0.75}
   fig12:                   # Rowe plots of the Fig. 10 hydrate runs (50 % and 0 % pore filling)
     {density: clumped, stress_mpa: 1, participation: 0.5}
+accuracy_cost:             # `snakemake --cores 2 accuracy_cost` (docs/accuracy-cost.md); not in `all`
+  sample: loose_1MPa       # loose sand at 1 MPa, the sample of Figs. 5-8
+  end_strain: 0.05         # the metrics need q up to 5 %; the paper's 15 % would triple every cost
+  record_every: 0.001
+  checkpoint_every: 0.01
+  reserve_cores: 2         # one run at a time, so wall times are not shared with a neighbor job
+  tolerance: {relative: 0.02, absolute: 0.002}   # "within tolerance" in the reading guide
+  cases:
+    clean: {variant: clean}
+    hydrate: {variant: k0.2_d0.63}   # the issue's hydrate case (delta = the paper's 50 % value)
+  defaults:                # the paper preset's triaxial settings (inertial 2.5e-4 = 24.5 /s)
+    {safety: 0.3, mass_scaling: 1, inertial: 2.5e-4, damping: 0.7, skin: 0.5, grains: 1300, threads: 2, seed: 1}
+  sweeps:
+    safety: [0.05, 0.1, 0.2, 0.3, 0.5, 0.7]
+    mass_scaling: [1, 3, 10, 30, 100]
+    inertial: [1.0e-5, 3.0e-5, 1.0e-4, 2.5e-4, 1.0e-3, 3.0e-3, 1.0e-2]
+    damping: [0.1, 0.3, 0.5, 0.7, 0.9]
+    skin: [0.2, 0.5, 1.0, 2.0]
+    grains: [650, 1300, 2600, 5200]
+    threads: [1, 2]
+  seeds: [1, 2, 3]         # per sample size, so sample-to-sample scatter is visible
+  reference:               # the most accurate setting of each sweep
+    safety: 0.05
+    mass_scaling: 1        # true hydrate mass
+    inertial: 1.0e-5       # slowest loading
+    damping: inertial=1.0e-5   # no damping value is "right"; local damping vanishes in the
+                               # quasi-static limit, so damping errors are measured against
+                               # the slowest-rate run
+    skin: 0.5              # skin only changes when the list is rebuilt (see docs)
+    grains: 5200           # largest sample, mean over seeds
+    threads: 1

@@ -30,3 +30,23 @@ figures:
     {density: loose, stress_mpa: 1, k: 0.2, delta: 0.75}
   fig12:                   # Rowe plots of the Fig. 10 hydrate runs (50 % and 0 % pore filling)
     {density: clumped, stress_mpa: 1, participation: 0.5}
+accuracy_cost:             # two-point mini sweeps so CI runs the study's rules end to end
+  sample: loose_1MPa
+  end_strain: 0.006
+  record_every: 0.001
+  checkpoint_every: 0.003
+  reserve_cores: 1
+  cases:
+    clean: {variant: clean}
+    hydrate: {variant: k0.2_d0.63}
+  defaults: {safety: 0.3, mass_scaling: 1, inertial: 1.0e-3, damping: 0.7, skin: 0.5, grains: 200, threads: 1, seed: 3}
+  sweeps:                  # every knob named: this file is merged over config/paper.yaml
+    safety: [0.15, 0.3]
+    mass_scaling: [1, 10]
+    inertial: []
+    damping: []
+    skin: [0.5, 1.0]
+    grains: [100, 200]
+    threads: []
+  seeds: [3, 4]
+  reference: {safety: 0.15, mass_scaling: 1, skin: 0.5, grains: 200}

@@ -36,8 +36,19 @@ gtest_discover_tests(hydem_protocol_tests DISCOVERY_TIMEOUT 60 PROPERTIES FIXTUR
 add_test(NAME workflow.plan
   COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_workflow_plan.py
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME workflow.accuracy_cost
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_accuracy_cost.py
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(workflow.accuracy_cost PROPERTIES TIMEOUT 600)
 add_test(NAME workflow.smoke_end_to_end
   COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_smoke_workflow.py
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(workflow.smoke_end_to_end PROPERTIES RUN_SERIAL TRUE TIMEOUT 1500)
 set_tests_properties(workflow.plan PROPERTIES TIMEOUT 600)
+
+# Table-driven bad-input sweep (issue 8): pytest over the hydem binary.
+add_test(NAME stability.bad_input
+  COMMAND ${CMAKE_COMMAND} -E env HYDEM=$<TARGET_FILE:hydem> HYDEM_SAMPLE=${HYDEM_TEST_DATA}/sample200.h5
+          /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/stability/test_bad_input.py
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(stability.bad_input PROPERTIES FIXTURES_REQUIRED sample200 TIMEOUT 600)

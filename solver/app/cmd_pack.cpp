@@ -16,6 +16,7 @@ std::function<int()> register_pack(CLI::App& app) {
   static PackingSettings s;
   static std::string scene = "config/scenes/packing.yaml", out, series;
   static double porosity = -1;
+  static CLI::Option* porosity_opt = nullptr;
   add_common(cmd, common);
   cmd->add_option("--scene", scene, "compaction scene (servo on x, y, z)");
   cmd->add_option("--out", out, "state file to write")->required();
@@ -25,7 +26,8 @@ std::function<int()> register_pack(CLI::App& app) {
   cmd->add_option("--d-max", s.d_max, "largest diameter [m]")->check(CLI::PositiveNumber);
   cmd->add_option("--seed", s.seed, "random seed");
   cmd->add_option("--stress", s.stress, "isotropic target stress sigma_iso [Pa], > 0");
-  cmd->add_option("--porosity", porosity, "target porosity after re-equilibration, in (0, 1)");
+  // Given or not is what matters (a negative value is an error, not "no target").
+  porosity_opt = cmd->add_option("--porosity", porosity, "target porosity after re-equilibration, in (0, 1)");
   cmd->add_option("--porosity-tolerance", s.porosity_tolerance, "accepted band around the target")
       ->check(CLI::Range(1e-5, 0.1));
   cmd->add_option("--initial-porosity", s.initial_porosity, "porosity of the random gas");
@@ -41,7 +43,7 @@ std::function<int()> register_pack(CLI::App& app) {
     if (!series.empty()) refuse_overwrite(series, common.overwrite);
     check_writable(out);
     apply_threads(common);
-    s.has_target = porosity >= 0;
+    s.has_target = porosity_opt->count() > 0;
     s.target_porosity = porosity;
     CsvSeries csv;
     if (!series.empty()) {

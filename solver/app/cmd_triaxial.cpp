@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "app/commands.hpp"
+#include "core/parallel.hpp"
 #include "io/atomic_output.hpp"
 #include "protocols/triaxial.hpp"
 
@@ -14,6 +15,7 @@ std::function<int()> register_triaxial(CLI::App& app) {
   static TriaxialSettings s;
   static TriaxialFiles f{"config/scenes/triaxial.yaml", "", "", ""};
   static bool resume = false;
+  static std::string timing;
   add_common(cmd, common);
   cmd->add_option("--scene", f.scene, "triaxial scene");
   cmd->add_option("--in", f.input, "state to test (e.g. from hydem pack)")->required();
@@ -25,6 +27,7 @@ std::function<int()> register_triaxial(CLI::App& app) {
   cmd->add_option("--record-every", s.record_every, "axial strain between records");
   cmd->add_option("--checkpoint-every", s.checkpoint_every, "axial strain between checkpoints");
   cmd->add_flag("--resume", resume, "continue from <out>.checkpoint.h5 if it exists");
+  cmd->add_option("--timing", timing, "CSV of wall time per pipeline stage, steps and particle-steps of this invocation");
   return [] {
     if (!resume || !std::filesystem::exists(f.checkpoint())) {
       refuse_overwrite(f.output, common.overwrite);
@@ -36,6 +39,7 @@ std::function<int()> register_triaxial(CLI::App& app) {
     if (!common.quiet)
       std::printf("triaxial done: %llu steps, %.1f s wall, I = %.3g%s\n", static_cast<unsigned long long>(r.steps),
                   r.wall_seconds, r.inertial_number, r.resumed ? " (resumed)" : "");
+    if (!timing.empty()) write_timing_csv(timing, r, parallel::threads());
     return 0;
   };
 }

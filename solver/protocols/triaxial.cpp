@@ -1,5 +1,6 @@
 #include "protocols/triaxial.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -157,6 +158,9 @@ TriaxialSummary run_triaxial(const TriaxialFiles& f, const std::vector<std::stri
   }
   progress.done();
   sum.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  sum.particles = w.particles.size();
+  const auto names = sim.pipeline.stage_names();
+  for (std::size_t k = 0; k < names.size(); ++k) sum.stage_seconds.emplace_back(names[k], sim.pipeline.stage_seconds()[k]);
   if (sum.interrupted) {
     csv.flush();
     throw Error(ExitCode::interrupted, "triaxial: interrupted; checkpoint " + f.checkpoint() +
@@ -172,6 +176,28 @@ TriaxialSummary run_triaxial(const TriaxialFiles& f, const std::vector<std::stri
   ck_xmf.replace(ck_xmf.size() - 3, 3, ".xmf");
   std::filesystem::remove(ck_xmf);
   return sum;
+}
+
+void write_timing_csv(const std::string& path, const TriaxialSummary& r, int threads) {
+  const std::string tmp = temporary_name(path);
+  {
+    std::FILE* out = std::fopen(tmp.c_str(), "w");
+    if (!out) throw Error(ExitCode::io, path + ": cannot write the timing file");
+    double staged = 0;
+    for (const auto& [name, sec] : r.stage_seconds) staged += sec;
+    const auto share = [&](double sec) { return r.wall_seconds > 0 ? sec / r.wall_seconds : 0.0; };
+    std::fprintf(out, "stage,seconds,share\n");
+    for (const auto& [name, sec] : r.stage_seconds) std::fprintf(out, "%s,%.6g,%.6g\n", name.c_str(), sec, share(sec));
+    // Records, checkpoints, guards and the loop itself.
+    const double other = std::max(0.0, r.wall_seconds - staged);
+    std::fprintf(out, "other,%.6g,%.6g\n", other, share(other));
+    std::fprintf(out, "total,%.6g,1\n", r.wall_seconds);
+    std::fprintf(out, "# steps %llu, particles %zu, particle_steps %.6g, threads %d, dt %.6g\n",
+                 static_cast<unsigned long long>(r.steps), r.particles,
+                 static_cast<double>(r.steps) * static_cast<double>(r.particles), threads, r.dt);
+    if (std::fclose(out) != 0) throw Error(ExitCode::io, path + ": cannot write the timing file");
+  }
+  commit_output(tmp, path);
 }
 
 }  // namespace hydem

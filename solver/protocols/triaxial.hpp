@@ -4,7 +4,9 @@
 // `record_every` of axial strain; checkpoints every `checkpoint_every` so a killed run
 // resumes (`resume`) and reproduces the uninterrupted CSV rows exactly.
 #pragma once
+#include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace hydem {
@@ -30,7 +32,14 @@ struct TriaxialSummary {
   double dt = 0;
   bool interrupted = false;
   bool resumed = false;
+  // Cost of this invocation (a resumed run counts only its own part).
+  std::size_t particles = 0;
+  std::vector<std::pair<std::string, double>> stage_seconds;  // pipeline order
 };
+
+// Writes the cost of a run as CSV (stage, seconds, share) plus totals; kept apart from
+// the state and series so those stay bit-reproducible.
+void write_timing_csv(const std::string& path, const TriaxialSummary& r, int threads);
 
 TriaxialSummary run_triaxial(const TriaxialFiles& files, const std::vector<std::string>& overrides,
                              const TriaxialSettings& s, bool resume, bool quiet, const std::string& command);

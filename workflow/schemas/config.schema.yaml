@@ -7,6 +7,28 @@ definitions:
   pos: {type: number, exclusiveMinimum: 0}
   klist: {type: array, items: {type: number, exclusiveMinimum: 0, maximum: 2}, minItems: 1}
   density: {type: string, pattern: "^[a-z]+$"}
+  reference:
+    type: object
+    additionalProperties: false
+    properties:
+      safety: {type: [number, string]}
+      mass_scaling: {type: [number, string]}
+      inertial: {type: [number, string]}
+      damping: {type: [number, string]}
+      skin: {type: [number, string]}
+      grains: {type: [number, string]}
+      threads: {type: [number, string]}
+  sweeps:
+    type: object
+    additionalProperties: false
+    properties:
+      safety: {type: array, items: {type: number, exclusiveMinimum: 0, maximum: 1}}
+      mass_scaling: {type: array, items: {type: number, minimum: 1}}
+      inertial: {type: array, items: {type: number, exclusiveMinimum: 0}}
+      damping: {type: array, items: {type: number, minimum: 0, exclusiveMaximum: 1}}
+      skin: {type: array, items: {type: number, exclusiveMinimum: 0}}
+      grains: {type: array, items: {type: integer, minimum: 2}}
+      threads: {type: array, items: {type: integer, minimum: 1, maximum: 256}}
 properties:
   preset: {type: string, pattern: "^[a-z0-9_-]+$"}
   threads: {type: integer, minimum: 1, maximum: 256}
@@ -44,6 +66,50 @@ properties:
       safety: {type: number, exclusiveMinimum: 0, maximum: 1}
       damping: {type: number, minimum: 0, exclusiveMaximum: 1}
       hydrate_mass_scaling: {type: number, minimum: 1}
+  accuracy_cost:
+    type: object
+    additionalProperties: false
+    required: [sample, end_strain, record_every, cases, defaults, sweeps, seeds, reference]
+    properties:
+      sample: {type: string, pattern: "^[a-z]+_[0-9.]+MPa$"}
+      end_strain: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+      record_every: {$ref: "#/definitions/pos"}
+      checkpoint_every: {$ref: "#/definitions/pos"}
+      reserve_cores: {type: integer, minimum: 1, maximum: 256}
+      tolerance:
+        type: object
+        additionalProperties: false
+        required: [relative, absolute]
+        properties:
+          relative: {$ref: "#/definitions/pos"}
+          absolute: {$ref: "#/definitions/pos"}
+      cases:
+        type: object
+        minProperties: 1
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [variant]
+          properties:
+            variant: {type: string, pattern: "^(clean|k[0-9.]+_d[0-9.]+)$"}
+            sweeps: {$ref: "#/definitions/sweeps"}
+            reference: {$ref: "#/definitions/reference"}
+      defaults:
+        type: object
+        additionalProperties: false
+        required: [safety, mass_scaling, inertial, damping, skin, grains, threads, seed]
+        properties:
+          safety: {type: number, exclusiveMinimum: 0, maximum: 1}
+          mass_scaling: {type: number, minimum: 1}
+          inertial: {$ref: "#/definitions/pos"}
+          damping: {type: number, minimum: 0, exclusiveMaximum: 1}
+          skin: {$ref: "#/definitions/pos"}
+          grains: {type: integer, minimum: 2}
+          threads: {type: integer, minimum: 1, maximum: 256}
+          seed: {type: integer, minimum: 0}
+      sweeps: {$ref: "#/definitions/sweeps"}
+      seeds: {type: array, items: {type: integer, minimum: 0}, minItems: 1}
+      reference: {$ref: "#/definitions/reference"}
   extra_runs:
     type: array
     items: {type: array, items: {type: string}, minItems: 2, maxItems: 2}

@@ -1,0 +1,69 @@
+"""Accuracy-cost figures (not a paper figure; issue 7): (1) error against wall time, one
+panel per metric, one line per knob, log axes, one marker style per case; (2) the
+per-stage wall-time breakdown of each case's default run."""
+import math
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "workflow" / "scripts"))
+from style import plt, save  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+from accuracy_cost import LABEL, METRICS, RELATIVE, read_timing  # noqa: E402
+
+KNOB_COLORS = dict(zip(["safety", "mass_scaling", "inertial", "damping", "skin", "grains", "threads"],
+                       plt.cm.tab10(np.arange(7))))
+CASE_MARKERS = ["o", "s", "^", "D"]
+FLOOR = 1e-6  # errors of exactly zero (bit-identical) are drawn here
+
+
+def error_panels(table, cases, png, pdf, preset):
+    fig, axes = plt.subplots(2, 3, figsize=(11, 6.5))
+    for ax, m in zip(axes.flat, METRICS):
+        for ci, case in enumerate(cases):
+            for knob, g in table[table["case"] == case].groupby("knob", sort=False):
+                g = g.sort_values("wall_s")
+                e = np.maximum(g[f"err_{m}"].to_numpy(dtype=float), FLOOR)
+                ax.plot(g["wall_s"], e, marker=CASE_MARKERS[ci % 4], ms=4, color=KNOB_COLORS[knob],
+                        ls="-" if ci == 0 else "--", label=f"{knob} ({case})")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.axhline(FLOOR, color="0.6", lw=0.6)
+        ax.set_xlabel("wall time [s]")
+        ax.set_ylabel(("relative" if m in RELATIVE else "absolute") + " error")
+        ax.set_title(LABEL[m])
+    axes.flat[0].legend(ncol=2, fontsize=6)
+    fig.suptitle(f"What accuracy costs in time ({preset}); errors of 0 (bit-identical) drawn at {FLOOR:g}")
+    fig.tight_layout()
+    save(fig, png, pdf)
+
+
+def stage_panel(timings, cases, png, pdf, preset):
+    fig, ax = plt.subplots(figsize=(7, 3.2))
+    for ci, (case, path) in enumerate(zip(cases, timings)):
+        stages, info = read_timing(path)
+        total = stages.pop("total")
+        left = 0.0
+        for k, (name, sec) in enumerate(stages.items()):
+            ax.barh(ci, sec / total, left=left, color=plt.cm.tab20(k % 20), edgecolor="w",
+                    label=name if ci == 0 else None)
+            if sec / total > 0.06:
+                ax.text(left + 0.5 * sec / total, ci, f"{100 * sec / total:.0f}%", ha="center", va="center", fontsize=7)
+            left += sec / total
+        ax.text(1.01, ci, f"{total:.3g} s, {info['particles']:.0f} particles,\n{info['steps']:.3g} steps, "
+                f"{info['threads']:.0f} thr", va="center", fontsize=7)
+    ax.set_yticks(range(len(cases)), [f"{c}\n(default)" for c in cases])
+    ax.set_xlim(0, 1)
+    ax.set_xlabel("share of wall time")
+    ax.legend(ncol=4, fontsize=6, loc="upper center", bbox_to_anchor=(0.5, -0.3))
+    ax.set_title(f"Per-stage wall time of the default runs ({preset})")
+    fig.tight_layout()
+    save(fig, png, pdf)
+
+
+if "snakemake" in globals():
+    sm = snakemake  # noqa: F821
+    table = pd.read_csv(sm.input.table)
+    error_panels(table, sm.params.cases, sm.output.png, sm.output.pdf, sm.params.preset)
+    stage_panel(sm.input.timing, sm.params.cases, sm.output.stages_png, sm.output.stages_pdf, sm.params.preset)

@@ -1,0 +1,128 @@
+"""The accuracy-cost study: the sweep config expands to the intended runs, the metrics and
+errors come out right on synthetic curves, and the workflow plans one job per run."""
+import copy
+import math
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+import yaml
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
+import accuracy_cost  # noqa: E402
+import accuracy_plan  # noqa: E402
+
+
+
+def merged(base, over):
+    """Snakemake's merge of --configfile over the Snakefile's configfile (recursive)."""
+    out = copy.deepcopy(base)
+    for k, v in over.items():
+        out[k] = merged(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
+    return out
+
+
+PAPER_ALL = yaml.safe_load((ROOT / "config/paper.yaml").read_text())
+PAPER = PAPER_ALL["accuracy_cost"]
+SMOKE = merged(PAPER_ALL, yaml.safe_load((ROOT / "config/smoke.yaml").read_text()))["accuracy_cost"]
+
+
+def test_paper_sweeps_expand_one_knob_at_a_time_with_shared_defaults():
+    pts = accuracy_plan.points(PAPER)
+    runs = accuracy_plan.runs(PAPER)
+    sw, seeds = PAPER["sweeps"], PAPER["seeds"]
+    per_case = {
+        "clean": sum(len(v) for k, v in sw.items() if k not in ("mass_scaling", "grains")) + len(sw["grains"]) * len(seeds),
+        "hydrate": sum(len(v) for k, v in sw.items() if k != "grains") + len(sw["grains"]) * len(seeds),
+    }
+    for case, n in per_case.items():
+        assert sum(p.case == case for p in pts) == n
+    # mass scaling only where there are hydrates
+    assert not [p for p in pts if p.case == "clean" and p.knob == "mass_scaling"]
+    # every sweep contains the defaults: they run once per case
+    for case in PAPER["cases"]:
+        ids = [r for c, r in runs if c == case]
+        assert ids.count("default") == 1 and len(ids) == len(set(ids))
+        knobs_with_default = {p.knob for p in pts if p.case == case and p.run == "default"}
+        assert knobs_with_default == {k for k in accuracy_plan.KNOBS if k != "mass_scaling" or case != "clean"}
+    # the defaults appear in every sweep of a case (6 knobs for clean, 7 with hydrates)
+    assert len(runs) == len(pts) - (6 - 1) - (7 - 1)
+
+
+def test_run_ids_round_trip_to_the_settings():
+    d = PAPER["defaults"]
+    for p in accuracy_plan.points(PAPER):
+        s = accuracy_plan.parse_run_id(p.run, d)
+        assert accuracy_plan.run_id(s, d) == p.run
+        assert math.isclose(float(s[p.knob]), p.value) and s["seed"] == p.seed
+        others = [k for k in accuracy_plan.KNOBS if k != p.knob]
+        assert all(float(s[k]) == float(d[k]) for k in others)
+    with pytest.raises(ValueError, match="unknown setting"):
+        accuracy_plan.parse_run_id("xyz0.1", d)
+
+
+def test_validation_names_the_key_of_a_bad_reference_or_knob():
+    bad = copy.deepcopy(PAPER)
+    bad["reference"]["safety"] = 0.01
+    assert any("accuracy_cost.reference.safety" in e for e in accuracy_plan.validate(bad))
+    bad = copy.deepcopy(PAPER)
+    bad["sweeps"]["dt"] = [1]
+    assert any("accuracy_cost.sweeps.dt" in e for e in accuracy_plan.validate(bad))
+    assert accuracy_plan.validate(PAPER) == [] and accuracy_plan.validate(SMOKE) == []
+
+
+def synthetic_curve(scale=1.0, dil=0.3):
+    """q rises linearly with E = 100 MPa to 1 MPa at 1 %, then stays; eps_v compacts to
+    0.1 % at 1 % and then dilates at rate `dil`."""
+    ea = np.linspace(0.0, 0.06, 61)
+    q = scale * np.where(ea < 0.01, 1e8 * ea, 1e6)
+    ev = np.where(ea < 0.01, 0.1 * ea, 0.001 - dil * (ea - 0.01))
+    return pd.DataFrame({"eps_a": ea, "eps_v": ev, "q": q})
+
+
+def test_metrics_of_a_synthetic_curve_are_the_known_values():
+    m = accuracy_cost.curve_metrics(synthetic_curve())
+    assert m["peak_q"] == pytest.approx(1e6)
+    assert m["q_1pct"] == pytest.approx(1e6)
+    assert m["q_5pct"] == pytest.approx(1e6)
+    assert m["E01"] == pytest.approx(1e8)
+    assert m["max_dilatancy"] == pytest.approx(0.3)
+    assert m["eps_v_end"] == pytest.approx(0.001 - 0.3 * 0.05)
+    short = accuracy_cost.curve_metrics(synthetic_curve().iloc[:30])  # to 2.9 %
+    assert math.isnan(short["q_5pct"]) and not math.isnan(short["q_1pct"])
+
+
+def test_errors_are_relative_for_stresses_absolute_for_strains_and_seeds_give_scatter():
+    sec = {"cases": {"c": {"variant": "clean"}}, "reference": {"safety": 0.1, "grains": 200}}
+    rows = []
+    for value, scale, dil in ((0.1, 1.0, 0.3), (0.3, 1.05, 0.32)):
+        rows.append({"case": "c", "knob": "safety", "value": value, "seed": 1, "run": f"sf{value}",
+                     **accuracy_cost.curve_metrics(synthetic_curve(scale, dil)), "wall_s": 1 / value,
+                     "steps": 1, "particle_steps": 1})
+    for seed, scale in ((1, 0.9), (2, 1.1)):
+        rows.append({"case": "c", "knob": "grains", "value": 200, "seed": seed, "run": f"s{seed}",
+                     **accuracy_cost.curve_metrics(synthetic_curve(scale)), "wall_s": 1, "steps": 1, "particle_steps": 1})
+    agg = accuracy_cost.with_errors(pd.DataFrame(rows), sec)
+    ref = agg[(agg["knob"] == "safety") & (agg["value"] == 0.1)].iloc[0]
+    fast = agg[(agg["knob"] == "safety") & (agg["value"] == 0.3)].iloc[0]
+    assert ref["reference"] and ref["err_peak_q"] == 0
+    assert fast["err_peak_q"] == pytest.approx(0.05) and fast["err_E01"] == pytest.approx(0.05)
+    assert fast["err_max_dilatancy"] == pytest.approx(0.02)
+    assert fast["err_eps_v_end"] == pytest.approx(0.02 * 0.05)
+    g = agg[agg["knob"] == "grains"].iloc[0]
+    assert g["runs"] == 2 and g["peak_q"] == pytest.approx(1e6)
+    assert g["scatter_peak_q"] == pytest.approx(np.std([0.9, 1.1], ddof=1))
+
+
+def test_the_workflow_plans_one_job_per_study_run():
+    for cfg, sec in (("config/paper.yaml", PAPER), ("config/smoke.yaml", SMOKE)):
+        r = subprocess.run(["snakemake", "-n", "--cores", "2", "--configfile", cfg, "--config", "preset=plan-test",
+                            "--", "accuracy_cost"], cwd=ROOT, capture_output=True, text=True)
+        assert r.returncode == 0, r.stdout + r.stderr
+        m = re.search(r"^accuracy_run\s+(\d+)", r.stdout, re.M)
+        assert m and int(m.group(1)) == len(accuracy_plan.runs(sec)), r.stdout

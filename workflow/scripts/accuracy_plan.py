@@ -1,0 +1,135 @@
+"""The accuracy-cost study as a list of runs (pure Python: the Snakefile and the tests use it).
+
+The `accuracy_cost` config section sweeps one knob at a time around `defaults`:
+  safety        time-step safety factor on the Rayleigh time
+  mass_scaling  hydrate mass scaling factor (cases with hydrates only; 1 = off)
+  inertial      inertial number I; the strain rate is I / (d_mean sqrt(rho / sigma3))
+  damping       local damping coefficient
+  skin          neighbor-list skin (x smallest radius)
+  grains        sample size, one run per seed in `seeds`
+  threads       worker threads
+A run is named by its settings that differ from the defaults ("default" when none do), so
+a point shared by several sweeps (the defaults above all) runs once.
+"""
+import re
+from dataclasses import dataclass
+
+KNOBS = ("safety", "mass_scaling", "inertial", "damping", "skin", "grains", "threads")
+SETTINGS = KNOBS + ("seed",)
+# What each knob changes in the run's command line (documented in config/README.md).
+HYDRATE_ONLY = {"mass_scaling"}
+# Short tokens of run ids (letters only, so "I1e-05" splits into token and number).
+TOKEN = {"safety": "sf", "mass_scaling": "ms", "inertial": "I", "damping": "damp", "skin": "skin",
+         "grains": "n", "threads": "t", "seed": "seed"}
+SETTING_OF = {t: k for k, t in TOKEN.items()}
+
+
+def fmt(x):
+    return f"{float(x):g}"
+
+
+@dataclass(frozen=True)
+class Point:
+    case: str
+    knob: str
+    value: float
+    seed: int
+    run: str  # run id
+
+
+def run_id(settings, defaults):
+    parts = [f"{TOKEN[k]}{fmt(settings[k])}" for k in SETTINGS if float(settings[k]) != float(defaults[k])]
+    return "_".join(parts) if parts else "default"
+
+
+def parse_run_id(rid, defaults):
+    """Inverse of run_id: the full settings of a run."""
+    s = dict(defaults)
+    if rid == "default":
+        return s
+    for part in rid.split("_"):
+        m = re.match(r"^([A-Za-z]+)([0-9].*)$", part)
+        if not m or m.group(1) not in SETTING_OF:
+            raise ValueError(f"accuracy_cost: run id '{rid}': unknown setting in '{part}'")
+        s[SETTING_OF[m.group(1)]] = float(m.group(2))
+    for k in ("grains", "seed", "threads"):
+        s[k] = int(s[k])
+    return s
+
+
+def case_variant(case_spec):
+    return case_spec["variant"] if isinstance(case_spec, dict) else case_spec
+
+
+def sweep_values(section, case, knob):
+    spec = section["cases"][case]
+    own = spec.get("sweeps", {}) if isinstance(spec, dict) else {}
+    return own.get(knob, section["sweeps"].get(knob, []))
+
+
+def points(section):
+    """Every (case, knob, value, seed) of the study with its run id, in a fixed order."""
+    d = section["defaults"]
+    out = []
+    for case in section["cases"]:
+        hydrates = case_variant(section["cases"][case]) != "clean"
+        for knob in KNOBS:
+            if knob in HYDRATE_ONLY and not hydrates:
+                continue
+            for v in sweep_values(section, case, knob):
+                seeds = section["seeds"] if knob == "grains" else [d["seed"]]
+                for seed in seeds:
+                    s = dict(d, **{knob: v, "seed": seed})
+                    out.append(Point(case, knob, float(v), int(seed), run_id(s, d)))
+    return out
+
+
+def runs(section):
+    """Unique (case, run id) pairs in a fixed order."""
+    seen, out = set(), []
+    for p in points(section):
+        if (p.case, p.run) not in seen:
+            seen.add((p.case, p.run))
+            out.append((p.case, p.run))
+    return out
+
+
+def reference(section, case, knob):
+    """The reference point(s) of a sweep: (knob, value). A reference written "knob=value"
+    points into another sweep (e.g. damping measured against the slowest-rate run)."""
+    spec = section["cases"][case]
+    own = spec.get("reference", {}) if isinstance(spec, dict) else {}
+    ref = own.get(knob, section["reference"].get(knob))
+    if isinstance(ref, str) and "=" in ref:
+        k, v = ref.split("=", 1)
+        return k.strip(), float(v)
+    return knob, float(ref)
+
+
+def validate(section):
+    """Errors naming the key; the schema checks types, this checks the cross-references."""
+    errs = []
+    for k in section["sweeps"]:
+        if k not in KNOBS:
+            errs.append(f"accuracy_cost.sweeps.{k}: unknown knob (allowed: {', '.join(KNOBS)})")
+    for k in KNOBS:
+        if k not in section["defaults"]:
+            errs.append(f"accuracy_cost.defaults.{k}: missing")
+    if "seed" not in section["defaults"]:
+        errs.append("accuracy_cost.defaults.seed: missing")
+    for case in section["cases"]:
+        hydrates = case_variant(section["cases"][case]) != "clean"
+        for knob in KNOBS:
+            vals = sweep_values(section, case, knob)
+            if not vals or (knob in HYDRATE_ONLY and not hydrates):
+                continue
+            spec = section["cases"][case]
+            own = spec.get("reference", {}) if isinstance(spec, dict) else {}
+            if knob not in section.get("reference", {}) and knob not in own:
+                errs.append(f"accuracy_cost.reference.{knob}: missing (the sweep needs a reference)")
+                continue
+            rk, rv = reference(section, case, knob)
+            if rv not in [float(x) for x in sweep_values(section, case, rk)]:
+                errs.append(f"accuracy_cost.reference.{knob}: {rk} = {fmt(rv)} is not a value of the "
+                            f"{rk} sweep of case '{case}'")
+    return errs

@@ -52,3 +52,8 @@ add_test(NAME stability.bad_input
           /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/stability/test_bad_input.py
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(stability.bad_input PROPERTIES FIXTURES_REQUIRED sample200 TIMEOUT 600)
+add_test(NAME stability.hard_cases
+  COMMAND ${CMAKE_COMMAND} -E env HYDEM=$<TARGET_FILE:hydem> HYDEM_SAMPLE=${HYDEM_TEST_DATA}/sample200.h5
+          /usr/bin/python3 -m pytest -q -s -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/stability/test_hard_cases.py
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(stability.hard_cases PROPERTIES FIXTURES_REQUIRED sample200 TIMEOUT 900)

@@ -21,7 +21,7 @@ struct Pairs {
 
   // Per-step results, written by the force kernel.
   Vec3Array force;             // total force on i (on j: the negative) [N]
-  Vec3Array branch;            // x_j + H n - x_i [m]
+  Vec3Array branch;            // x_j + H n - x_i [m]; current only where fn > 0
   std::vector<double> fn;      // normal force magnitude [N], 0 when not touching
   std::vector<double> kn;      // normal tangent stiffness dF_n/du_n [N/m]
   std::vector<std::uint8_t> sliding;  // 1 when |F_t| was capped at mu F_n

@@ -36,6 +36,9 @@ void gather_pair_forces(World& w) {
       for (Index s = c.offset[k]; s < c.offset[k + 1]; ++s) {
         const Index entry = c.incident[s];
         const Index q = entry & ~Pairs::j_side;
+        // Separated pairs carry exactly zero force and torque (fn = 0 implies both): skip
+        // their 24-byte force reads, most of the gather's traffic in hydrate scenes.
+        if (c.fn[q] == 0) continue;
         if (entry & Pairs::j_side) {
           f -= c.force[q];
           if (torques) t += c.torque_j[q];

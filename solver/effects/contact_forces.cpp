@@ -30,7 +30,6 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
     for (std::size_t q = b; q < e; ++q) {
       const Index i = c.i[q], j = c.j[q];
       const Vec3 d = p.x[j] + H * c.shift[q].cast<double>() - p.x[i];
-      c.branch[q] = d;
       const double ri = p.radius[i], rj = p.radius[j];
       const double sum_r = ri + rj;
       const double dist2 = d.squaredNorm();
@@ -53,6 +52,9 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
         }
         continue;
       }
+      // Branch vectors are read only where fn > 0 (stress, fabric, guards): writing them
+      // for separated pairs would double the kernel's memory traffic in hydrate scenes.
+      c.branch[q] = d;
       const double dist = std::sqrt(dist2);
       const Vec3 nrm = d / dist;
       const double overlap = sum_r - dist;

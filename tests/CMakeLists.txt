@@ -57,3 +57,8 @@ add_test(NAME stability.hard_cases
           /usr/bin/python3 -m pytest -q -s -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/stability/test_hard_cases.py
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(stability.hard_cases PROPERTIES FIXTURES_REQUIRED sample200 TIMEOUT 900)
+add_test(NAME stability.energy_ledger
+  COMMAND ${CMAKE_COMMAND} -E env HYDEM=$<TARGET_FILE:hydem> HYDEM_SAMPLE=${HYDEM_TEST_DATA}/sample200.h5
+          /usr/bin/python3 -m pytest -q -s -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/stability/test_energy_ledger.py
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(stability.energy_ledger PROPERTIES FIXTURES_REQUIRED sample200 TIMEOUT 900)

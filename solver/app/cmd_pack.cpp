@@ -48,13 +48,14 @@ std::function<int()> register_pack(CLI::App& app) {
     CsvSeries csv;
     if (!series.empty()) {
       std::vector<std::string> cols = {"trial", "compaction_friction"};
-      for (const auto& c : record_columns()) cols.push_back(c);
+      for (const auto& c : record_columns(World{})) cols.push_back(c);  // packing books no energy ledger
       csv = CsvSeries(series, cols);
     }
     const auto record = [&](int trial, double friction, const World& w) {
       if (!csv.open()) return;
       std::vector<double> row = {double(trial), friction};
-      for (double v : record_values(w)) row.push_back(v);
+      const auto values = record_values(w);
+      row.insert(row.end(), values.begin(), values.begin() + static_cast<long>(record_columns(World{}).size()));
       csv.row(row);
     };
     PackingResult r = run_packing(scene, common.overrides, s, record, common.quiet);

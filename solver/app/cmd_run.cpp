@@ -52,8 +52,8 @@ std::function<int()> register_run(CLI::App& app) {
     const std::uint64_t budget = steps ? steps : std::numeric_limits<std::uint64_t>::max();
     const std::uint64_t cadence = every ? every : std::max<std::uint64_t>(1, steps ? steps / 20 : 1000);
     CsvSeries csv;
-    if (!series.empty()) csv = CsvSeries(series, record_columns());
-    const auto& cols = record_columns();
+    if (!series.empty()) csv = CsvSeries(series, record_columns(w));
+    const auto& cols = record_columns(w);
     const auto col = [&](const char* name) {
       return static_cast<std::size_t>(std::find(cols.begin(), cols.end(), name) - cols.begin());
     };

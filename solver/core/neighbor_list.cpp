@@ -206,6 +206,7 @@ void NeighborList::rebuild(Particles& p, const PeriodicCell& cell, Pairs& pairs,
   next.ft.assign(total, Vec3::Zero());
   next.normal.assign(total, Vec3::Zero());
   next.fn.assign(total, 0.0);
+  next.kn.assign(total, 0.0);
   next.force.assign(total, Vec3::Zero());
   {
     std::size_t a = 0;
@@ -218,6 +219,7 @@ void NeighborList::rebuild(Particles& p, const PeriodicCell& cell, Pairs& pairs,
         next.ft[q] = pairs.ft[a];
         next.normal[q] = pairs.normal[a];
         next.fn[q] = pairs.fn[a];  // the kernel's "touched last step" marker
+        next.kn[q] = a < pairs.kn.size() ? pairs.kn[a] : 0.0;  // a loaded list may have no kn yet
         next.force[q] = pairs.force[a];  // last forces: observables of a fresh list stay valid
       }
     }

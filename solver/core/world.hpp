@@ -6,6 +6,7 @@
 
 #include "core/clumps.hpp"
 #include "core/contacts.hpp"
+#include "core/energy_ledger.hpp"
 #include "core/materials.hpp"
 #include "core/neighbor_list.hpp"
 #include "core/particles.hpp"
@@ -47,6 +48,9 @@ struct World {
 
   // Per-material inertial mass factor (mass scaling effect; 1 = none).
   std::vector<double> mass_scale;
+
+  // Energy bookkeeping, active only when the scene declares the energy_ledger effect.
+  EnergyLedger ledger;
 };
 
 // Fills mass from radius and material density, and inverse inertial mass with the

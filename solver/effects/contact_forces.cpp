@@ -26,6 +26,8 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
   const Mat3 L = w.cell.L;
   const double dt = w.dt;
   const std::size_t n_mat = w.table.materials.size();
+  double* const loss = w.ledger.active && Friction ? w.ledger.friction_loss.data() : nullptr;
+  double* const spring = w.ledger.active && Friction ? w.ledger.pair_spring_change.data() : nullptr;
   parallel::for_range(c.size(), parallel::pair_grain, [&](std::size_t b, std::size_t e) {
     for (std::size_t q = b; q < e; ++q) {
       const Index i = c.i[q], j = c.j[q];
@@ -38,6 +40,10 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
         // skipping the writes keeps the kernel's memory traffic for listed-but-apart
         // pairs (most pairs in hydrate scenes) to reads only.
         if (c.fn[q] == 0) continue;
+        if constexpr (Friction)
+          if (spring && c.kn[q] > 0)  // the opening contact drops its spring energy
+            spring[q] = -0.5 * c.ft[q].squaredNorm() * table[p.material[i] * n_mat + p.material[j]].e_star /
+                        (4.0 * table[p.material[i] * n_mat + p.material[j]].g_star * c.kn[q]);
         c.force[q].setZero();
         c.fn[q] = 0;
         c.kn[q] = 0;
@@ -62,6 +68,7 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
       const auto& pc = table[p.material[i] * n_mat + p.material[j]];
       const double a = std::sqrt(r_star * overlap);
       const double fn = 4.0 / 3.0 * pc.e_star * a * overlap;
+      const double kn_old = c.kn[q];
       c.fn[q] = fn;
       c.kn[q] = 2.0 * pc.e_star * a;
       Vec3 force = -fn * nrm;
@@ -85,11 +92,16 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
         if constexpr (Rotation) vrel -= (li * p.omega[i] + lj * p.omega[j]).cross(nrm);
         const Vec3 vt = vrel - vrel.dot(nrm) * nrm;
         const double kt = 8.0 * pc.g_star * a;
+        if (spring) {  // spring energy before this step's increment minus last step's
+          const double e_old = kn_old > 0 ? 0.5 * c.ft[q].squaredNorm() * pc.e_star / (4.0 * pc.g_star * kn_old) : 0.0;
+          spring[q] = 0.5 * ft.squaredNorm() / kt - e_old;
+        }
         ft += (kt * dt) * vt;
         const double cap = pc.friction * fn;
         const double ft2 = ft.squaredNorm();
         std::uint8_t slide = 0;
         if (ft2 > cap * cap) {
+          if (loss) loss[q] = (std::sqrt(ft2) - cap) * cap / kt;  // energy ledger: work lost to sliding
           ft *= ft2 > 0 ? cap / std::sqrt(ft2) : 0.0;
           slide = 1;
         }
@@ -127,6 +139,10 @@ std::vector<hertz_mindlin::PairConstants> ContactForces::pair_table(const World&
 void ContactForces::setup(World& w) { table_ = pair_table(w); }
 
 void ContactForces::evaluate(World& w, const std::vector<hertz_mindlin::PairConstants>& table) {
+  if (w.ledger.active && w.friction) {
+    w.ledger.friction_loss.resize(w.pairs.size(), 0.0);
+    w.ledger.pair_spring_change.resize(w.pairs.size(), 0.0);
+  }
   if (w.friction && w.rotation)
     pair_kernel<true, true>(w, table);
   else if (w.friction)

@@ -96,6 +96,9 @@ void save_state(const std::string& path, const World& w, const StateData& meta) 
     f.write("/contacts/ft", flatten(c.ft), 3);
     f.write("/contacts/normal", flatten(c.normal), 3);
     f.write("/contacts/fn", c.fn);  // > 0: touching at save (the kernel relies on it)
+    // Last normal stiffness (the energy ledger's spring booking needs it); zeros for a
+    // list no force step has seen yet.
+    f.write("/contacts/kn", c.kn.size() == c.size() ? c.kn : std::vector<double>(c.size(), 0.0));
     // Derived (not needed to resume; convenient for analysis).
     f.write("/contacts/force", flatten(c.force), 3);
 
@@ -144,6 +147,16 @@ void save_state(const std::string& path, const World& w, const StateData& meta) 
     }
 
     f.group("/protocol");
+    if (w.ledger.active) {  // energy ledger accumulators, for an exact resume
+      const EnergyLedger& L = w.ledger;
+      f.group("/ledger");
+      f.attr("/ledger", "started", static_cast<std::int64_t>(L.started ? 1 : 0));
+      f.attr("/ledger", "boundary_work", L.boundary_work);
+      f.attr("/ledger", "friction_dissipation", L.friction_dissipation);
+      f.attr("/ledger", "damping_dissipation", L.damping_dissipation);
+      f.attr("/ledger", "spring_change", L.spring_change);
+      f.attr("/ledger", "start_energy", L.start_energy);
+    }
     for (const auto& [k, v] : meta.protocol) f.attr("/protocol", k, v);
 
     f.group("/provenance");
@@ -239,6 +252,7 @@ StateData load_state(const std::string& path, World& w, const std::vector<std::s
   c.ft = unflatten(f.read_f64("/contacts/ft", m, 3));
   c.normal = unflatten(f.read_f64("/contacts/normal", m, 3));
   c.fn = f.read_f64("/contacts/fn", m);
+  if (f.exists("/contacts/kn")) c.kn = f.read_f64("/contacts/kn", m);  // absent in older files: zeros
   // Last step's forces and branch vectors, so observables of a loaded state are those
   // of the saved step (the kernel recomputes both before they are used for motion).
   c.force = unflatten(f.read_f64("/contacts/force", m, 3));
@@ -264,6 +278,15 @@ StateData load_state(const std::string& path, World& w, const std::vector<std::s
         throw Error(ExitCode::bad_input, path + ": /hydrates row " + std::to_string(k) + " names a particle that does not exist");
       meta.hydrates.push_back({part[k], pi[k], pj[k], theta[k], ta[k]});
     }
+  }
+  if (f.exists("/ledger")) {  // values only: the scene's energy_ledger effect activates them on a resume
+    EnergyLedger& L = w.ledger;
+    L.started = f.attr_i64("/ledger", "started") != 0;
+    L.boundary_work = f.attr_f64("/ledger", "boundary_work");
+    L.friction_dissipation = f.attr_f64("/ledger", "friction_dissipation");
+    L.damping_dissipation = f.attr_f64("/ledger", "damping_dissipation");
+    L.spring_change = f.attr_f64("/ledger", "spring_change");
+    L.start_energy = f.attr_f64("/ledger", "start_energy");
   }
   if (f.exists("/clumps/X")) {
     Clumps& cl = w.clumps;

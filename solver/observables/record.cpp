@@ -8,11 +8,15 @@
 
 namespace hydem {
 
-const std::vector<std::string>& record_columns() {
-  static const std::vector<std::string> cols = {
+std::vector<std::string> record_columns(const World& w) {
+  std::vector<std::string> cols = {
       "step", "time", "eps_a", "eps_v", "eps_x", "eps_y", "eps_z", "sigma_xx", "sigma_yy", "sigma_zz",
       "q", "p", "stress_ratio", "phi_mob_deg", "porosity", "coordination", "sliding_fraction",
       "kinetic_energy", "unbalanced_force", "neighbor_builds", "z_sand_sand", "z_sand_hydrate", "hydrates_loaded"};
+  if (w.ledger.active)
+    for (const char* c : {"boundary_work", "elastic_energy", "ledger_kinetic_energy", "friction_dissipation",
+                          "damping_dissipation", "spring_change", "ledger_residual"})
+      cols.push_back(c);
   return cols;
 }
 
@@ -32,7 +36,7 @@ std::vector<double> record_values(const World& w) {
   std::size_t members = 0;
   for (auto c : w.clump_of) members += c >= 0;
   const double n = static_cast<double>(w.particles.size() - members + w.clumps.size());
-  return {static_cast<double>(w.step),
+  std::vector<double> row = {static_cast<double>(w.step),
           w.time,
           w.cell.axial_strain(),
           w.cell.volumetric_strain(),
@@ -55,6 +59,12 @@ std::vector<double> record_values(const World& w) {
           gc.n_sand ? 2.0 * static_cast<double>(gc.sand_sand) / static_cast<double>(gc.n_sand) : 0.0,
           gc.n_sand ? static_cast<double>(gc.sand_hydrate) / static_cast<double>(gc.n_sand) : 0.0,
           static_cast<double>(gc.hydrates_loaded)};
+  if (w.ledger.active) {
+    const EnergyLedger& L = w.ledger;
+    for (double v : {L.boundary_work, L.elastic, L.kinetic, L.friction_dissipation, L.damping_dissipation, L.spring_change, L.residual})
+      row.push_back(v);
+  }
+  return row;
 }
 
 }  // namespace hydem

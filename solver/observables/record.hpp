@@ -9,7 +9,8 @@ namespace hydem {
 
 struct World;
 
-const std::vector<std::string>& record_columns();
+// The energy-ledger columns follow when the scene declares the energy_ledger effect.
+std::vector<std::string> record_columns(const World& w);
 std::vector<double> record_values(const World& w);
 
 }  // namespace hydem

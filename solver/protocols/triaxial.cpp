@@ -57,8 +57,8 @@ void validate(const TriaxialSettings& s) {
 
 }  // namespace
 
-std::vector<std::string> triaxial_columns() {
-  std::vector<std::string> c = record_columns();
+std::vector<std::string> triaxial_columns(const World& w) {
+  std::vector<std::string> c = record_columns(w);
   c.push_back("record");
   return c;
 }
@@ -89,11 +89,11 @@ TriaxialSummary run_triaxial(const TriaxialFiles& f, const std::vector<std::stri
     next_checkpoint = static_cast<std::int64_t>(pm.at("next_checkpoint"));
     if (!f.series.empty()) {
       CsvSeries::truncate_partial(f.series, static_cast<long>(pm.at("csv_bytes")));
-      csv = CsvSeries(f.series, triaxial_columns(), true);
+      csv = CsvSeries(f.series, triaxial_columns(w), true);
     }
     sum.resumed = true;
   } else {
-    if (!f.series.empty()) csv = CsvSeries(f.series, triaxial_columns());
+    if (!f.series.empty()) csv = CsvSeries(f.series, triaxial_columns(w));
     w.cell.H0 = w.cell.H;  // strains from the start of the test
   }
 

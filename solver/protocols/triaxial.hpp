@@ -45,6 +45,7 @@ TriaxialSummary run_triaxial(const TriaxialFiles& files, const std::vector<std::
                              const TriaxialSettings& s, bool resume, bool quiet, const std::string& command);
 
 // Columns of the triaxial series (record columns + the protocol's own).
-std::vector<std::string> triaxial_columns();
+struct World;
+std::vector<std::string> triaxial_columns(const World& w);
 
 }  // namespace hydem

@@ -7,6 +7,7 @@
 #include "effects/cell_deformation.hpp"
 #include "effects/clump_dynamics.hpp"
 #include "effects/contact_forces.hpp"
+#include "effects/energy_accounting.hpp"
 #include "effects/local_damping.hpp"
 #include "effects/neighbor_update.hpp"
 #include "effects/rotation.hpp"
@@ -101,6 +102,10 @@ const std::vector<EffectRow>& effect_table() {
       {"cell_deformation", "cell", {}, "nothing",
        "homogeneous deformation H <- exp(L dt) H; optional initial velocity_gradient (3x3, 1/s)",
        make_cell_deformation},
+      {"energy_ledger", "cell", {"contact_forces", "translation", "cell_deformation"},
+       "per-pair sliding loss, per-particle damping force and torque",
+       "books boundary work, elastic and kinetic energy, friction and damping dissipation (series columns)",
+       [](Params&, World&) { return std::make_unique<EnergyAccounting>(); }},
   };
   return rows;
 }
@@ -125,6 +130,7 @@ Pipeline assemble(const Scene& scene, World& w, const AssembleOptions& opt) {
   w.table = scene.table;
   w.friction = false;
   w.rotation = false;
+  w.ledger.active = false;
   w.mass_scale.assign(w.table.materials.size(), 1.0);
   for (std::size_t k = 0; k < w.particles.size(); ++k) {
     if (w.particles.group[k] >= w.table.groups.size())

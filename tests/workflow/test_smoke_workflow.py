@@ -3,6 +3,7 @@ summary exist, summary numbers are finite and physical, and result files (states
 figures) are identical byte for byte between the two runs (wall times and logs excepted)."""
 import hashlib
 import math
+import re
 import shutil
 import subprocess
 from pathlib import Path
@@ -68,3 +69,42 @@ def test_smoke_workflow_end_to_end_and_reproducible():
     differ = [k for k in first if first[k] != second[k]]
     assert not differ, f"not reproducible: {differ}"
     shutil.rmtree(RES, ignore_errors=True)
+
+
+def test_a_killed_workflow_reruns_only_what_is_missing():
+    """SIGTERM in the middle of the fig05 target: finished outputs are kept, the rerun plans
+    only the missing jobs, and finishing it leaves the kept outputs untouched."""
+    import signal
+    import time
+
+    preset = "smoke-kill"
+    res = ROOT / "results" / preset
+    shutil.rmtree(res, ignore_errors=True)
+    cmd = ["snakemake", "--cores", "1", "--configfile", "config/smoke.yaml", "--config", f"preset={preset}", "--", "fig05"]
+    proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    first = res / "triaxial" / "loose_1MPa"
+    deadline = time.time() + 600
+    while time.time() < deadline and len(list(first.glob("*.csv"))) < 1:
+        time.sleep(0.2)
+    assert list(first.glob("*.csv")), "no triaxial run finished in time"
+    proc.send_signal(signal.SIGTERM)
+    proc.wait(timeout=120)
+    assert proc.returncode != 0
+    kept = {p: (p.stat().st_mtime_ns, hashlib.sha256(p.read_bytes()).hexdigest())
+            for p in res.rglob("*") if p.is_file() and "logs" not in p.parts and ".partial" not in p.name
+            and "checkpoint" not in p.name and p.suffix in (".h5", ".csv")}
+    assert any("packing" in str(p) for p in kept) and any("triaxial" in str(p) for p in kept)
+    subprocess.run(["snakemake", "--unlock", "--cores", "1", "--configfile", "config/smoke.yaml", "--config",
+                    f"preset={preset}"], cwd=ROOT, capture_output=True)
+    dry = subprocess.run(cmd[:1] + ["-n"] + cmd[1:], cwd=ROOT, capture_output=True, text=True)
+    assert dry.returncode == 0, dry.stdout + dry.stderr
+    planned = re.findall(r"^\s+output: (.*)$", dry.stdout, re.M)
+    planned_files = {f.strip() for line in planned for f in line.split(",")}
+    for p in kept:
+        assert str(p.relative_to(ROOT)) not in planned_files, f"{p} would be rebuilt"
+    done = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
+    assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
+    assert (res / "figures" / "fig05.png").is_file()
+    for p, (mtime, digest) in kept.items():
+        assert p.stat().st_mtime_ns == mtime and hashlib.sha256(p.read_bytes()).hexdigest() == digest, p
+    shutil.rmtree(res, ignore_errors=True)

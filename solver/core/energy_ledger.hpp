@@ -1,0 +1,50 @@
+// Energy ledger (the `energy_ledger` effect): the work the cell deformation puts into the
+// contacts, and where it goes. With W the boundary work, E_el the elastic energy stored in
+// the contacts, K the kinetic energy and D_f, D_d the friction and damping dissipation,
+//     W = (E_el + K) - (E_el + K)_start + D_f + D_d + residual,
+// and the residual measures how well the discrete scheme conserves energy.
+//  * W: per step, sum over touching pairs of force_i . (F - I) d, with F = H_new H_old^-1
+//    the step's affine map (the fluctuating part of the motion does work on the
+//    particles, which shows up in K);
+//  * E_el: Hertz 2/5 F_n delta plus the Mindlin spring |F_t|^2 / (2 k_t);
+//  * K: 1/2 m v(n-1/2).v(n+1/2) (and the spin analogue) with the inertial (scaled) mass:
+//    the leapfrog's own energy at whole steps;
+//  * D_f: per sliding contact (|F_t trial| - mu F_n) mu F_n / k_t;
+//  * D_d: the work of the local-damping force over the step's mid-step velocity;
+//  * S: the incremental Mindlin spring is not derived from a potential: when k_t changes
+//    with the overlap, or the contact plane turns, |F_t|^2/(2 k_t) changes without work,
+//    and a separating contact drops its spring. S books those changes, so that
+//    W = dE_el + dK + D_f + D_d - S + residual; the residual is then the scheme's own error.
+#pragma once
+#include <vector>
+
+#include "core/types.hpp"
+
+namespace hydem {
+
+struct EnergyLedger {
+  bool active = false;   // set by the effect; nothing below is touched otherwise
+  bool started = false;  // the first step of a run fixes the starting energy
+  double boundary_work = 0;         // [J], accumulated
+  double friction_dissipation = 0;  // [J], accumulated
+  double spring_change = 0;         // [J], accumulated (see below)
+  double damping_dissipation = 0;   // [J], accumulated
+  double start_energy = 0;          // E_el + K at the first step [J]
+  // Values of the last step (for records).
+  double elastic = 0, kinetic = 0, residual = 0;
+  Mat3 H_prev = Mat3::Identity();
+
+  // Per-step scratch, sized only while active.
+  std::vector<double> friction_loss;  // per pair: energy lost to sliding this step [J]
+  std::vector<double> pair_spring_change;  // per pair: change of |F_t|^2/(2 k_t) not done by work [J]
+  Vec3Array damping_force;            // per particle: local-damping force this step [N]
+  Vec3Array damping_torque;           // per particle: local-damping torque this step [N m]
+
+  void reset_accumulators() {
+    started = false;
+    boundary_work = friction_dissipation = damping_dissipation = spring_change = start_energy = 0;
+    elastic = kinetic = residual = 0;
+  }
+};
+
+}  // namespace hydem

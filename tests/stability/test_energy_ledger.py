@@ -1,0 +1,127 @@
+"""Energy ledger (issue 8): boundary work = elastic + kinetic + friction + damping
+dissipation - spring booking, closing within 1 % over a hydrate-bearing triaxial and to
+1e-6 in an undamped frictionless elastic box over 1e5 steps; it resumes exactly and exists
+only when a scene declares it."""
+import os
+import signal
+import subprocess
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+HYDEM = os.environ.get("HYDEM", str(ROOT / "build" / "hydem"))
+SAMPLE = os.environ.get("HYDEM_SAMPLE", str(ROOT / "build" / "test_data" / "sample200.h5"))
+SCENES = ROOT / "config" / "scenes"
+LEDGER = ["boundary_work", "elastic_energy", "ledger_kinetic_energy", "friction_dissipation",
+          "damping_dissipation", "spring_change", "ledger_residual"]
+
+
+def hydem(*args, check=True):
+    r = subprocess.run([HYDEM, *map(str, args)], capture_output=True, text=True, timeout=900)
+    if check:
+        assert r.returncode == 0, f"exit {r.returncode}: {r.stdout[-3000:]}{r.stderr[-3000:]}"
+    return r
+
+
+@pytest.fixture(scope="module")
+def seeded(tmp_path_factory):
+    if not Path(SAMPLE).is_file():
+        pytest.skip(f"{SAMPLE} missing (made by the CTest fixture fixture.pack_sample200)")
+    out = tmp_path_factory.mktemp("ledger") / "seeded.h5"
+    hydem("seed", "--quiet", "--in", SAMPLE, "--k", 0.2, "--out", out)
+    return out
+
+
+def hydrate_triaxial(tmp, seeded, name, extra=()):
+    out, csv = tmp / f"{name}.h5", tmp / f"{name}.csv"
+    hydem("triaxial", "--quiet", "--scene", SCENES / "triaxial_hydrate.yaml", "--in", seeded, "--out", out,
+          "--series", csv, "--strain-rate", 100, "--end-strain", 0.01, "--record-every", 0.001,
+          "--checkpoint-every", 0.002, "--set", "effects.energy_ledger={}", "--set", "materials.hydrate.friction=0.63",
+          *extra)
+    return out, csv
+
+
+def test_ledger_closes_within_one_percent_over_a_hydrate_triaxial(tmp_path, seeded):
+    _, csv = hydrate_triaxial(tmp_path, seeded, "h")
+    s = pd.read_csv(csv)
+    later = s[s["eps_a"] >= 0.001]
+    assert len(later) >= 9
+    W = later["boundary_work"]
+    assert (W > 0).all() and W.is_monotonic_increasing
+    assert (later["friction_dissipation"] > 0).all() and (later["damping_dissipation"] > 0).all()
+    rel = (later["ledger_residual"].abs() / W).max()
+    print(f"hydrate triaxial: max |residual| / W = {rel:.3g}; at 1 %: friction {later['friction_dissipation'].iloc[-1] / W.iloc[-1]:.3f} W, "
+          f"damping {later['damping_dissipation'].iloc[-1] / W.iloc[-1]:.3f} W, spring booking {later['spring_change'].iloc[-1] / W.iloc[-1]:.4f} W")
+    assert rel < 0.01
+
+
+def test_ledger_closes_to_1e6_in_an_undamped_frictionless_elastic_box(tmp_path):
+    if not Path(SAMPLE).is_file():
+        pytest.skip("no sample")
+    # The 1 MPa sample, friction and damping removed, the cell squeezed at a constant
+    # rate: boundary work goes only into elastic and kinetic energy. The leapfrog's energy
+    # error is O(dt^2): safety 0.01 of the Rayleigh time (measured: 0.3 -> 9e-4,
+    # 0.1 -> 3e-5, 0.03 -> 2e-6).
+    scene = tmp_path / "elastic_box.yaml"
+    scene.write_text("""
+materials:
+  sand: {shear_modulus: 3.0e10, poisson: 0.27, density: 2600, friction: 0.0}
+groups:
+  sand: {material: sand}
+effects:
+  neighbor_list:    {skin: 0.5}
+  contact_forces:   {}
+  translation:      {}
+  cell_deformation: {velocity_gradient: [[0, 0, 0], [0, 0, 0], [0, 0, -2.0]]}
+  energy_ledger:    {}
+timestep: {method: rayleigh, safety: 0.01}
+""")
+    csv = tmp_path / "box.csv"
+    hydem("run", "--quiet", "--scene", scene, "--in", SAMPLE, "--out", tmp_path / "box.h5", "--steps", 100000,
+          "--series", csv, "--every", 10000)
+    s = pd.read_csv(csv)
+    assert (s["friction_dissipation"] == 0).all() and (s["damping_dissipation"] == 0).all()
+    energy = s["elastic_energy"] + s["ledger_kinetic_energy"]
+    rel = (s["ledger_residual"].abs() / energy).max()
+    print(f"elastic box: max |residual| / (E_el + K) = {rel:.3g} over {int(s['step'].iloc[-1] - s['step'].iloc[0])} steps; "
+          f"boundary work {s['boundary_work'].iloc[-1]:.3g} J")
+    assert s["boundary_work"].iloc[-1] > 0
+    assert rel < 1e-6
+
+
+def test_ledger_resumes_exactly_after_sigterm(tmp_path, seeded):
+    _, full = hydrate_triaxial(tmp_path, seeded, "full")
+    out, csv = tmp_path / "cut.h5", tmp_path / "cut.csv"
+    args = [HYDEM, "triaxial", "--quiet", "--scene", SCENES / "triaxial_hydrate.yaml", "--in", seeded, "--out", out,
+            "--series", csv, "--strain-rate", 100, "--end-strain", 0.01, "--record-every", 0.001,
+            "--checkpoint-every", 0.002, "--set", "effects.energy_ledger={}", "--set", "materials.hydrate.friction=0.63"]
+    proc = subprocess.Popen([str(a) for a in args], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    ck = Path(str(out) + ".checkpoint.h5")
+    deadline = time.time() + 300
+    while time.time() < deadline and not ck.exists() and proc.poll() is None:
+        time.sleep(0.05)
+    proc.send_signal(signal.SIGTERM)
+    proc.wait(timeout=120)
+    assert proc.returncode == 130, proc.returncode
+    r = subprocess.run([str(a) for a in args] + ["--resume"], capture_output=True, text=True)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert Path(csv).read_bytes() == Path(full).read_bytes()
+
+
+def test_ledger_only_when_declared_and_refused_with_clumps(tmp_path, seeded):
+    csv = tmp_path / "plain.csv"
+    r = hydem("triaxial", "--scene", SCENES / "triaxial_hydrate.yaml", "--in", seeded, "--out", tmp_path / "p.h5",
+              "--series", csv, "--strain-rate", 100, "--end-strain", 0.001)
+    assert "energy_ledger" not in r.stdout
+    cols = pd.read_csv(csv).columns
+    assert not any(c in cols for c in LEDGER)
+    clumped = tmp_path / "clumped.h5"
+    hydem("pack", "--quiet", "--scene", SCENES / "packing_clumped.yaml", "--count", 60, "--seed", 2,
+          "--porosity", 0.45, "--clump-fraction", 0.88, "--out", clumped)
+    bad = hydem("triaxial", "--scene", SCENES / "triaxial_clumped.yaml", "--in", clumped, "--out", tmp_path / "c.h5",
+                "--end-strain", 0.001, "--set", "effects.energy_ledger={}", check=False)
+    assert bad.returncode == 2 and "energy_ledger" in bad.stdout + bad.stderr

@@ -110,8 +110,20 @@ def reading_guide(agg, section):
     """Per case and knob: free (every error below tolerance), or the knee: the cheapest
     value within tolerance, and what it costs against the reference."""
     tol = section.get("tolerance", {"relative": 0.02, "absolute": 0.002})
-    lines = [f"## Reading guide (tolerance: {tol['relative']:.0%} relative, {tol['absolute']:g} absolute)", ""]
+    lines = [f"## Reading guide (tolerance: {tol['relative']:.0%} relative, {tol['absolute']:g} absolute)", "",
+             "The neighbor skin changes nothing in the physics, only the steps at which the list is rebuilt (and "
+             "positions are wrapped), i.e. perturbations at the rounding level; a granular sample amplifies them. "
+             "The largest error of the skin sweep is therefore the *noise floor* of a case: differences below it "
+             "are sample-level chaos, not accuracy. Where a case has a skin sweep, a value counts as within "
+             "tolerance when every error is below max(tolerance, noise floor).", ""]
     for case in section["cases"]:
+        skin = agg[(agg["case"] == case) & (agg["knob"] == "skin")]
+        floor = {m: float(skin[f"err_{m}"].max()) if len(skin) else 0.0 for m in METRICS}
+        if len(skin):
+            lines.append(f"- `{case}` noise floor (skin sweep): " + ", ".join(
+                f"{LABEL[m]} {floor[m]:.1%}" if m in RELATIVE else f"{LABEL[m]} {floor[m]:.2g}" for m in METRICS) + ".")
+        else:
+            lines.append(f"- `{case}`: no skin sweep, so no noise floor; tolerance only.")
         for knob in accuracy_plan.KNOBS:
             g = agg[(agg["case"] == case) & (agg["knob"] == knob)]
             if g.empty:
@@ -121,17 +133,28 @@ def reading_guide(agg, section):
             for m in METRICS:
                 e = g[f"err_{m}"].to_numpy()
                 t = tol["relative"] if m in RELATIVE else tol["absolute"]
+                if knob != "skin":
+                    t = max(t, floor[m])
                 ok &= ~(e > t)
                 worst = np.maximum(worst, np.nan_to_num(e / t))
-            ref = g[g["reference"]]
+            rk, rv = accuracy_plan.reference(section, case, knob)
+            ref = agg[(agg["case"] == case) & (agg["knob"] == rk) & np.isclose(agg["value"], rv)]
             ref_wall = float(ref["wall_s"].iloc[0]) if len(ref) else float("nan")
+            ref_text = f"{rk} = {accuracy_plan.fmt(rv)}"
             identical = all((g[f"err_{m}"].fillna(0) == 0).all() for m in METRICS)
-            if identical:
+            if knob == "skin":
+                text = (f"defines the noise floor (above); same steps for every value, wall time "
+                        + ", ".join(f"{accuracy_plan.fmt(v)}: {w:.3g} s" for v, w in zip(g["value"], g["wall_s"])))
+            elif identical:
                 text = (f"free: results bit-identical across {', '.join(accuracy_plan.fmt(v) for v in g['value'])}; "
                         f"wall time {g['wall_s'].min():.3g}-{g['wall_s'].max():.3g} s")
             elif ok.all():
                 text = (f"free within tolerance over the range tried (worst {worst.max():.2f} x tolerance); "
                         f"wall time {g['wall_s'].min():.3g}-{g['wall_s'].max():.3g} s")
+            elif not ok.any():
+                text = (f"no value within tolerance of the reference ({ref_text}, {ref_wall:.3g} s); closest: "
+                        + ", ".join(f"{accuracy_plan.fmt(v)} ({w:.3g} s, {x:.1f} x tolerance)"
+                                    for v, w, x in zip(g["value"], g["wall_s"], worst)))
             else:
                 cheap = g[ok].sort_values("wall_s").iloc[0]
                 outside = ", ".join(f"{accuracy_plan.fmt(v)} ({w:.3g} s, {x:.1f} x tolerance)"

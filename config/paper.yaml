@@ -18,8 +18,10 @@ clump_fraction:            # density name -> fraction of spheres paired into clu
   clumped: 0.88            # "the major fraction (88 %) of sand spheres were bonded"
 triaxial:
   strain_rate: 25.0        # [1/s]; inertial number 2.6e-4. Not in the paper: chosen from
-                           # the quasi-static study (docs/clean-sand.md): 25 vs 12.5 /s
-                           # differ by < 3 % in peak q
+                           # the quasi-static study (docs/clean-sand.md: 25 vs 12.5 /s differ
+                           # by < 3 % in peak q) and checked by the accuracy-cost study
+                           # (docs/performance.md): clean E within 1 %; hydrate peak q ~8 %
+                           # above the I = 1e-4 run, kept pending the study's slower points
   end_strain: 0.15         # paper figures run to 15 %
   record_every: 0.001      # 0.1 % axial strain
   checkpoint_every: 0.01

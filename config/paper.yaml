@@ -27,7 +27,10 @@ triaxial:
   checkpoint_every: 0.01
   safety: 0.3              # time-step safety on the Rayleigh time (docs/clean-sand.md)
   damping: 0.7             # local damping (PFC's default; the paper used PFC3D)
-  hydrate_mass_scaling: 1  # 1 = off (accurate); issue 7 studies what scaling costs
+  hydrate_mass_scaling: 10 # from the accuracy-cost study (docs/performance.md): at the default
+                           # rate x10 stays within the hydrate noise floor (peak q +1.0 %, E +0.9 %)
+                           # for 53 % fewer particle-steps (the step becomes the sand's); x100 buys
+                           # nothing more and moves the peak by -3.7 %
 extra_runs:                # runs not in a figure but in the paper's text
   - [dense_1MPa, clean]    # phi ~ 32 deg for dense spheres (paper 3.3.4)
 figures:

@@ -45,17 +45,19 @@ std::function<int()> register_pack(CLI::App& app) {
     apply_threads(common);
     s.has_target = porosity_opt->count() > 0;
     s.target_porosity = porosity;
+    // The standard record columns (packing books no energy ledger), counted once.
+    const std::vector<std::string> record_cols = record_columns(World{});
     CsvSeries csv;
     if (!series.empty()) {
       std::vector<std::string> cols = {"trial", "compaction_friction"};
-      for (const auto& c : record_columns(World{})) cols.push_back(c);  // packing books no energy ledger
+      for (const auto& c : record_cols) cols.push_back(c);
       csv = CsvSeries(series, cols);
     }
     const auto record = [&](int trial, double friction, const World& w) {
       if (!csv.open()) return;
       std::vector<double> row = {double(trial), friction};
       const auto values = record_values(w);
-      row.insert(row.end(), values.begin(), values.begin() + static_cast<long>(record_columns(World{}).size()));
+      row.insert(row.end(), values.begin(), values.begin() + static_cast<long>(record_cols.size()));
       csv.row(row);
     };
     PackingResult r = run_packing(scene, common.overrides, s, record, common.quiet);

@@ -51,6 +51,12 @@ def overlaps(state):
     return ov[ov > 0], g
 
 
+def assert_max_overlap(state, limit):
+    ov, _ = overlaps(state)
+    print(f"max overlap / smaller radius = {ov.max():.4f}")
+    assert ov.max() < limit, ov.max()
+
+
 def check_series(csv, sigma3, ke_fraction=KE_FRACTION):
     s = pd.read_csv(csv)
     assert len(s) >= 3
@@ -89,9 +95,7 @@ def test_small_hydrates_k008_radius_ratio_1_to_12(tmp_path, sample):
     out, csv = triaxial(tmp_path, "k008", st, "triaxial_hydrate.yaml", 1e6, 100, 0.003,
                         "materials.hydrate.friction=0.75")
     check_series(csv, 1e6)
-    ov, _ = overlaps(out)
-    print(f"max overlap / smaller radius = {ov.max():.4f}")
-    assert ov.max() < 0.1, ov.max()
+    assert_max_overlap(out, 0.1)
 
 
 def test_confining_stress_10_mpa(tmp_path, sample):
@@ -99,9 +103,7 @@ def test_confining_stress_10_mpa(tmp_path, sample):
     s = check_series(csv, 1e7)
     last = s.iloc[-1]
     assert abs(last["sigma_xx"] - 1e7) < 0.02e7 and abs(last["sigma_yy"] - 1e7) < 0.02e7
-    ov, _ = overlaps(out)
-    print(f"max overlap / smaller radius = {ov.max():.4f}")
-    assert ov.max() < 0.1, ov.max()
+    assert_max_overlap(out, 0.1)
 
 
 @pytest.mark.parametrize("delta", [0.0, 0.75, 2.0])
@@ -111,9 +113,7 @@ def test_hydrate_friction_0_075_and_2(tmp_path, sample, delta):
                         f"materials.hydrate.friction={delta}")
     s = check_series(csv, 1e6)
     assert s["q"].iloc[-1] > 0
-    ov, _ = overlaps(out)
-    print(f"max overlap / smaller radius = {ov.max():.4f}")
-    assert ov.max() < 0.25, ov.max()
+    assert_max_overlap(out, 0.25)
 
 
 def test_thirty_percent_axial_strain(tmp_path, sample):
@@ -123,9 +123,7 @@ def test_thirty_percent_axial_strain(tmp_path, sample):
     with h5py.File(out, "r") as f:
         H = f["cell/H"][()]
     assert H[2, 2] / H[0, 0] < 0.75  # the cell is far from cubic and still searched right
-    ov, _ = overlaps(out)
-    print(f"max overlap / smaller radius = {ov.max():.4f}")
-    assert ov.max() < 0.1, ov.max()
+    assert_max_overlap(out, 0.1)
 
 
 def test_deep_initial_overlaps_relax_under_control(tmp_path, sample):
@@ -183,9 +181,7 @@ def test_hydrates_wedged_between_grains_at_high_stress(tmp_path, sample):
                         "materials.hydrate.friction=0.75")
     s = check_series(csv, 4e6)
     assert s["hydrates_loaded"].iloc[-1] > 0
-    ov, _ = overlaps(out)
-    print(f"max overlap / smaller radius = {ov.max():.4f}")
-    assert ov.max() < 0.25, ov.max()
+    assert_max_overlap(out, 0.25)
 
 
 def test_jammed_clumps(tmp_path):
@@ -195,9 +191,7 @@ def test_jammed_clumps(tmp_path):
     # Dense-side loading at 4 MPa and 300 /s: clumps interlock and jam.
     out, csv = triaxial(tmp_path, "jam", st, "triaxial_clumped.yaml", 4e6, 300, 0.02)
     check_series(csv, 4e6, ke_fraction=1e-2)
-    ov, _ = overlaps(out)
-    print(f"max overlap / smaller radius = {ov.max():.4f}")
-    assert ov.max() < 0.1, ov.max()
+    assert_max_overlap(out, 0.1)
 
 
 def test_locked_rotation_hydrates_carry_load(tmp_path, sample):

@@ -66,6 +66,21 @@ def test_run_ids_round_trip_to_the_settings():
         accuracy_plan.parse_run_id("xyz0.1", d)
 
 
+def test_a_case_with_its_own_defaults_names_runs_against_them():
+    measured = merged(PAPER_ALL, yaml.safe_load((ROOT / "config/accuracy-measured.yaml").read_text()))["accuracy_cost"]
+    assert accuracy_plan.validate(measured) == []
+    runs = accuracy_plan.runs(measured)
+    # true hydrate mass is a setting of the case, so its default run is "default" there and
+    # "ms1" in the case around the preset's mass scaling x10
+    assert ("hydrate_true_mass", "default") in runs and ("hydrate", "ms1") in runs
+    d = accuracy_plan.case_defaults(measured, "hydrate_true_mass")
+    assert d["mass_scaling"] == 1 and accuracy_plan.parse_run_id("I0.0001", d)["mass_scaling"] == 1
+    assert accuracy_plan.case_defaults(measured, "hydrate")["mass_scaling"] == measured["defaults"]["mass_scaling"]
+    bad = copy.deepcopy(measured)
+    bad["cases"]["hydrate_true_mass"]["defaults"]["dt"] = 1
+    assert any("accuracy_cost.cases.hydrate_true_mass.defaults.dt" in e for e in accuracy_plan.validate(bad))
+
+
 def test_validation_names_the_key_of_a_bad_reference_or_knob():
     bad = copy.deepcopy(PAPER)
     bad["reference"]["safety"] = 0.01

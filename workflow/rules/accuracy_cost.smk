@@ -25,7 +25,7 @@ def ac_sample(settings):
 
 
 def ac_settings(w):
-    return accuracy_plan.parse_run_id(w.run, AC["defaults"])
+    return accuracy_plan.parse_run_id(w.run, accuracy_plan.case_defaults(AC, w.case))
 
 
 class _Wild:
@@ -99,7 +99,7 @@ rule accuracy_run:
     log:
         f"{RES}/logs/accuracy_cost/{{case}}/{{run}}.log",
     wildcard_constraints:
-        case=r"[a-z0-9]+",
+        case=r"[a-z0-9_]+",
         run=r"[A-Za-z0-9.+_-]+",
     # Each run reserves `reserve_cores` cores so that timings are not shared with a
     # neighbor job; the solver itself uses the run's own thread count.

@@ -5,6 +5,18 @@ additionalProperties: false
 required: [preset, threads, sand, packing, densities, triaxial, figures]
 definitions:
   pos: {type: number, exclusiveMinimum: 0}
+  ac_settings:   # the settings of one accuracy-cost run
+    type: object
+    additionalProperties: false
+    properties:
+      safety: {type: number, exclusiveMinimum: 0, maximum: 1}
+      mass_scaling: {type: number, minimum: 1}
+      inertial: {type: number, exclusiveMinimum: 0}
+      damping: {type: number, minimum: 0, exclusiveMaximum: 1}
+      skin: {type: number, exclusiveMinimum: 0}
+      grains: {type: integer, minimum: 2}
+      threads: {type: integer, minimum: 1, maximum: 256}
+      seed: {type: integer, minimum: 0}
   klist: {type: array, items: {type: number, exclusiveMinimum: 0, maximum: 2}, minItems: 1}
   density: {type: string, pattern: "^[a-z]+$"}
   reference:
@@ -94,19 +106,11 @@ properties:
             variant: {type: string, pattern: "^(clean|k[0-9.]+_d[0-9.]+)$"}
             sweeps: {$ref: "#/definitions/sweeps"}
             reference: {$ref: "#/definitions/reference"}
+            defaults: {$ref: "#/definitions/ac_settings"}   # this case's overrides
       defaults:
-        type: object
-        additionalProperties: false
-        required: [safety, mass_scaling, inertial, damping, skin, grains, threads, seed]
-        properties:
-          safety: {type: number, exclusiveMinimum: 0, maximum: 1}
-          mass_scaling: {type: number, minimum: 1}
-          inertial: {$ref: "#/definitions/pos"}
-          damping: {type: number, minimum: 0, exclusiveMaximum: 1}
-          skin: {$ref: "#/definitions/pos"}
-          grains: {type: integer, minimum: 2}
-          threads: {type: integer, minimum: 1, maximum: 256}
-          seed: {type: integer, minimum: 0}
+        allOf:
+          - {$ref: "#/definitions/ac_settings"}
+          - required: [safety, mass_scaling, inertial, damping, skin, grains, threads, seed]
       sweeps: {$ref: "#/definitions/sweeps"}
       seeds: {type: array, items: {type: integer, minimum: 0}, minItems: 1}
       reference: {$ref: "#/definitions/reference"}

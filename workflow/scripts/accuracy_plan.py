@@ -9,7 +9,9 @@ The `accuracy_cost` config section sweeps one knob at a time around `defaults`:
   grains        sample size, one run per seed in `seeds`
   threads       worker threads
 A run is named by its settings that differ from the defaults ("default" when none do), so
-a point shared by several sweeps (the defaults above all) runs once.
+a point shared by several sweeps (the defaults above all) runs once. A case may override
+some defaults (`cases.<case>.defaults`), e.g. to keep a sweep made around other settings
+as a case of its own; its run ids are relative to its own defaults.
 """
 import re
 from dataclasses import dataclass
@@ -61,6 +63,13 @@ def case_variant(case_spec):
     return case_spec["variant"] if isinstance(case_spec, dict) else case_spec
 
 
+def case_defaults(section, case):
+    """The defaults of one case: the study's, with the case's own overrides."""
+    spec = section["cases"][case]
+    own = spec.get("defaults", {}) if isinstance(spec, dict) else {}
+    return dict(section["defaults"], **own)
+
+
 def sweep_values(section, case, knob):
     spec = section["cases"][case]
     own = spec.get("sweeps", {}) if isinstance(spec, dict) else {}
@@ -69,9 +78,9 @@ def sweep_values(section, case, knob):
 
 def points(section):
     """Every (case, knob, value, seed) of the study with its run id, in a fixed order."""
-    d = section["defaults"]
     out = []
     for case in section["cases"]:
+        d = case_defaults(section, case)
         hydrates = case_variant(section["cases"][case]) != "clean"
         for knob in KNOBS:
             if knob in HYDRATE_ONLY and not hydrates:
@@ -118,6 +127,11 @@ def validate(section):
     if "seed" not in section["defaults"]:
         errs.append("accuracy_cost.defaults.seed: missing")
     for case in section["cases"]:
+        spec = section["cases"][case]
+        for k in (spec.get("defaults", {}) if isinstance(spec, dict) else {}):
+            if k not in SETTINGS:
+                errs.append(f"accuracy_cost.cases.{case}.defaults.{k}: unknown setting "
+                            f"(allowed: {', '.join(SETTINGS)})")
         hydrates = case_variant(section["cases"][case]) != "clean"
         for knob in KNOBS:
             vals = sweep_values(section, case, knob)

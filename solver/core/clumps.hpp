@@ -27,7 +27,11 @@ struct Clumps {
   std::vector<Eigen::Quaterniond> q;  // body -> space rotation (body axes = principal axes)
   Vec3Array inertia;                  // principal moments, body frame (physical) [kg m^2]
   std::vector<double> mass;           // [kg]
-  Vec3Array F, T;                     // gathered force and torque of the step
+  Vec3Array F, T;                     // gathered force and torque of the step (damped)
+  // Inertial (mass scaling applied) inverse mass and body-frame inverse moments, set by
+  // the clumps effect at setup.
+  std::vector<double> inv_mass;
+  Vec3Array inv_inertia;
 
   // Members: CSR over clumps; for member entry e, the particle id, its body-frame offset
   // and the lattice image that keeps x = X + R offset + H image consistent with the
@@ -53,6 +57,19 @@ struct Clumps {
   // After particle positions were wrapped: wrap centres and recompute member images.
   void rewrap(const Particles& p, const PeriodicCell& cell);
 };
+
+// The branch d = x_j + H n - x_i between the points the cell's affine motion carries: a
+// clump member is carried by its clump's centre, its arm (space frame, `arm[k]`) being
+// rigid. Affine velocities (L d) and the boundary work of the energy ledger use it, so a
+// member's arm gets no tangential slip or work from the cell's deformation. `clump_of`
+// null: no clumps, d itself.
+inline Vec3 carried_branch(const Vec3& d, Index i, Index j, const std::int32_t* clump_of, const Vec3* arm) {
+  if (!clump_of) return d;
+  Vec3 c = d;
+  if (clump_of[i] >= 0) c += arm[i];
+  if (clump_of[j] >= 0) c -= arm[j];
+  return c;
+}
 
 // Closed-form mass properties of spheres about their centre of mass (space frame).
 void sphere_group_mass_properties(const std::vector<Vec3>& x, const std::vector<double>& r,

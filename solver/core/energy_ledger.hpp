@@ -11,6 +11,10 @@
 //    the leapfrog's own energy at whole steps;
 //  * D_f: per sliding contact (|F_t trial| - mu F_n) mu F_n / k_t;
 //  * D_d: the work of the local-damping force over the step's mid-step velocity;
+//  * clumps: K and D_d of a clump from its centre velocity and angular momentum (members
+//    are skipped), and W moves each branch with the affine map of the bodies' centres:
+//    a member's arm is rigid (the clumps effect undoes the cell's stretch of it), so
+//    its share of the affine move does no work;
 //  * S: the incremental Mindlin spring is not derived from a potential: when k_t changes
 //    with the overlap, or the contact plane turns, |F_t|^2/(2 k_t) changes without work,
 //    and a separating contact drops its spring. S books those changes, so that
@@ -39,6 +43,8 @@ struct EnergyLedger {
   std::vector<double> pair_spring_change;  // per pair: change of |F_t|^2/(2 k_t) not done by work [J]
   Vec3Array damping_force;            // per particle: local-damping force this step [N]
   Vec3Array damping_torque;           // per particle: local-damping torque this step [N m]
+  Vec3Array clump_damping_force;      // per clump: damping force on the centre this step [N]
+  Vec3Array clump_damping_torque;     // per clump: damping torque this step [N m]
 
   void reset_accumulators() {
     started = false;

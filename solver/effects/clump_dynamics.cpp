@@ -25,14 +25,14 @@ void ClumpDynamics::setup(World& w) {
   Particles& p = w.particles;
   Clumps& c = w.clumps;
   c.finalize(p);
-  inv_mass_.resize(c.size());
-  inv_inertia_.resize(c.size());
+  c.inv_mass.resize(c.size());
+  c.inv_inertia.resize(c.size());
   w.body_offset.assign(p.size(), Vec3::Zero());
   for (std::size_t k = 0; k < c.size(); ++k) {
     const int mat = p.material[c.member[c.start[k]]];
     const double scale = mat < static_cast<int>(w.mass_scale.size()) ? w.mass_scale[mat] : 1.0;
-    inv_mass_[k] = 1.0 / (c.mass[k] * scale);
-    inv_inertia_[k] = (c.inertia[k] * scale).cwiseInverse();
+    c.inv_mass[k] = 1.0 / (c.mass[k] * scale);
+    c.inv_inertia[k] = (c.inertia[k] * scale).cwiseInverse();
     const Mat3 R = c.q[k].toRotationMatrix();
     for (Index e = c.start[k]; e < c.start[k + 1]; ++e) w.body_offset[c.member[e]] = R * c.offset[e];
   }
@@ -44,6 +44,9 @@ void ClumpDynamics::run(World& w) {
   const double dt = w.dt, damping = w.local_damping;
   const bool torques = w.rotation;
   const Mat3 H = w.cell.H;
+  // The energy ledger books the damping force and torque of each clump.
+  Vec3Array* const damp_f = w.ledger.clump_damping_force.size() == c.size() ? &w.ledger.clump_damping_force : nullptr;
+  Vec3Array* const damp_t = damp_f ? &w.ledger.clump_damping_torque : nullptr;
   parallel::for_range(c.size(), 64, [&](std::size_t b0, std::size_t b1) {
     for (std::size_t k = b0; k < b1; ++k) {
       Vec3 F = Vec3::Zero(), T = Vec3::Zero();
@@ -54,25 +57,32 @@ void ClumpDynamics::run(World& w) {
         if (torques) T += p.torque[m];
       }
       Mat3 R = c.q[k].toRotationMatrix();
-      const Vec3 omega_old = R * inv_inertia_[k].cwiseProduct(R.transpose() * c.L[k]);
+      const Vec3 omega_old = R * c.inv_inertia[k].cwiseProduct(R.transpose() * c.L[k]);
+      Vec3 Fd, Td;
       for (int a = 0; a < 3; ++a) {
-        F[a] -= damping * std::abs(F[a]) * sign(c.V[k][a]);
-        T[a] -= damping * std::abs(T[a]) * sign(omega_old[a]);
+        Fd[a] = -damping * std::abs(F[a]) * sign(c.V[k][a]);
+        Td[a] = -damping * std::abs(T[a]) * sign(omega_old[a]);
+      }
+      F += Fd;
+      T += Td;
+      if (damp_f) {
+        (*damp_f)[k] = Fd;
+        (*damp_t)[k] = Td;
       }
       c.F[k] = F;
       c.T[k] = T;
-      c.V[k] += (dt * inv_mass_[k]) * F;
+      c.V[k] += (dt * c.inv_mass[k]) * F;
       c.X[k] += dt * c.V[k];
       c.L[k] += dt * T;
       // Explicit midpoint on the orientation: omega from L at the half-turned body.
       const auto spin = [&](const Eigen::Quaterniond& q) {
         const Mat3 Rq = q.toRotationMatrix();
-        return Vec3(Rq * inv_inertia_[k].cwiseProduct(Rq.transpose() * c.L[k]));
+        return Vec3(Rq * c.inv_inertia[k].cwiseProduct(Rq.transpose() * c.L[k]));
       };
       const Eigen::Quaterniond q_mid = (rotation_quaternion(spin(c.q[k]), 0.5 * dt) * c.q[k]).normalized();
       c.q[k] = (rotation_quaternion(spin(q_mid), dt) * c.q[k]).normalized();
       R = c.q[k].toRotationMatrix();
-      const Vec3 omega = R * inv_inertia_[k].cwiseProduct(R.transpose() * c.L[k]);
+      const Vec3 omega = R * c.inv_inertia[k].cwiseProduct(R.transpose() * c.L[k]);
       for (Index e = c.start[k]; e < c.start[k + 1]; ++e) {
         const Index m = c.member[e];
         const Vec3 arm = R * c.offset[e];

@@ -17,10 +17,6 @@ class ClumpDynamics final : public Stage {
   Phase phase() const override { return Phase::integrate; }
   void setup(World& w) override;
   void run(World& w) override;
-
- private:
-  std::vector<double> inv_mass_;  // inertial (mass scaling applied)
-  Vec3Array inv_inertia_;         // inertial, body frame
 };
 
 }  // namespace hydem

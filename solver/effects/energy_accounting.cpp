@@ -10,7 +10,39 @@
 namespace hydem {
 namespace {
 const auto plus = [](double a, double b) { return a + b; };
+
+struct KD {
+  double k = 0, d = 0;  // kinetic energy at the whole step, damping work of the step
+};
+
+// Rigid clumps: K = 1/2 M V0.V1 + 1/2 L0.(I_s^-1 L1) with the space-frame inverse inertia
+// of the current orientation (the leapfrog's energy at the whole step, as for spheres);
+// damping work over the mid-step velocities.
+KD clump_kinetic_and_damping(const World& w) {
+  const Clumps& c = w.clumps;
+  const EnergyLedger& L = w.ledger;
+  if (c.empty()) return {};
+  const double dt = w.dt;
+  return parallel::reduce(
+      c.size(), KD{},
+      [&](std::size_t b, std::size_t e) {
+        KD s;
+        for (std::size_t k = b; k < e; ++k) {
+          const Vec3& V1 = c.V[k];
+          const Vec3 V0 = V1 - (dt * c.inv_mass[k]) * c.F[k];
+          const Vec3& L1 = c.L[k];
+          const Vec3 L0 = L1 - dt * c.T[k];
+          const Mat3 R = c.q[k].toRotationMatrix();
+          const Vec3 w0 = R * c.inv_inertia[k].cwiseProduct(R.transpose() * L0);
+          const Vec3 w1 = R * c.inv_inertia[k].cwiseProduct(R.transpose() * L1);
+          s.k += 0.5 / c.inv_mass[k] * V0.dot(V1) + 0.5 * L0.dot(w1);
+          s.d -= 0.5 * dt * (L.clump_damping_force[k].dot(V0 + V1) + L.clump_damping_torque[k].dot(w0 + w1));
+        }
+        return s;
+      },
+      [](const KD& a, const KD& b) { return KD{a.k + b.k, a.d + b.d}; });
 }
+}  // namespace
 
 double contact_elastic_energy(const World& w, const std::vector<hertz_mindlin::PairConstants>& table) {
   const Pairs& c = w.pairs;
@@ -39,11 +71,10 @@ double contact_elastic_energy(const World& w, const std::vector<hertz_mindlin::P
 }
 
 void EnergyAccounting::setup(World& w) {
-  if (w.has_clumps())
-    throw Error(ExitCode::bad_input, "effects.energy_ledger: not available with clumps yet (rigid-body damping and "
-                                     "kinetic energy are not booked); remove it from the scene");
   table_ = ContactForces::pair_table(w);
   EnergyLedger& L = w.ledger;
+  L.clump_damping_force.assign(w.clumps.size(), Vec3::Zero());
+  L.clump_damping_torque.assign(w.clumps.size(), Vec3::Zero());
   L.active = true;
   if (!w.resumed) L.reset_accumulators();
   L.H_prev = w.cell.H;
@@ -57,6 +88,7 @@ void EnergyAccounting::run(World& w) {
   const bool rot = w.rotation && p.has_rotation();
   const bool damped = L.damping_force.size() == p.size();
   const bool spin_damped = rot && L.damping_torque.size() == p.size();
+  const std::int32_t* const body = w.has_clumps() ? w.clump_of.data() : nullptr;  // members: booked per clump
 
   // The kernel writes these per-pair entries only for the pairs concerned this step;
   // they are summed and cleared here.
@@ -78,14 +110,12 @@ void EnergyAccounting::run(World& w) {
 
   // Kinetic energy at the whole step and the damping work, from the velocities before
   // (recovered from the step's total force) and after the leapfrog update.
-  struct KD {
-    double k = 0, d = 0;
-  };
-  const KD kd = parallel::reduce(
+  const KD kd_particles = parallel::reduce(
       p.size(), KD{},
       [&](std::size_t b, std::size_t e) {
         KD s;
         for (std::size_t k = b; k < e; ++k) {
+          if (body && body[k] >= 0) continue;
           const Vec3& v1 = p.v[k];
           const Vec3 v0 = v1 - (dt * p.inv_mass[k]) * p.f[k];
           s.k += 0.5 / p.inv_mass[k] * v0.dot(v1);
@@ -100,6 +130,8 @@ void EnergyAccounting::run(World& w) {
         return s;
       },
       [](const KD& a, const KD& b) { return KD{a.k + b.k, a.d + b.d}; });
+  const KD kd_clumps = clump_kinetic_and_damping(w);
+  const KD kd{kd_particles.k + kd_clumps.k, kd_particles.d + kd_clumps.d};
 
   const double elastic = contact_elastic_energy(w, table_);
   if (!L.started) {
@@ -116,13 +148,17 @@ void EnergyAccounting::run(World& w) {
                L.spring_change;
 
   // This step's affine move of every branch vector, against the contact force.
+  // A clump member's branch is carried by its clump's centre: its rigid arm does no work.
   const Mat3 M = w.cell.H * L.H_prev.inverse() - Mat3::Identity();
+  const Vec3* const arm = body ? w.body_offset.data() : nullptr;
   L.boundary_work += parallel::reduce(
       c.size(), 0.0,
       [&](std::size_t b, std::size_t e) {
         double s = 0;
-        for (std::size_t q = b; q < e; ++q)
-          if (c.fn[q] > 0) s += c.force[q].dot(M * c.branch[q]);
+        for (std::size_t q = b; q < e; ++q) {
+          if (c.fn[q] <= 0) continue;
+          s += c.force[q].dot(M * carried_branch(c.branch[q], c.i[q], c.j[q], body, arm));
+        }
         return s;
       },
       plus);

@@ -22,30 +22,28 @@ void LocalDamping::run(World& w) {
   const double c = c_;
   // Clump members are damped as one rigid body by the clumps effect, after gathering.
   const std::int32_t* body = w.has_clumps() ? w.clump_of.data() : nullptr;
-  if (w.ledger.active) {  // book the damping force for the energy ledger
-    w.ledger.damping_force.resize(p.size());
-    if (rot) w.ledger.damping_torque.resize(p.size());
-    Vec3* df = w.ledger.damping_force.data();
-    Vec3* dt = rot ? w.ledger.damping_torque.data() : nullptr;
-    parallel::for_range(p.size(), parallel::particle_grain, [&](std::size_t b, std::size_t e) {
-      for (std::size_t k = b; k < e; ++k) {
-        const Vec3 f0 = p.f[k];
-        damp(p.f[k], p.v[k], c);
-        df[k] = p.f[k] - f0;
-        if (rot) {
-          const Vec3 t0 = p.torque[k];
-          damp(p.torque[k], p.omega[k], c);
-          dt[k] = p.torque[k] - t0;
-        }
-      }
-    });
-    return;
+  // The energy ledger books the damping force and torque of each particle.
+  Vec3* df = nullptr;
+  Vec3* dtq = nullptr;
+  if (w.ledger.active) {
+    w.ledger.damping_force.assign(p.size(), Vec3::Zero());
+    df = w.ledger.damping_force.data();
+    if (rot) {
+      w.ledger.damping_torque.assign(p.size(), Vec3::Zero());
+      dtq = w.ledger.damping_torque.data();
+    }
   }
   parallel::for_range(p.size(), parallel::particle_grain, [&](std::size_t b, std::size_t e) {
     for (std::size_t k = b; k < e; ++k) {
       if (body && body[k] >= 0) continue;
+      const Vec3 f0 = p.f[k];
       damp(p.f[k], p.v[k], c);
-      if (rot) damp(p.torque[k], p.omega[k], c);
+      if (df) df[k] = p.f[k] - f0;
+      if (rot) {
+        const Vec3 t0 = p.torque[k];
+        damp(p.torque[k], p.omega[k], c);
+        if (dtq) dtq[k] = p.torque[k] - t0;
+      }
     }
   });
 }

@@ -1,7 +1,8 @@
 """Energy ledger (issue 8): boundary work = elastic + kinetic + friction + damping
 dissipation - spring booking, closing within 1 % over a hydrate-bearing triaxial and to
-1e-6 in an undamped frictionless elastic box over 1e5 steps; it resumes exactly and exists
-only when a scene declares it."""
+1e-6 in an undamped frictionless elastic box over 1e5 steps and within 1 % over a triaxial of
+clumped sand; it resumes exactly, exists only when a scene declares it and never changes the
+motion."""
 import os
 import signal
 import subprocess
@@ -112,16 +113,57 @@ def test_ledger_resumes_exactly_after_sigterm(tmp_path, seeded):
     assert Path(csv).read_bytes() == Path(full).read_bytes()
 
 
-def test_ledger_only_when_declared_and_refused_with_clumps(tmp_path, seeded):
+def test_ledger_only_when_declared(tmp_path, seeded):
     csv = tmp_path / "plain.csv"
     r = hydem("triaxial", "--scene", SCENES / "triaxial_hydrate.yaml", "--in", seeded, "--out", tmp_path / "p.h5",
               "--series", csv, "--strain-rate", 100, "--end-strain", 0.001)
     assert "energy_ledger" not in r.stdout
     cols = pd.read_csv(csv).columns
     assert not any(c in cols for c in LEDGER)
-    clumped = tmp_path / "clumped.h5"
-    hydem("pack", "--quiet", "--scene", SCENES / "packing_clumped.yaml", "--count", 60, "--seed", 2,
-          "--porosity", 0.45, "--clump-fraction", 0.88, "--out", clumped)
-    bad = hydem("triaxial", "--scene", SCENES / "triaxial_clumped.yaml", "--in", clumped, "--out", tmp_path / "c.h5",
-                "--end-strain", 0.001, "--set", "effects.energy_ledger={}", check=False)
-    assert bad.returncode == 2 and "energy_ledger" in bad.stdout + bad.stderr
+
+
+@pytest.fixture(scope="module")
+def clumped(tmp_path_factory):
+    out = tmp_path_factory.mktemp("clumped") / "clumped.h5"
+    hydem("pack", "--quiet", "--scene", SCENES / "packing_clumped.yaml", "--count", 200, "--seed", 2,
+          "--porosity", 0.45, "--clump-fraction", 0.88, "--out", out)
+    return out
+
+
+def clumped_triaxial(tmp, clumped, name, extra=()):
+    csv = tmp / f"{name}.csv"
+    hydem("triaxial", "--quiet", "--scene", SCENES / "triaxial_clumped.yaml", "--in", clumped, "--out", tmp / f"{name}.h5",
+          "--series", csv, "--strain-rate", 100, "--end-strain", 0.01, "--record-every", 0.001, *extra)
+    return pd.read_csv(csv)
+
+
+def test_ledger_closes_within_one_percent_over_a_clumped_triaxial(tmp_path, clumped):
+    # Rigid clumps: kinetic energy and damping per clump, boundary work carried by the
+    # clump centres. Closing needs the kernel's affine slip to be that of the centres too
+    # (before: the members' rigid arms slipped with the cell, booking ~3 % of W as friction
+    # that no motion did).
+    s = clumped_triaxial(tmp_path, clumped, "c", ["--set", "effects.energy_ledger={}"])
+    later = s[s["eps_a"] >= 0.001]
+    W = later["boundary_work"]
+    assert (W > 0).all() and (later["friction_dissipation"] > 0).all() and (later["damping_dissipation"] > 0).all()
+    rel = (later["ledger_residual"].abs() / W).max()
+    print(f"clumped triaxial: max |residual| / W = {rel:.3g}")
+    assert rel < 0.01
+
+
+@pytest.mark.parametrize("scene", ["hydrate", "clumped"])
+def test_declaring_the_ledger_leaves_the_motion_bit_identical(tmp_path, seeded, clumped, scene):
+    # The ledger only observes: the same run with and without it records the same bits
+    # (it once damped clump members twice, as spheres and as bodies).
+    if scene == "hydrate":
+        _, on = hydrate_triaxial(tmp_path, seeded, "on")
+        off = tmp_path / "off.csv"
+        hydem("triaxial", "--quiet", "--scene", SCENES / "triaxial_hydrate.yaml", "--in", seeded, "--out", tmp_path / "off.h5",
+              "--series", off, "--strain-rate", 100, "--end-strain", 0.01, "--record-every", 0.001,
+              "--checkpoint-every", 0.002, "--set", "materials.hydrate.friction=0.63")
+        on, off = pd.read_csv(on, dtype=str), pd.read_csv(off, dtype=str)
+    else:
+        on = clumped_triaxial(tmp_path, clumped, "on", ["--set", "effects.energy_ledger={}"]).astype(str)
+        off = clumped_triaxial(tmp_path, clumped, "off").astype(str)
+    assert list(off.columns) == [c for c in on.columns if c not in LEDGER]
+    pd.testing.assert_frame_equal(on[off.columns], off)

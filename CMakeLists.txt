@@ -9,7 +9,9 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-option(HYDEM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# Sanitizers: ON (= address,undefined), address, undefined, or OFF. Undefined behaviour is
+# fatal (-fno-sanitize-recover): a UBSan report fails the test that triggered it.
+set(HYDEM_SANITIZE OFF CACHE STRING "Sanitizers to build with: OFF, ON (address,undefined), address, undefined")
 option(HYDEM_BUILD_TESTS "Build the GoogleTest suite" ON)
 
 # Bit-reproducibility: no fast-math, no fused multiply-add contraction, so the same
@@ -23,8 +25,15 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release")
   add_compile_options(-O3)
 endif()
 if(HYDEM_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  if(HYDEM_SANITIZE STREQUAL "ON")
+    set(HYDEM_SANITIZERS "address,undefined")
+  elseif(HYDEM_SANITIZE MATCHES "^(address|undefined|address,undefined|undefined,address)$")
+    set(HYDEM_SANITIZERS "${HYDEM_SANITIZE}")
+  else()
+    message(FATAL_ERROR "HYDEM_SANITIZE=${HYDEM_SANITIZE}: allowed OFF, ON, address, undefined, address,undefined")
+  endif()
+  add_compile_options(-fsanitize=${HYDEM_SANITIZERS} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${HYDEM_SANITIZERS} -fno-sanitize-recover=all)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -5,18 +5,14 @@ name, and leaves an existing result untouched.
 
 Run: /usr/bin/python3 -m pytest tests/stability/test_bad_input.py  (HYDEM=path/to/hydem;
 HYDEM_SAMPLE = a small state file, made by the CTest fixture)."""
-import os
 import shutil
-import subprocess
 from pathlib import Path
 
 import h5py
 import numpy as np
 import pytest
 
-ROOT = Path(__file__).resolve().parents[2]
-HYDEM = os.environ.get("HYDEM", str(ROOT / "build" / "hydem"))
-SAMPLE = os.environ.get("HYDEM_SAMPLE", str(ROOT / "build" / "test_data" / "sample200.h5"))
+from conftest import ROOT, run_hydem
 SCENE = (ROOT / "config/scenes/triaxial.yaml").read_text()
 HYDRATE_SCENE = (ROOT / "config/scenes/triaxial_hydrate.yaml").read_text()
 
@@ -41,7 +37,7 @@ SCENE_CASES = {
 
 
 def run(*args):
-    return subprocess.run([HYDEM, *map(str, args)], capture_output=True, text=True, timeout=120)
+    return run_hydem(*args, timeout=120)
 
 
 def check(r, must_contain, out=None):
@@ -53,13 +49,6 @@ def check(r, must_contain, out=None):
     assert "Segmentation" not in msg and "terminate called" not in msg, msg
     if out is not None:
         assert not Path(out).exists(), f"{out} written despite the error"
-
-
-@pytest.fixture(scope="module")
-def sample():
-    if not Path(SAMPLE).is_file():
-        pytest.skip(f"{SAMPLE} missing (made by the CTest fixture fixture.pack_sample200)")
-    return SAMPLE
 
 
 def scene_file(d, text):

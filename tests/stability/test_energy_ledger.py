@@ -3,37 +3,23 @@ dissipation - spring booking, closing within 1 % over a hydrate-bearing triaxial
 1e-6 in an undamped frictionless elastic box over 1e5 steps and within 1 % over a triaxial of
 clumped sand; it resumes exactly, exists only when a scene declares it and never changes the
 motion."""
-import os
 import signal
 import subprocess
 import time
 from pathlib import Path
 
-import numpy as np
 import pandas as pd
 import pytest
 
-ROOT = Path(__file__).resolve().parents[2]
-HYDEM = os.environ.get("HYDEM", str(ROOT / "build" / "hydem"))
-SAMPLE = os.environ.get("HYDEM_SAMPLE", str(ROOT / "build" / "test_data" / "sample200.h5"))
-SCENES = ROOT / "config" / "scenes"
+from conftest import HYDEM, SAMPLE, SCENES, hydem
 LEDGER = ["boundary_work", "elastic_energy", "ledger_kinetic_energy", "friction_dissipation",
           "damping_dissipation", "spring_change", "ledger_residual"]
 
 
-def hydem(*args, check=True):
-    r = subprocess.run([HYDEM, *map(str, args)], capture_output=True, text=True, timeout=900)
-    if check:
-        assert r.returncode == 0, f"exit {r.returncode}: {r.stdout[-3000:]}{r.stderr[-3000:]}"
-    return r
-
-
 @pytest.fixture(scope="module")
-def seeded(tmp_path_factory):
-    if not Path(SAMPLE).is_file():
-        pytest.skip(f"{SAMPLE} missing (made by the CTest fixture fixture.pack_sample200)")
+def seeded(tmp_path_factory, sample):
     out = tmp_path_factory.mktemp("ledger") / "seeded.h5"
-    hydem("seed", "--quiet", "--in", SAMPLE, "--k", 0.2, "--out", out)
+    hydem("seed", "--quiet", "--in", sample, "--k", 0.2, "--out", out)
     return out
 
 

@@ -2,9 +2,8 @@
 values, kinetic energy bounded and the deepest overlap below a stated fraction of the
 smaller radius; the limits are in the table and in docs/robustness.md.
 
-Run: /usr/bin/python3 -m pytest tests/stability/test_hard_cases.py (HYDEM, HYDEM_SAMPLE as
-for test_bad_input.py)."""
-import os
+Run: /usr/bin/python3 -m pytest tests/stability/test_hard_cases.py (HYDEM, HYDEM_SAMPLE: see
+conftest.py)."""
 import subprocess
 from pathlib import Path
 
@@ -13,27 +12,11 @@ import numpy as np
 import pandas as pd
 import pytest
 
-ROOT = Path(__file__).resolve().parents[2]
-HYDEM = os.environ.get("HYDEM", str(ROOT / "build" / "hydem"))
-SAMPLE = os.environ.get("HYDEM_SAMPLE", str(ROOT / "build" / "test_data" / "sample200.h5"))
-SCENES = ROOT / "config" / "scenes"
+from conftest import HYDEM, SCENES, hydem
 
 # Kinetic energy bound: 1e-3 of sigma3 * V, the work of the confining stress over a
 # volumetric strain of 0.1 %; a quasi-static test stays orders of magnitude below it.
 KE_FRACTION = 1e-3
-
-
-def hydem(*args):
-    r = subprocess.run([HYDEM, *map(str, args)], capture_output=True, text=True, timeout=900)
-    assert r.returncode == 0, f"exit {r.returncode}: {r.stdout[-3000:]}{r.stderr[-3000:]}"
-    return r
-
-
-@pytest.fixture(scope="module")
-def sample():
-    if not Path(SAMPLE).is_file():
-        pytest.skip(f"{SAMPLE} missing (made by the CTest fixture fixture.pack_sample200)")
-    return SAMPLE
 
 
 def overlaps(state):

@@ -119,6 +119,31 @@ TEST(Clumps, AClumpAcrossAPeriodicFaceBehavesAsInTheInterior) {
     EXPECT_LT((inside[k] - across[k]).norm(), 1e-6 * (k % 2 ? scale_l : scale_f)) << k;
 }
 
+// The cell's affine flow carries a clump by its centre, not its members: a member's rigid
+// arm a along x, in the flow v_y = g x, moves with the centre while a sphere resting on the
+// member (normal along z) moves with the flow at its own x: the contact slips at g a in y.
+TEST(Clumps, AffineSlipAtAMemberContactIsThatOfTheClumpCentre) {
+  const double r = 1e-4, overlap = 1e-7, g = 5.0;
+  World w = cube_world(2e-3, {}, {});
+  add_pair(w, Vec3(0.8e-3, 1e-3, 1e-3), Vec3(1, 0, 0), r, r);  // centre at x = 0.8e-3 + r
+  w.particles.add(Vec3(0.8e-3 + 2 * r, 1e-3, 1e-3 + 2 * r - overlap), r, 0, 0);  // on member 1
+  w.clump_of.resize(w.particles.size(), -1);
+  Simulation s = make_sim(std::move(w), scene_yaml(clump_effects + "  cell_deformation: {velocity_gradient: [[0, 0, 0], [" +
+                                                   std::to_string(g) + ", 0, 0], [0, 0, 0]]}\n"));
+  s.pipeline.step(s.world);
+  const Pairs& c = s.world.pairs;
+  ASSERT_EQ(c.size(), 1u);
+  ASSERT_GT(c.fn[0], 0);
+  const Vec3 arm = s.world.body_offset[1];  // member 1's arm, +r along x
+  ASSERT_NEAR(arm.x() / r, 1.0, 1e-9);
+  const auto pc = hertz_mindlin::combine(s.world.table.materials[0], s.world.table.materials[0]);
+  const double kt = 8.0 * pc.g_star * std::sqrt(0.5 * r * overlap);
+  // Pair (member 1, sphere 2): ft acts on the member, along the sphere's slip g a (+y).
+  const double expected = kt * s.world.dt * g * arm.x();
+  EXPECT_NEAR(c.ft[0].y() / expected, 1.0, 1e-6);
+  EXPECT_NEAR(c.ft[0].x(), 0.0, 1e-9 * expected);
+}
+
 TEST(Clumps, MembersNeverContactEachOther) {
   World w = cube_world(1e-3, {}, {});
   // Overlapping members: still no pair between them.

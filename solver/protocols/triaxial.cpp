@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <sstream>
 
+#include <sys/resource.h>
+
 #include "core/error.hpp"
 #include "core/format.hpp"
 #include "core/interrupt.hpp"
@@ -18,6 +20,15 @@
 #include "protocols/simulation.hpp"
 
 namespace hydem {
+namespace {
+// User + system CPU time of the process so far (all threads) [s].
+double process_cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  const auto sec = [](const timeval& t) { return double(t.tv_sec) + 1e-6 * double(t.tv_usec); };
+  return sec(u.ru_utime) + sec(u.ru_stime);
+}
+}  // namespace
 namespace {
 
 // Settings stored in a checkpoint; a resume must use the same ones.
@@ -132,6 +143,7 @@ TriaxialSummary run_triaxial(const TriaxialFiles& f, const std::vector<std::stri
 
   Progress progress("triaxial", quiet);
   const auto t0 = std::chrono::steady_clock::now();
+  const double cpu0 = process_cpu_seconds();
   const double eps_tol = 1e-12;
   while (true) {
     const double ea = w.cell.axial_strain();
@@ -158,6 +170,7 @@ TriaxialSummary run_triaxial(const TriaxialFiles& f, const std::vector<std::stri
   }
   progress.done();
   sum.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  sum.cpu_seconds = process_cpu_seconds() - cpu0;
   sum.particles = w.particles.size();
   const auto names = sim.pipeline.stage_names();
   for (std::size_t k = 0; k < names.size(); ++k) sum.stage_seconds.emplace_back(names[k], sim.pipeline.stage_seconds()[k]);
@@ -192,9 +205,11 @@ void write_timing_csv(const std::string& path, const TriaxialSummary& r, int thr
     const double other = std::max(0.0, r.wall_seconds - staged);
     std::fprintf(out, "other,%.6g,%.6g\n", other, share(other));
     std::fprintf(out, "total,%.6g,1\n", r.wall_seconds);
-    std::fprintf(out, "# steps %llu, particles %zu, particle_steps %.6g, threads %d, dt %.6g\n",
+    // CPU time next to wall time: cpu / (wall x threads) well below 1 says the run shared
+    // the machine (or waited at barriers).
+    std::fprintf(out, "# steps %llu, particles %zu, particle_steps %.6g, threads %d, dt %.6g, cpu_seconds %.6g\n",
                  static_cast<unsigned long long>(r.steps), r.particles,
-                 static_cast<double>(r.steps) * static_cast<double>(r.particles), threads, r.dt);
+                 static_cast<double>(r.steps) * static_cast<double>(r.particles), threads, r.dt, r.cpu_seconds);
     if (std::fclose(out) != 0) throw Error(ExitCode::io, path + ": cannot write the timing file");
   }
   commit_output(tmp, path);

@@ -28,6 +28,7 @@ struct TriaxialFiles {
 struct TriaxialSummary {
   double inertial_number = 0;
   double wall_seconds = 0;
+  double cpu_seconds = 0;  // CPU time of the process over the same span (all threads)
   std::uint64_t steps = 0;
   double dt = 0;
   bool interrupted = false;

@@ -117,11 +117,11 @@ def test_errors_are_relative_for_stresses_absolute_for_strains_and_seeds_give_sc
     rows = []
     for value, scale, dil in ((0.1, 1.0, 0.3), (0.3, 1.05, 0.32)):
         rows.append({"case": "c", "knob": "safety", "value": value, "seed": 1, "run": f"sf{value}",
-                     **accuracy_cost.curve_metrics(synthetic_curve(scale, dil)), "wall_s": 1 / value,
+                     **accuracy_cost.curve_metrics(synthetic_curve(scale, dil)), "wall_s": 1 / value, "cpu_s": 2 / value,
                      "steps": 1, "particle_steps": 1})
     for seed, scale in ((1, 0.9), (2, 1.1)):
         rows.append({"case": "c", "knob": "grains", "value": 200, "seed": seed, "run": f"s{seed}",
-                     **accuracy_cost.curve_metrics(synthetic_curve(scale)), "wall_s": 1, "steps": 1, "particle_steps": 1})
+                     **accuracy_cost.curve_metrics(synthetic_curve(scale)), "wall_s": 1, "cpu_s": 2, "steps": 1, "particle_steps": 1})
     agg = accuracy_cost.with_errors(pd.DataFrame(rows), sec)
     ref = agg[(agg["knob"] == "safety") & (agg["value"] == 0.1)].iloc[0]
     fast = agg[(agg["knob"] == "safety") & (agg["value"] == 0.3)].iloc[0]

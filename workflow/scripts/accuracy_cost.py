@@ -71,7 +71,8 @@ def point_table(section, root):
         m = curve_metrics(pd.read_csv(f"{base}.csv"))
         stages, info = read_timing(f"{base}.timing.csv")
         rows.append({"case": p.case, "knob": p.knob, "value": p.value, "seed": p.seed, "run": p.run, **m,
-                     "wall_s": stages["total"], "steps": info["steps"], "particle_steps": info["particle_steps"]})
+                     "wall_s": stages["total"], "cpu_s": info.get("cpu_seconds", float("nan")),
+                     "steps": info["steps"], "particle_steps": info["particle_steps"]})
     return pd.DataFrame(rows)
 
 
@@ -88,6 +89,7 @@ def with_errors(points, section):
             else:
                 row[f"scatter_{m}"] = float("nan")
         row["wall_s"] = float(g["wall_s"].mean())
+        row["cpu_s"] = float(g["cpu_s"].mean())
         row["steps"] = float(g["steps"].mean())
         row["particle_steps"] = float(g["particle_steps"].mean())
         out.append(row)
@@ -192,7 +194,8 @@ def markdown(agg, section, preset):
         "Errors are against each sweep's reference (marked *ref*): relative for peak q, q at 1 % and 5 % and the "
         "secant stiffness E at 0.1 %; absolute for the maximum dilatancy rate and eps_v at the end. An error of "
         "exactly 0 means the result is bit-identical to the reference. Cost: measured wall time of the run on the "
-        "machine that ran the study, time steps, particle-steps.",
+        "machine that ran the study, its CPU time (all threads; recorded since 2026-12-16, \"-\" before: CPU well below "
+        "threads x wall says the run shared the machine), time steps, particle-steps.",
         "",
     ]
     lines += reading_guide(agg, section)
@@ -205,7 +208,7 @@ def markdown(agg, section, preset):
             rk, rv = accuracy_plan.reference(section, case, knob)
             ref_text = f"{rk} = {accuracy_plan.fmt(rv)}"
             lines += [f"### {knob_text[knob]} (reference: {ref_text})", ""]
-            head = ["value", "peak q [MPa]"] + [f"err {LABEL[m]}" for m in METRICS] + ["wall [s]", "steps", "particle-steps"]
+            head = ["value", "peak q [MPa]"] + [f"err {LABEL[m]}" for m in METRICS] + ["wall [s]", "CPU [s]", "steps", "particle-steps"]
             if knob == "grains":
                 head.insert(2, "scatter peak q")
             lines += ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
@@ -218,7 +221,8 @@ def markdown(agg, section, preset):
                     e = r[f"err_{m}"]
                     cells.append("-" if math.isnan(e) else ("0 (identical)" if e == 0 else
                                  (f"{e:.2%}" if m in RELATIVE else f"{e:.2g}")))
-                cells += [f"{r['wall_s']:.3g}", f"{r['steps']:.4g}", f"{r['particle_steps']:.3g}"]
+                cells += [f"{r['wall_s']:.3g}", "-" if math.isnan(r["cpu_s"]) else f"{r['cpu_s']:.3g}",
+                          f"{r['steps']:.4g}", f"{r['particle_steps']:.3g}"]
                 lines.append("| " + " | ".join(cells) + " |")
             lines.append("")
     return "\n".join(lines) + "\n"

@@ -3,6 +3,7 @@ summary exist, summary numbers are finite and physical, and result files (states
 figures) are identical byte for byte between the two runs (wall times and logs excepted)."""
 import hashlib
 import math
+import os
 import re
 import shutil
 import subprocess
@@ -81,14 +82,22 @@ def test_a_killed_workflow_reruns_only_what_is_missing():
     res = ROOT / "results" / preset
     shutil.rmtree(res, ignore_errors=True)
     cmd = ["snakemake", "--cores", "1", "--configfile", "config/smoke.yaml", "--config", f"preset={preset}", "--", "fig05"]
-    proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
     first = res / "triaxial" / "loose_1MPa"
     deadline = time.time() + 600
     while time.time() < deadline and len(list(first.glob("*.csv"))) < 1:
         time.sleep(0.2)
     assert list(first.glob("*.csv")), "no triaxial run finished in time"
     proc.send_signal(signal.SIGTERM)
-    proc.wait(timeout=120)
+    try:
+        proc.wait(timeout=120)
+    except subprocess.TimeoutExpired:
+        # Snakemake 7.21 has been seen to hang after SIGTERM on a loaded machine (a
+        # futex wait with no job left); the harsher kill of the whole process group
+        # (power-loss-like) must leave a workflow that reruns just as well.
+        print("snakemake did not exit within 120 s of SIGTERM: killing its process group")
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait(timeout=60)
     assert proc.returncode != 0
     kept = {p: (p.stat().st_mtime_ns, hashlib.sha256(p.read_bytes()).hexdigest())
             for p in res.rglob("*") if p.is_file() and "logs" not in p.parts and ".partial" not in p.name

@@ -1,5 +1,5 @@
 """Accuracy-cost figures (not a paper figure; issue 7): (1) error against wall time, one
-panel per metric, one line per knob, log axes, one marker style per case; (2) the
+panel per metric, one line per knob, log axes, one marker and line style per case; (2) the
 per-stage wall-time breakdown of each case's default run."""
 import math
 import sys
@@ -15,6 +15,7 @@ from accuracy_cost import LABEL, METRICS, RELATIVE, read_timing  # noqa: E402
 KNOB_COLORS = dict(zip(["safety", "mass_scaling", "inertial", "damping", "skin", "grains", "threads"],
                        plt.cm.tab10(np.arange(7))))
 CASE_MARKERS = ["o", "s", "^", "D"]
+CASE_LINES = ["-", "--", ":", "-."]
 FLOOR = 1e-6  # errors of exactly zero (bit-identical) are drawn here
 
 
@@ -26,7 +27,7 @@ def error_panels(table, cases, png, pdf, preset):
                 g = g.sort_values("wall_s")
                 e = np.maximum(g[f"err_{m}"].to_numpy(dtype=float), FLOOR)
                 ax.plot(g["wall_s"], e, marker=CASE_MARKERS[ci % 4], ms=4, color=KNOB_COLORS[knob],
-                        ls="-" if ci == 0 else "--", label=f"{knob} ({case})")
+                        ls=CASE_LINES[ci % 4], label=f"{knob} ({case})")
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.axhline(FLOOR, color="0.6", lw=0.6)

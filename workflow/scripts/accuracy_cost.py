@@ -17,6 +17,7 @@ import pandas as pd
 
 sys.path.insert(0, snakemake.scriptdir if "snakemake" in globals() else str(Path(__file__).parent))  # noqa: F821
 import accuracy_plan  # noqa: E402
+import triaxial_metrics  # noqa: E402
 
 METRICS = ["peak_q", "q_1pct", "q_5pct", "E01", "max_dilatancy", "eps_v_end"]
 RELATIVE = {"peak_q", "q_1pct", "q_5pct", "E01"}
@@ -24,22 +25,18 @@ LABEL = {"peak_q": "peak q", "q_1pct": "q at 1 %", "q_5pct": "q at 5 %", "E01": 
          "max_dilatancy": "max dilatancy rate", "eps_v_end": "eps_v at end"}
 
 
-def q_at(ea, q, strain):
-    return float(np.interp(strain, ea, q)) if ea[-1] >= strain - 1e-12 else float("nan")
-
-
 def curve_metrics(df):
+    """The study's metrics of one series (definitions shared with triaxial_metrics)."""
+    m = triaxial_metrics.curve_metrics(df)
     ea = df["eps_a"].to_numpy(dtype=float)
-    ev = df["eps_v"].to_numpy(dtype=float)
     q = df["q"].to_numpy(dtype=float)
-    dil = -np.gradient(ev, ea) if len(ea) > 2 else np.array([float("nan")])
     return {
-        "peak_q": float(np.max(q)),
-        "q_1pct": q_at(ea, q, 0.01),
-        "q_5pct": q_at(ea, q, 0.05),
-        "E01": q_at(ea, q, 0.001) / 0.001,
-        "max_dilatancy": float(np.nanmax(dil[1:])) if len(dil) > 1 else float("nan"),
-        "eps_v_end": float(ev[-1]),
+        "peak_q": m["peak_q"],
+        "q_1pct": triaxial_metrics.q_at(ea, q, 0.01),
+        "q_5pct": triaxial_metrics.q_at(ea, q, 0.05),
+        "E01": m["stiffness_E01"],
+        "max_dilatancy": m["max_dilatancy"],
+        "eps_v_end": m["eps_v_end"],
     }
 
 
@@ -145,7 +142,7 @@ def reading_guide(agg, section):
             ref_text = f"{rk} = {accuracy_plan.fmt(rv)}"
             identical = all((g[f"err_{m}"].fillna(0) == 0).all() for m in METRICS)
             if knob == "skin":
-                text = (f"defines the noise floor (above); same steps for every value, wall time "
+                text = ("defines the noise floor (above); same steps for every value, wall time "
                         + ", ".join(f"{accuracy_plan.fmt(v)}: {w:.3g} s" for v, w in zip(g["value"], g["wall_s"])))
             elif identical:
                 text = (f"free: results bit-identical across {', '.join(accuracy_plan.fmt(v) for v in g['value'])}; "

@@ -17,25 +17,44 @@ import numpy as np
 import pandas as pd
 
 
+def q_at(ea, q, strain):
+    """q interpolated at an axial strain; NaN if the series ends before it."""
+    return float(np.interp(strain, ea, q)) if ea[-1] >= strain - 1e-12 else float("nan")
+
+
+def curve_metrics(df: pd.DataFrame) -> dict:
+    """The numbers that need only eps_a, eps_v and q (the accuracy-cost study uses these)."""
+    ea = df["eps_a"].to_numpy(dtype=float)
+    ev = df["eps_v"].to_numpy(dtype=float)
+    q = df["q"].to_numpy(dtype=float)
+    k = int(np.argmax(q))
+    dil = -np.gradient(ev, ea) if len(ea) > 2 else np.array([float("nan")])
+    return {
+        "peak_q": float(q[k]),
+        "strain_at_peak": float(ea[k]),
+        "stiffness_E01": q_at(ea, q, 0.001) / 0.001,
+        "max_dilatancy": float(np.nanmax(dil[1:])) if len(dil) > 1 else float("nan"),
+        "eps_v_end": float(ev[-1]),
+        "eps_a_end": float(ea[-1]),
+    }
+
+
 def metrics(df: pd.DataFrame) -> dict:
-    ea = df["eps_a"].to_numpy()
-    ev = df["eps_v"].to_numpy()
+    m = curve_metrics(df)
     q = df["q"].to_numpy()
     s3 = 0.5 * (df["sigma_xx"].to_numpy() + df["sigma_yy"].to_numpy())
     s1 = df["sigma_zz"].to_numpy()
     k = int(np.argmax(q))
     phi = math.degrees(math.asin((s1[k] - s3[k]) / (s1[k] + s3[k])))
-    q01 = float(np.interp(0.001, ea, q)) if ea[-1] >= 0.001 else float("nan")
-    dil = -np.gradient(ev, ea) if len(ea) > 2 else np.array([float("nan")])
     return {
-        "peak_q": float(q[k]),
+        "peak_q": m["peak_q"],
         "phi_peak_deg": phi,
-        "strain_at_peak": float(ea[k]),
-        "stiffness_E01": q01 / 0.001,
-        "max_dilatancy": float(np.nanmax(dil[1:])) if len(dil) > 1 else float("nan"),
-        "eps_v_end": float(ev[-1]),
+        "strain_at_peak": m["strain_at_peak"],
+        "stiffness_E01": m["stiffness_E01"],
+        "max_dilatancy": m["max_dilatancy"],
+        "eps_v_end": m["eps_v_end"],
         "porosity_end": float(df["porosity"].iloc[-1]),
-        "eps_a_end": float(ea[-1]),
+        "eps_a_end": m["eps_a_end"],
     }
 
 

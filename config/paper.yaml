@@ -20,8 +20,9 @@ triaxial:
   strain_rate: 25.0        # [1/s]; inertial number 2.6e-4. Not in the paper: chosen from
                            # the quasi-static study (docs/clean-sand.md: 25 vs 12.5 /s differ
                            # by < 3 % in peak q) and checked by the accuracy-cost study
-                           # (docs/performance.md): clean E within 1 %; hydrate peak q ~8 %
-                           # above the I = 1e-4 run, kept pending the study's slower points
+                           # (docs/performance.md): clean E within 1 %; hydrate peak q +4.8 %
+                           # above I = 1e-4 and +9.4 % above I = 3e-5 (not converged; slower
+                           # loading costs 1/I: the paper at 3e-5 would take ~35 h here)
   end_strain: 0.15         # paper figures run to 15 %
   record_every: 0.001      # 0.1 % axial strain
   checkpoint_every: 0.01

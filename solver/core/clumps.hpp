@@ -62,7 +62,7 @@ struct Clumps {
 // clump member is carried by its clump's centre, its arm (space frame, `arm[k]`) being
 // rigid. Affine velocities (L d) and the boundary work of the energy ledger use it, so a
 // member's arm gets no tangential slip or work from the cell's deformation. `clump_of`
-// null: no clumps, d itself.
+// null: no clumps, d itself (World::carriers() gives both pointers).
 inline Vec3 carried_branch(const Vec3& d, Index i, Index j, const std::int32_t* clump_of, const Vec3* arm) {
   if (!clump_of) return d;
   Vec3 c = d;

@@ -41,6 +41,17 @@ struct World {
   std::vector<std::int32_t> clump_of;
   Vec3Array body_offset;
   bool has_clumps() const { return !clump_of.empty(); }
+  // What carried_branch (core/clumps.hpp) needs: clump_of and the members' arms, both
+  // null unless clumps exist and their members have been placed (the clumps effect's
+  // setup), so no caller reads arms that are not there.
+  struct Carriers {
+    const std::int32_t* clump_of = nullptr;
+    const Vec3* arm = nullptr;
+  };
+  Carriers carriers() const {
+    if (!has_clumps() || body_offset.size() != particles.size()) return {};
+    return {clump_of.data(), body_offset.data()};
+  }
 
   // Local damping coefficient in force (set by the local_damping effect; rigid bodies
   // apply it to their gathered force and torque).

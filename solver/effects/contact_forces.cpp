@@ -29,8 +29,7 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
   const std::size_t n_mat = w.table.materials.size();
   double* const loss = w.ledger.active && Friction ? w.ledger.friction_loss.data() : nullptr;
   double* const spring = w.ledger.active && Friction ? w.ledger.pair_spring_change.data() : nullptr;
-  const std::int32_t* const body = w.has_clumps() ? w.clump_of.data() : nullptr;
-  const Vec3* const arm = body ? w.body_offset.data() : nullptr;
+  const World::Carriers carriers = w.carriers();
   parallel::for_range(c.size(), parallel::pair_grain, [&](std::size_t b, std::size_t e) {
     for (std::size_t q = b; q < e; ++q) {
       const Index i = c.i[q], j = c.j[q];
@@ -91,7 +90,7 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
         }
         // Velocity of j relative to i at the contact point, affine part of the image
         // pair included (of the clump centres for clump members).
-        Vec3 vrel = p.v[j] - p.v[i] + L * carried_branch(d, i, j, body, arm);
+        Vec3 vrel = p.v[j] - p.v[i] + L * carried_branch(d, i, j, carriers.clump_of, carriers.arm);
         if constexpr (Rotation) vrel -= (li * p.omega[i] + lj * p.omega[j]).cross(nrm);
         const Vec3 vt = vrel - vrel.dot(nrm) * nrm;
         const double kt = 8.0 * pc.g_star * a;

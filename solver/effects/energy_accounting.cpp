@@ -150,14 +150,14 @@ void EnergyAccounting::run(World& w) {
   // This step's affine move of every branch vector, against the contact force.
   // A clump member's branch is carried by its clump's centre: its rigid arm does no work.
   const Mat3 M = w.cell.H * L.H_prev.inverse() - Mat3::Identity();
-  const Vec3* const arm = body ? w.body_offset.data() : nullptr;
+  const World::Carriers carriers = w.carriers();
   L.boundary_work += parallel::reduce(
       c.size(), 0.0,
       [&](std::size_t b, std::size_t e) {
         double s = 0;
         for (std::size_t q = b; q < e; ++q) {
           if (c.fn[q] <= 0) continue;
-          s += c.force[q].dot(M * carried_branch(c.branch[q], c.i[q], c.j[q], body, arm));
+          s += c.force[q].dot(M * carried_branch(c.branch[q], c.i[q], c.j[q], carriers.clump_of, carriers.arm));
         }
         return s;
       },

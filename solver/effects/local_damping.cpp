@@ -25,11 +25,12 @@ void LocalDamping::run(World& w) {
   // The energy ledger books the damping force and torque of each particle.
   Vec3* df = nullptr;
   Vec3* dtq = nullptr;
+  // Zeroed once: clump members are never written, every other entry every step.
   if (w.ledger.active) {
-    w.ledger.damping_force.assign(p.size(), Vec3::Zero());
+    if (w.ledger.damping_force.size() != p.size()) w.ledger.damping_force.assign(p.size(), Vec3::Zero());
     df = w.ledger.damping_force.data();
     if (rot) {
-      w.ledger.damping_torque.assign(p.size(), Vec3::Zero());
+      if (w.ledger.damping_torque.size() != p.size()) w.ledger.damping_torque.assign(p.size(), Vec3::Zero());
       dtq = w.ledger.damping_torque.data();
     }
   }

@@ -11,9 +11,7 @@ StressState love_weber_stress(const World& w) {
   const Pairs& c = w.pairs;
   // Rigid bodies: lever arms from the body's centre, not the sphere's (the members'
   // internal forces never appear as contacts), i.e. the carried branch.
-  const bool clumped = w.has_clumps() && w.body_offset.size() == w.particles.size();
-  const std::int32_t* const body = clumped ? w.clump_of.data() : nullptr;
-  const Vec3* const arm = clumped ? w.body_offset.data() : nullptr;
+  const World::Carriers carriers = w.carriers();
   struct Acc {
     Mat3 s = Mat3::Zero();
     Vec3 k = Vec3::Zero();
@@ -25,7 +23,7 @@ StressState love_weber_stress(const World& w) {
         for (std::size_t q = b; q < e; ++q) {
           if (c.fn[q] <= 0) continue;
           const Vec3& d = c.branch[q];
-          a.s -= c.force[q] * carried_branch(d, c.i[q], c.j[q], body, arm).transpose();  // force on j is -force[q]
+          a.s -= c.force[q] * carried_branch(d, c.i[q], c.j[q], carriers.clump_of, carriers.arm).transpose();  // force on j is -force[q]
           const double d2 = d.squaredNorm();
           const Vec3 d4 = d.array().square().square();
           a.k += (c.kn[q] / d2) * d4;

@@ -28,8 +28,6 @@ double process_cpu_seconds() {
   const auto sec = [](const timeval& t) { return double(t.tv_sec) + 1e-6 * double(t.tv_usec); };
   return sec(u.ru_utime) + sec(u.ru_stime);
 }
-}  // namespace
-namespace {
 
 // Settings stored in a checkpoint; a resume must use the same ones.
 std::map<std::string, double> settings_map(const TriaxialSettings& s) {

@@ -23,12 +23,17 @@ def seeded(tmp_path_factory, sample):
     return out
 
 
-def hydrate_triaxial(tmp, seeded, name, extra=()):
+def hydrate_args(seeded, out, csv, ledger=True):
+    """The hydrate triaxial of these tests (k = 0.2, delta = 0.63, 100 /s to 1 %)."""
+    return ["triaxial", "--quiet", "--scene", SCENES / "triaxial_hydrate.yaml", "--in", seeded, "--out", out,
+            "--series", csv, "--strain-rate", 100, "--end-strain", 0.01, "--record-every", 0.001,
+            "--checkpoint-every", 0.002, "--set", "materials.hydrate.friction=0.63",
+            *(["--set", "effects.energy_ledger={}"] if ledger else [])]
+
+
+def hydrate_triaxial(tmp, seeded, name, ledger=True):
     out, csv = tmp / f"{name}.h5", tmp / f"{name}.csv"
-    hydem("triaxial", "--quiet", "--scene", SCENES / "triaxial_hydrate.yaml", "--in", seeded, "--out", out,
-          "--series", csv, "--strain-rate", 100, "--end-strain", 0.01, "--record-every", 0.001,
-          "--checkpoint-every", 0.002, "--set", "effects.energy_ledger={}", "--set", "materials.hydrate.friction=0.63",
-          *extra)
+    hydem(*hydrate_args(seeded, out, csv, ledger))
     return out, csv
 
 
@@ -83,9 +88,7 @@ timestep: {method: rayleigh, safety: 0.01}
 def test_ledger_resumes_exactly_after_sigterm(tmp_path, seeded):
     _, full = hydrate_triaxial(tmp_path, seeded, "full")
     out, csv = tmp_path / "cut.h5", tmp_path / "cut.csv"
-    args = [HYDEM, "triaxial", "--quiet", "--scene", SCENES / "triaxial_hydrate.yaml", "--in", seeded, "--out", out,
-            "--series", csv, "--strain-rate", 100, "--end-strain", 0.01, "--record-every", 0.001,
-            "--checkpoint-every", 0.002, "--set", "effects.energy_ledger={}", "--set", "materials.hydrate.friction=0.63"]
+    args = [HYDEM, *hydrate_args(seeded, out, csv)]
     proc = subprocess.Popen([str(a) for a in args], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     ck = Path(str(out) + ".checkpoint.h5")
     deadline = time.time() + 300
@@ -116,11 +119,12 @@ def clumped(tmp_path_factory):
     return out
 
 
-def clumped_triaxial(tmp, clumped, name, extra=()):
+def clumped_triaxial(tmp, clumped, name, ledger=True):
     csv = tmp / f"{name}.csv"
     hydem("triaxial", "--quiet", "--scene", SCENES / "triaxial_clumped.yaml", "--in", clumped, "--out", tmp / f"{name}.h5",
-          "--series", csv, "--strain-rate", 100, "--end-strain", 0.01, "--record-every", 0.001, *extra)
-    return pd.read_csv(csv)
+          "--series", csv, "--strain-rate", 100, "--end-strain", 0.01, "--record-every", 0.001,
+          *(["--set", "effects.energy_ledger={}"] if ledger else []))
+    return csv
 
 
 def test_ledger_closes_within_one_percent_over_a_clumped_triaxial(tmp_path, clumped):
@@ -128,7 +132,7 @@ def test_ledger_closes_within_one_percent_over_a_clumped_triaxial(tmp_path, clum
     # clump centres. Closing needs the kernel's affine slip to be that of the centres too
     # (before: the members' rigid arms slipped with the cell, booking ~3 % of W as friction
     # that no motion did).
-    s = clumped_triaxial(tmp_path, clumped, "c", ["--set", "effects.energy_ledger={}"])
+    s = pd.read_csv(clumped_triaxial(tmp_path, clumped, "c"))
     later = s[s["eps_a"] >= 0.001]
     W = later["boundary_work"]
     assert (W > 0).all() and (later["friction_dissipation"] > 0).all() and (later["damping_dissipation"] > 0).all()
@@ -142,14 +146,9 @@ def test_declaring_the_ledger_leaves_the_motion_bit_identical(tmp_path, seeded, 
     # The ledger only observes: the same run with and without it records the same bits
     # (it once damped clump members twice, as spheres and as bodies).
     if scene == "hydrate":
-        _, on = hydrate_triaxial(tmp_path, seeded, "on")
-        off = tmp_path / "off.csv"
-        hydem("triaxial", "--quiet", "--scene", SCENES / "triaxial_hydrate.yaml", "--in", seeded, "--out", tmp_path / "off.h5",
-              "--series", off, "--strain-rate", 100, "--end-strain", 0.01, "--record-every", 0.001,
-              "--checkpoint-every", 0.002, "--set", "materials.hydrate.friction=0.63")
-        on, off = pd.read_csv(on, dtype=str), pd.read_csv(off, dtype=str)
+        on, off = (hydrate_triaxial(tmp_path, seeded, name, ledger)[1] for name, ledger in (("on", True), ("off", False)))
     else:
-        on = clumped_triaxial(tmp_path, clumped, "on", ["--set", "effects.energy_ledger={}"]).astype(str)
-        off = clumped_triaxial(tmp_path, clumped, "off").astype(str)
+        on, off = (clumped_triaxial(tmp_path, clumped, name, ledger) for name, ledger in (("on", True), ("off", False)))
+    on, off = pd.read_csv(on, dtype=str), pd.read_csv(off, dtype=str)  # text: bit for bit
     assert list(off.columns) == [c for c in on.columns if c not in LEDGER]
     pd.testing.assert_frame_equal(on[off.columns], off)

@@ -24,7 +24,9 @@ TEST(NeighborList, MatchesBruteForceForAGrainsAndHydratesMixture) {
   std::set<std::tuple<Index, Index>> found;
   for (std::size_t q = 0; q < pairs.size(); ++q) {
     ASSERT_LT(pairs.i[q], pairs.j[q]);
-    if (q) ASSERT_TRUE(std::make_pair(pairs.i[q - 1], pairs.j[q - 1]) < std::make_pair(pairs.i[q], pairs.j[q]));
+    if (q) {
+      ASSERT_TRUE(std::make_pair(pairs.i[q - 1], pairs.j[q - 1]) < std::make_pair(pairs.i[q], pairs.j[q]));
+    }
     found.insert({pairs.i[q], pairs.j[q]});
   }
   std::size_t expected = 0;

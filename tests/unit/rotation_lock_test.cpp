@@ -16,7 +16,7 @@ using test::scene_yaml;
 World sheared_pairs() {
   const double R = 1e-4, r = 2e-5, u = 2e-8;
   std::vector<Vec3> x;
-  for (const Vec3 c : {Vec3(5e-4, 5e-4, 5e-4), Vec3(5e-4, 1.5e-3, 1.5e-3)}) {
+  for (const Vec3& c : {Vec3(5e-4, 5e-4, 5e-4), Vec3(5e-4, 1.5e-3, 1.5e-3)}) {
     x.push_back(c);
     x.push_back(c + Vec3(R + r - u, 0, 0));
     x.push_back(c + Vec3(2 * (R + r - u), 0, 0));

@@ -22,7 +22,7 @@ triaxial:
                            # by < 3 % in peak q) and checked by the accuracy-cost study
                            # (docs/performance.md): clean E within 1 %; hydrate peak q +4.8 %
                            # above I = 1e-4 and +9.4 % above I = 3e-5 (not converged; slower
-                           # loading costs 1/I: the paper at 3e-5 would take ~35 h here)
+                           # loading costs 1/I: the paper at 3e-5, estimated ~35 h here)
   end_strain: 0.15         # paper figures run to 15 %
   record_every: 0.001      # 0.1 % axial strain
   checkpoint_every: 0.01

@@ -1,7 +1,7 @@
 # The full study at the paper's scale (Figs. 4-9 now; 10-12 need clumps, issue 6).
 # Every value the paper does not give is chosen here, with the reason.
 preset: paper
-threads: 2                 # threads per hydem job (results do not depend on it)
+threads: 1                 # threads per hydem job (results do not depend on it); 1: see docs/performance.md
 build_dir: build
 sand:
   count: 1300              # paper 3.1

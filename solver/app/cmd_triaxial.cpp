@@ -39,6 +39,10 @@ std::function<int()> register_triaxial(CLI::App& app) {
     if (!common.quiet)
       std::printf("triaxial done: %llu steps, %.1f s wall, I = %.3g%s\n", static_cast<unsigned long long>(r.steps),
                   r.wall_seconds, r.inertial_number, r.resumed ? " (resumed)" : "");
+    if (!common.quiet && r.deepest_overlap.ratio > 0)
+      std::printf("deepest overlap: %.3g of the smaller radius (particles %u and %u, step %llu; watchdog limit %.3g)\n",
+                  r.deepest_overlap.ratio, r.deepest_overlap.i, r.deepest_overlap.j,
+                  static_cast<unsigned long long>(r.deepest_overlap.step), r.max_overlap);
     if (!timing.empty()) write_timing_csv(timing, r, parallel::threads());
     return 0;
   };

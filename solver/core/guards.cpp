@@ -49,19 +49,46 @@ void check_motion_finite(const World& w, const std::string& stage) {
   if (k != none) fail(w, stage, "particle " + std::to_string(k) + " has a non-finite position or velocity");
 }
 
-void check_overlaps(const World& w, const GuardSettings& s) {
+DeepestOverlap deepest_overlap(const World& w) {
   const Pairs& c = w.pairs;
   const Particles& p = w.particles;
-  const std::size_t q = first_bad(c.size(), [&](std::size_t i) {
-    if (c.fn[i] <= 0) return false;
-    const double ri = p.radius[c.i[i]], rj = p.radius[c.j[i]];
-    return (ri + rj - c.branch[i].norm()) > s.max_overlap * std::min(ri, rj);
-  });
-  if (q == none) return;
-  const double ri = p.radius[c.i[q]], rj = p.radius[c.j[q]];
+  struct Best {
+    double ratio;
+    std::size_t pair;
+  };
+  // Larger ratio wins; on a tie the lower pair index, so the result is thread-invariant.
+  const auto better = [](const Best& a, const Best& b) {
+    return (b.ratio > a.ratio || (b.ratio == a.ratio && b.pair < a.pair)) ? b : a;
+  };
+  const Best best = parallel::reduce(
+      c.size(), Best{0.0, none},
+      [&](std::size_t b, std::size_t e) {
+        Best acc{0.0, none};
+        for (std::size_t k = b; k < e; ++k) {
+          if (c.fn[k] <= 0) continue;
+          const double ri = p.radius[c.i[k]], rj = p.radius[c.j[k]];
+          const double ratio = (ri + rj - c.branch[k].norm()) / std::min(ri, rj);
+          if (ratio > acc.ratio) acc = Best{ratio, k};
+        }
+        return acc;
+      },
+      better);
+  DeepestOverlap d;
+  if (best.pair == none) return d;
+  d.ratio = best.ratio;
+  d.step = w.step;
+  d.i = c.i[best.pair];
+  d.j = c.j[best.pair];
+  return d;
+}
+
+void check_overlaps(const World& w, const GuardSettings& s, DeepestOverlap& seen) {
+  const DeepestOverlap d = deepest_overlap(w);
+  if (d.ratio > seen.ratio) seen = d;
+  if (!(d.ratio > s.max_overlap)) return;
   char buf[200];
   std::snprintf(buf, sizeof buf, "particles %u and %u overlap by %.3g of the smaller radius (watchdog limit %.3g)",
-                c.i[q], c.j[q], (ri + rj - c.branch[q].norm()) / std::min(ri, rj), s.max_overlap);
+                d.i, d.j, d.ratio, s.max_overlap);
   fail(w, "contact_forces", buf);
 }
 

@@ -41,7 +41,7 @@ void Pipeline::step(World& w) {
     if (!phase_end) continue;
     if (stages_[k]->phase() == Phase::force) {
       check_forces_finite(w, stages_[k]->name());
-      if (guards.every > 0 && w.step % static_cast<std::uint64_t>(guards.every) == 0) check_overlaps(w, guards);
+      if (guards.every > 0 && w.step % static_cast<std::uint64_t>(guards.every) == 0) check_overlaps(w, guards, deepest_seen);
     } else if (stages_[k]->phase() == Phase::integrate) {
       check_motion_finite(w, stages_[k]->name());
     }

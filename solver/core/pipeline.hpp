@@ -30,6 +30,8 @@ class Pipeline {
   void reset_timers();
 
   GuardSettings guards;
+  // Deepest overlap met by the watchdog's checks since this pipeline was built.
+  DeepestOverlap deepest_seen;
 
  private:
   std::vector<std::unique_ptr<Stage>> stages_;

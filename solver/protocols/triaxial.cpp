@@ -172,6 +172,8 @@ TriaxialSummary run_triaxial(const TriaxialFiles& f, const std::vector<std::stri
   sum.particles = w.particles.size();
   const auto names = sim.pipeline.stage_names();
   for (std::size_t k = 0; k < names.size(); ++k) sum.stage_seconds.emplace_back(names[k], sim.pipeline.stage_seconds()[k]);
+  sum.deepest_overlap = sim.pipeline.deepest_seen;
+  sum.max_overlap = sim.pipeline.guards.max_overlap;
   if (sum.interrupted) {
     csv.flush();
     throw Error(ExitCode::interrupted, "triaxial: interrupted; checkpoint " + f.checkpoint() +

@@ -4,6 +4,7 @@
 // `record_every` of axial strain; checkpoints every `checkpoint_every` so a killed run
 // resumes (`resume`) and reproduces the uninterrupted CSV rows exactly.
 #pragma once
+#include "core/guards.hpp"
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -36,6 +37,8 @@ struct TriaxialSummary {
   // Cost of this invocation (a resumed run counts only its own part).
   std::size_t particles = 0;
   std::vector<std::pair<std::string, double>> stage_seconds;  // pipeline order
+  DeepestOverlap deepest_overlap;  // deepest seen by the watchdog in this invocation
+  double max_overlap = 0;          // the watchdog's limit
 };
 
 // Writes the cost of a run as CSV (stage, seconds, share) plus totals; kept apart from

@@ -133,7 +133,7 @@ Scene parse_scene(const std::string& yaml_text, const std::string& label, const 
 
   Params gd = top.child("guards");
   s.guards.enabled = gd.flag("enabled", true);
-  s.guards.max_overlap = gd.number("max_overlap", 0.25, 0, 1, true);
+  s.guards.max_overlap = gd.number("max_overlap", 0.5, 0, 1, true);
   s.guards.every = static_cast<int>(gd.integer("every", 10, 0, 1000000));
   gd.finish();
 

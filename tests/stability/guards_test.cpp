@@ -70,21 +70,22 @@ TEST_F(Guards, TimeStepJustBelowTheStableLimitRuns) {
 }
 
 TEST_F(Guards, DeepOverlapsAreCaughtByTheWatchdog) {
-  // Two spheres overlapping by 40 % of their radius, imported with a loose tolerance.
+  // Two spheres overlapping by 60 % of their radius (above the default limit 0.5, which
+  // loaded soft hydrates approach: loaded_hydrate_chain_test), imported with a loose tolerance.
   {
     std::ofstream f(path("deep.txt"));
-    f << "# cell 1e-3 1e-3 1e-3\n3e-4 5e-4 5e-4 1e-4\n" << 3e-4 + 1.6e-4 << " 5e-4 5e-4 1e-4\n";
+    f << "# cell 1e-3 1e-3 1e-3\n3e-4 5e-4 5e-4 1e-4\n" << 3e-4 + 1.4e-4 << " 5e-4 5e-4 1e-4\n";
   }
-  ASSERT_EQ(hydem("import " + path("deep.txt") + " --overlap-tolerance 0.5 --out " + path("deep.h5")).code, 0);
+  ASSERT_EQ(hydem("import " + path("deep.txt") + " --overlap-tolerance 0.7 --out " + path("deep.h5")).code, 0);
   const Result r = hydem("run --scene " + src + "/config/scenes/isotropic_hold.yaml --in " + path("deep.h5") +
                          " --out " + path("deep_out.h5") + " --steps 20 --quiet");
   EXPECT_EQ(r.code, 4) << r.output;
-  EXPECT_NE(r.output.find("overlap by 0.4"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("overlap by 0.6"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("particles 0 and 1"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(path("deep_out.h5")));
   // The same run with the watchdog limit raised is allowed (a documented choice).
   const Result ok = hydem("run --scene " + src + "/config/scenes/isotropic_hold.yaml --in " + path("deep.h5") +
-                          " --out " + path("deep_ok.h5") + " --steps 20 --quiet --set guards.max_overlap=0.6");
+                          " --out " + path("deep_ok.h5") + " --steps 20 --quiet --set guards.max_overlap=0.8");
   EXPECT_EQ(ok.code, 0) << ok.output;
 }
 

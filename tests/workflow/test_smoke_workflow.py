@@ -56,6 +56,11 @@ def test_smoke_workflow_end_to_end_and_reproducible():
     assert ((hyd["S_h"] > 0.05) & (hyd["S_h"] < 0.4)).all()
     assert ((hyd["participation"] >= 0) & (hyd["participation"] <= 1)).all()
     assert (RES / "postprocess/paper-vs-ours.md").read_text().count("|") > 20
+    t = pd.read_csv(RES / "postprocess/timing.csv")
+    assert len(t) == len(s) and (t["wall_s"] > 0).all() and (t["cpu_s"] > 0).all()
+    # Every run reports the deepest overlap it met, below the watchdog's default limit.
+    assert ((t["deepest_overlap"] > 0) & (t["deepest_overlap"] <= 0.5)).all(), t
+    assert "Sum over the" in (RES / "postprocess/summary.md").read_text()
     ac = pd.read_csv(RES / "accuracy_cost/accuracy_cost.csv")
     assert set(ac["case"]) == {"clean", "hydrate"} and len(ac) >= 8
     assert (ac[ac["reference"]]["err_peak_q"] == 0).all()

@@ -39,6 +39,11 @@ std::function<int()> register_triaxial(CLI::App& app) {
     if (!common.quiet)
       std::printf("triaxial done: %llu steps, %.1f s wall, I = %.3g%s\n", static_cast<unsigned long long>(r.steps),
                   r.wall_seconds, r.inertial_number, r.resumed ? " (resumed)" : "");
+    if (!common.quiet && r.sittings > 1)
+      std::printf("whole run: %d sittings; earlier sittings %.1f s wall, %.1f s CPU (up to the checkpoint resumed from); "
+                  "all sittings %.1f s wall, %.1f s CPU\n",
+                  r.sittings, r.earlier_wall_seconds, r.earlier_cpu_seconds, r.earlier_wall_seconds + r.wall_seconds,
+                  r.earlier_cpu_seconds + r.cpu_seconds);
     if (!common.quiet && r.deepest_overlap.ratio > 0)
       std::printf("deepest overlap: %.3g of the smaller radius (particles %u and %u, step %llu; watchdog limit %.3g)\n",
                   r.deepest_overlap.ratio, r.deepest_overlap.i, r.deepest_overlap.j,

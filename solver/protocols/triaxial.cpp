@@ -96,6 +96,12 @@ TriaxialSummary run_triaxial(const TriaxialFiles& f, const std::vector<std::stri
                                              exact_number(v) + "; resume with the same settings or start anew");
     next_record = static_cast<std::int64_t>(pm.at("next_record"));
     next_checkpoint = static_cast<std::int64_t>(pm.at("next_checkpoint"));
+    // Cost of the earlier sittings up to this checkpoint (work after it was lost and is redone).
+    if (pm.count("elapsed_wall_seconds")) {
+      sum.earlier_wall_seconds = pm.at("elapsed_wall_seconds");
+      sum.earlier_cpu_seconds = pm.at("elapsed_cpu_seconds");
+      sum.sittings = static_cast<int>(pm.at("sittings")) + 1;
+    }
     if (!f.series.empty()) {
       CsvSeries::truncate_partial(f.series, static_cast<long>(pm.at("csv_bytes")));
       csv = CsvSeries(f.series, triaxial_columns(w), true);
@@ -129,19 +135,24 @@ TriaxialSummary run_triaxial(const TriaxialFiles& f, const std::vector<std::stri
     row.push_back(static_cast<double>(index));
     csv.row(row);
   };
+  const auto t0 = std::chrono::steady_clock::now();
+  const double cpu0 = process_cpu_seconds();
   const auto checkpoint = [&] {
-    StateData meta = sim.meta;
     sim.meta.protocol = settings_map(s);
     sim.meta.protocol["next_record"] = static_cast<double>(next_record);
     sim.meta.protocol["next_checkpoint"] = static_cast<double>(next_checkpoint);
     sim.meta.protocol["csv_bytes"] = csv.open() ? static_cast<double>(csv.bytes()) : 0.0;
+    // Checkpoints only (never the final state, which stays reproducible): the cost so far
+    // over all sittings, so a run resumed across sessions still reports its whole time.
+    sim.meta.protocol["elapsed_wall_seconds"] =
+        sum.earlier_wall_seconds + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    sim.meta.protocol["elapsed_cpu_seconds"] = sum.earlier_cpu_seconds + process_cpu_seconds() - cpu0;
+    sim.meta.protocol["sittings"] = sum.sittings;
     sim.save(f.checkpoint(), "triaxial-checkpoint", command);
   };
   if (!from_checkpoint) emit(0);
 
   Progress progress("triaxial", quiet);
-  const auto t0 = std::chrono::steady_clock::now();
-  const double cpu0 = process_cpu_seconds();
   const double eps_tol = 1e-12;
   while (true) {
     const double ea = w.cell.axial_strain();
@@ -210,6 +221,9 @@ void write_timing_csv(const std::string& path, const TriaxialSummary& r, int thr
     std::fprintf(out, "# steps %llu, particles %zu, particle_steps %.6g, threads %d, dt %.6g, cpu_seconds %.6g\n",
                  static_cast<unsigned long long>(r.steps), r.particles,
                  static_cast<double>(r.steps) * static_cast<double>(r.particles), threads, r.dt, r.cpu_seconds);
+    // A resumed run: the whole run's cost (earlier sittings up to their last checkpoint + this one).
+    std::fprintf(out, "# sittings %d, wall_seconds_all_sittings %.6g, cpu_seconds_all_sittings %.6g\n", r.sittings,
+                 r.earlier_wall_seconds + r.wall_seconds, r.earlier_cpu_seconds + r.cpu_seconds);
     if (std::fclose(out) != 0) throw Error(ExitCode::io, path + ": cannot write the timing file");
   }
   commit_output(tmp, path);

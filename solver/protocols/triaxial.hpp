@@ -34,6 +34,9 @@ struct TriaxialSummary {
   double dt = 0;
   bool interrupted = false;
   bool resumed = false;
+  // Earlier sittings of a resumed run, up to the checkpoint it resumed from.
+  int sittings = 1;
+  double earlier_wall_seconds = 0, earlier_cpu_seconds = 0;
   // Cost of this invocation (a resumed run counts only its own part).
   std::size_t particles = 0;
   std::vector<std::pair<std::string, double>> stage_seconds;  // pipeline order

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -99,12 +100,31 @@ TEST_F(Triaxial, KilledRunResumesToTheSameRows) {
   ASSERT_EQ(std::system(("bash -c '" + script + "'").c_str()), 0);
   ASSERT_TRUE(fs::exists(killed.checkpoint())) << "run finished before it could be killed";
   ASSERT_FALSE(fs::exists(killed.series));
-  ASSERT_EQ(std::system((run + " --resume").c_str()), 0);
+  const std::string timing = killed.output + ".timing.csv";
+  ASSERT_EQ(std::system((run + " --resume --timing " + timing).c_str()), 0);
 
   const Table a = read_csv(straight.series), b = read_csv(killed.series);
   ASSERT_EQ(a.lines.size(), b.lines.size());
   for (std::size_t k = 0; k < a.lines.size(); ++k) EXPECT_EQ(a.lines[k], b.lines[k]) << "row " << k;
   EXPECT_FALSE(fs::exists(killed.checkpoint()));
+  // The resumed run reports the whole run's cost: the first sitting up to its checkpoint
+  // plus its own (the checkpoint carries it; the final state does not, so it stays reproducible).
+  std::ifstream tin(timing);
+  std::string line, sittings, total;
+  while (std::getline(tin, line)) {
+    if (line.rfind("# sittings", 0) == 0) sittings = line;
+    if (line.rfind("total,", 0) == 0) total = line;
+  }
+  ASSERT_EQ(sittings.rfind("# sittings 2, wall_seconds_all_sittings ", 0), 0u) << sittings;
+  const double all = std::stod(sittings.substr(sittings.find("all_sittings ") + 13));
+  const double own = std::stod(total.substr(6));
+  EXPECT_GT(all, own);
+  const std::string info = killed.output + ".info.txt";
+  ASSERT_EQ(std::system((std::string(HYDEM_BINARY) + " info " + killed.output + " > " + info).c_str()), 0);
+  std::ifstream iin(info);
+  std::string text((std::istreambuf_iterator<char>(iin)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text.find("elapsed"), std::string::npos) << text;
+  EXPECT_EQ(text.find("sittings"), std::string::npos) << text;
 }
 
 TEST_F(Triaxial, ResumeWithDifferentSettingsIsRefused) {

@@ -32,6 +32,10 @@ triaxial:
                            # rate x10 stays within the hydrate noise floor (peak q +1.0 %, E +0.9 %)
                            # for 53 % fewer particle-steps (the step becomes the sand's); x100 buys
                            # nothing more and moves the peak by -3.7 %
+watchdog_overlap:          # triaxial overlap watchdog: measured deepest overlaps at 1 MPa, k = 0.15:
+  {at_1mpa: 0.5, max: 0.9} # 0.30 (free), 0.42 (locked hydrates); x sigma^(2/3): 0.79 at 2 MPa, 0.9 at
+                           # 4 MPa (docs/robustness.md). Outside `triaxial` so that it is not part
+                           # of the runs' params (1 MPa runs, where it is the solver's default, keep theirs)
 extra_runs:                # runs not in a figure but in the paper's text
   - [dense_1MPa, clean]    # phi ~ 32 deg for dense spheres (paper 3.3.4)
 figures:

@@ -91,3 +91,19 @@ def test_smoke_config_is_the_same_dag_at_small_scale():
     jobs = planned_jobs("all", "--configfile", "config/smoke.yaml")
     for fig in enabled(smoke):
         assert jobs.get(fig) == 1
+
+
+def test_watchdog_limit_follows_the_confining_stress():
+    """Loaded contacts overlap as sigma^(2/3): the paper preset's 2 and 4 MPa triaxial runs get
+    a raised overlap limit (0.5 x 2^(2/3), capped 0.9); 1 MPa runs keep the solver's default."""
+    res = "results/plan-test/triaxial"
+    targets = [f"{res}/loose_{s}MPa/k0.15_d0.75.csv" for s in ("0.5", "1", "2", "4")]
+    r = subprocess.run(["snakemake", "-n", "-p", "--cores", "2", "--config", "preset=plan-test", "--", *targets],
+                       cwd=ROOT, capture_output=True, text=True)
+    assert r.returncode == 0, r.stdout + r.stderr
+    limits = {}
+    for cmd in re.findall(r"^build/hydem triaxial .*$", r.stdout, flags=re.M):
+        stress = re.search(r"--sigma3 ([0-9.e+]+)", cmd).group(1)
+        m = re.search(r"guards\.max_overlap=([0-9.]+)", cmd)
+        limits[float(stress)] = float(m.group(1)) if m else None
+    assert limits == {0.5e6: None, 1e6: None, 2e6: 0.794, 4e6: 0.9}, limits

@@ -29,9 +29,27 @@ def triaxial_inputs(w):
     return ins
 
 
+SOLVER_MAX_OVERLAP = 0.5  # the solver's default watchdog limit (solver/scene/scene.cpp)
+
+
+def watchdog_limit(sample):
+    """Overlap limit for a sample's triaxial runs: loaded contacts overlap as sigma^(2/3)
+    (Hertz), so the limit follows the confining stress from its 1 MPa value, capped
+    (docs/robustness.md). None: the solver's default applies (not passed)."""
+    wd = config.get("watchdog_overlap")
+    if not wd:
+        return None
+    sigma3 = sample_params(sample)[1]
+    lim = float(f"{min(wd['max'], wd['at_1mpa'] * max(1.0, sigma3 / 1e6) ** (2.0 / 3.0)):.3g}")
+    return None if lim == SOLVER_MAX_OVERLAP else lim
+
+
 def triaxial_sets(w, input):
     m = VARIANT.match(w.variant)
     sets = [f"timestep.safety={TX['safety']}", f"effects.local_damping.coefficient={TX['damping']}"]
+    lim = watchdog_limit(w.sample)
+    if lim is not None:
+        sets.append(f"guards.max_overlap={lim}")
     if m.group(1) != "clean":
         delta = m.group("d") if m.group("d") is not None else "$(cat " + input.delta + ")"
         sets.append(f"materials.hydrate.friction={delta}")

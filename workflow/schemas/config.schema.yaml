@@ -78,6 +78,13 @@ properties:
       safety: {type: number, exclusiveMinimum: 0, maximum: 1}
       damping: {type: number, minimum: 0, exclusiveMaximum: 1}
       hydrate_mass_scaling: {type: number, minimum: 1}
+  watchdog_overlap:
+    type: object
+    additionalProperties: false
+    required: [at_1mpa, max]
+    properties:
+      at_1mpa: {type: number, exclusiveMinimum: 0, maximum: 1}
+      max: {type: number, exclusiveMinimum: 0, maximum: 1}
   accuracy_cost:
     type: object
     additionalProperties: false

@@ -22,7 +22,10 @@ void for_range(std::size_t n, std::size_t grain, const RangeFn& fn);
 // Chunk sizes of per-particle and per-pair loops. Chunks are handed to threads by a
 // static partitioner, so the same particles (and, as pairs are sorted by i, their
 // pairs) stay on the same core step after step. Results never depend on chunking.
-inline constexpr std::size_t particle_grain = 4096;
+// 512: the 1,300-grain clean sample splits its particle loops across the threads the way
+// its pairs are split (measured +10 % at 2 threads; larger scenes split the same either
+// way, bench/README.md).
+inline constexpr std::size_t particle_grain = 512;
 inline constexpr std::size_t pair_grain = 512;
 
 // Block size of every reduction: independent of thread count by construction.

@@ -48,8 +48,10 @@ def stress_strain_panels(ax_q, ax_v, series, labels, styles=None):
     ax_q.set_ylabel(r"deviatoric stress $q$ [MPa]")
     ax_v.set_xlabel(r"axial strain $\varepsilon_a$ [%]")
     ax_v.set_ylabel(r"volumetric strain $\varepsilon_v$ [%] (compression +)")
-    ax_q.legend(loc="lower right")
-    ax_v.legend(loc="lower left")
+    # "best": at paper scale the hydrate curves peak early and soften into the lower right,
+    # at smoke scale (1.5 % strain) they fill the upper half; placement depends only on the data.
+    ax_q.legend(loc="best")
+    ax_v.legend(loc="best")
 
 
 def panel_letters(axes):

@@ -57,7 +57,8 @@ def test_smoke_workflow_end_to_end_and_reproducible():
     assert ((hyd["participation"] >= 0) & (hyd["participation"] <= 1)).all()
     assert (RES / "postprocess/paper-vs-ours.md").read_text().count("|") > 20
     t = pd.read_csv(RES / "postprocess/timing.csv")
-    assert len(t) == len(s) and (t["wall_s"] > 0).all() and (t["cpu_s"] > 0).all()
+    # Snakemake samples CPU time, so a sub-second job can show 0.
+    assert len(t) == len(s) and (t["wall_s"] > 0).all() and (t["cpu_s"] >= 0).all()
     # Every run reports the deepest overlap it met, below the watchdog's default limit.
     assert ((t["deepest_overlap"] > 0) & (t["deepest_overlap"] <= 0.5)).all(), t
     assert "Sum over the" in (RES / "postprocess/summary.md").read_text()
@@ -110,13 +111,24 @@ def test_a_killed_workflow_reruns_only_what_is_missing():
     assert any("packing" in str(p) for p in kept) and any("triaxial" in str(p) for p in kept)
     subprocess.run(["snakemake", "--unlock", "--cores", "1", "--configfile", "config/smoke.yaml", "--config",
                     f"preset={preset}"], cwd=ROOT, capture_output=True)
-    dry = subprocess.run(cmd[:1] + ["-n"] + cmd[1:], cwd=ROOT, capture_output=True, text=True)
+    # A job killed after writing its outputs but before Snakemake booked it is incomplete:
+    # Snakemake names it, and --rerun-incomplete (as tools/run-main.sh uses) redoes it.
+    plain = subprocess.run(cmd[:1] + ["-n"] + cmd[1:], cwd=ROOT, capture_output=True, text=True)
+    incomplete = set()
+    if plain.returncode != 0:
+        assert "IncompleteFilesException" in plain.stdout + plain.stderr, plain.stdout + plain.stderr
+        listed = (plain.stdout + plain.stderr).split("Incomplete files:")[1]
+        incomplete = {ln.strip() for ln in listed.splitlines() if ln.strip().startswith("results/")}
+    kept = {p: v for p, v in kept.items() if str(p.relative_to(ROOT)) not in incomplete}
+    rerun = cmd[:1] + ["--rerun-incomplete"] + cmd[1:]
+    dry = subprocess.run(rerun[:1] + ["-n"] + rerun[1:], cwd=ROOT, capture_output=True, text=True)
     assert dry.returncode == 0, dry.stdout + dry.stderr
     planned = re.findall(r"^\s+output: (.*)$", dry.stdout, re.M)
     planned_files = {f.strip() for line in planned for f in line.split(",")}
     for p in kept:
         assert str(p.relative_to(ROOT)) not in planned_files, f"{p} would be rebuilt"
-    done = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
+    assert incomplete <= planned_files, f"incomplete outputs not planned: {incomplete - planned_files}"
+    done = subprocess.run(rerun, cwd=ROOT, capture_output=True, text=True)
     assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
     assert (res / "figures" / "fig05.png").is_file()
     for p, (mtime, digest) in kept.items():

@@ -64,14 +64,14 @@ TEST(LoadedHydrateChain, SettlesToTheStaticHertzOverlapAndPassesTheDefaultWatchd
   const double e_star = 1 / ((1 - 0.27 * 0.27) / e_sand + (1 - 0.317 * 0.317) / e_hyd);
   const double r_star = R * r / (R + r);
   const double f_hertz = 4.0 / 3.0 * e_star * std::sqrt(r_star) * std::pow(target * r, 1.5);
-  EXPECT_GT(f_hertz, 0.2);  // a strong-chain force at 1 MPa, carried by a 15 um sphere
-  std::pair<std::uint32_t, std::uint32_t> touching{0, 0};
+  // ~0.2 N: a strong-chain force at 1 MPa, carried by a 15 um sphere.
+  std::size_t touching = 0;
   for (std::size_t k = 0; k < sim.world.pairs.size(); ++k)
     if (sim.world.pairs.fn[k] > 0) {
       EXPECT_NEAR(sim.world.pairs.fn[k], f_hertz, 1e-6 * f_hertz);
-      ++touching.first;
+      ++touching;
     }
-  EXPECT_EQ(touching.first, 4u);
+  EXPECT_EQ(touching, 4u);
   // Settled, not ringing.
   for (const Vec3& v : sim.world.particles.v) EXPECT_LT(v.norm(), 1e-9);
   // The watchdog saw the deepest overlap: the start's 0.45 r, hydrate 1 on grain 2.

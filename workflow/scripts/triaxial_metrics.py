@@ -23,13 +23,15 @@ def q_at(ea, q, strain):
 
 
 def curve_metrics(df: pd.DataFrame) -> dict:
-    """The numbers that need only eps_a, eps_v and q (the accuracy-cost study uses these)."""
+    """The numbers that need only eps_a, eps_v and q (the accuracy-cost study uses these);
+    peak_index is the record of the peak."""
     ea = df["eps_a"].to_numpy(dtype=float)
     ev = df["eps_v"].to_numpy(dtype=float)
     q = df["q"].to_numpy(dtype=float)
     k = int(np.argmax(q))
     dil = -np.gradient(ev, ea) if len(ea) > 2 else np.array([float("nan")])
     return {
+        "peak_index": k,
         "peak_q": float(q[k]),
         "strain_at_peak": float(ea[k]),
         "stiffness_E01": q_at(ea, q, 0.001) / 0.001,
@@ -41,10 +43,9 @@ def curve_metrics(df: pd.DataFrame) -> dict:
 
 def metrics(df: pd.DataFrame) -> dict:
     m = curve_metrics(df)
-    q = df["q"].to_numpy()
+    k = m["peak_index"]
     s3 = 0.5 * (df["sigma_xx"].to_numpy() + df["sigma_yy"].to_numpy())
     s1 = df["sigma_zz"].to_numpy()
-    k = int(np.argmax(q))
     phi = math.degrees(math.asin((s1[k] - s3[k]) / (s1[k] + s3[k])))
     return {
         "peak_q": m["peak_q"],

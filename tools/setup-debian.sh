@@ -7,7 +7,9 @@ packages=(cmake g++ make ninja-build pkg-config libeigen3-dev libtbb-dev libhdf5
   python3-pytest)
 missing=()
 for p in "${packages[@]}"; do
-  dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")
+  # Installed, not merely known: `dpkg -s` also succeeds for a removed package whose
+  # configuration files are left ("deinstall ok config-files").
+  [ "$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null)" = "install ok installed" ] || missing+=("$p")
 done
 if [ ${#missing[@]} -eq 0 ]; then
   echo "setup: all ${#packages[@]} Debian packages present"

@@ -141,3 +141,28 @@ def test_the_workflow_plans_one_job_per_study_run():
         assert r.returncode == 0, r.stdout + r.stderr
         m = re.search(r"^accuracy_run\s+(\d+)", r.stdout, re.M)
         assert m and int(m.group(1)) == len(accuracy_plan.runs(sec)), r.stdout
+
+
+RATE = merged(PAPER_ALL, yaml.safe_load((ROOT / "config/accuracy-rate.yaml").read_text()))["accuracy_cost"]
+
+
+def test_a_named_one_case_study_runs_only_its_case_and_has_its_own_folder():
+    # The overlay cannot delete paper.yaml's clean case; run_cases keeps it out.
+    assert set(RATE["cases"]) == {"clean", "hydrate"}
+    assert accuracy_plan.validate(RATE) == []
+    sel = accuracy_plan.selected(RATE)
+    assert list(sel["cases"]) == ["hydrate"]
+    runs = accuracy_plan.runs(sel)
+    assert sorted(r for _, r in runs) == sorted(["I1e-05", "I3e-05", "I0.0001", "default"])
+    assert accuracy_plan.reference(sel, "hydrate", "inertial") == ("inertial", 1e-5)
+    assert accuracy_plan.study_name(sel) == "accuracy_rate" and accuracy_plan.study_name(PAPER) == "accuracy_cost"
+    bad = dict(RATE, run_cases=["hydrat"])
+    assert any("accuracy_cost.run_cases" in e and "hydrat" in e for e in accuracy_plan.validate(bad))
+    r = subprocess.run(["snakemake", "-n", "--cores", "2", "--configfile", "config/paper.yaml",
+                        "config/accuracy-rate.yaml", "--config", "preset=plan-test", "--", "accuracy_cost"],
+                       cwd=ROOT, capture_output=True, text=True)
+    assert r.returncode == 0, r.stdout + r.stderr
+    m = re.search(r"^accuracy_run\s+(\d+)", r.stdout, re.M)
+    assert m and int(m.group(1)) == 4, r.stdout
+    assert "results/plan-test/accuracy_rate/hydrate/I1e-05.csv" in r.stdout
+    assert "results/plan-test/accuracy_cost/" not in r.stdout

@@ -9,12 +9,16 @@ sys.path.insert(0, os.path.join(workflow.basedir, "scripts"))
 import accuracy_plan  # noqa: E402
 
 AC = config.get("accuracy_cost")
-ACRES = f"{RES}/accuracy_cost"
-
 if AC is not None:
     _errs = accuracy_plan.validate(AC)
     if _errs:
         raise ValueError("config: " + "; ".join(_errs))
+    AC = accuracy_plan.selected(AC)  # only the cases in `run_cases`, if given
+# A study other than the default (key `study`, e.g. the hydrate rate-convergence study of
+# config/accuracy-rate.yaml) has its own results folder, figures and generated page.
+STUDY = accuracy_plan.study_name(AC) if AC else accuracy_plan.DEFAULT_STUDY
+ACRES = f"{RES}/{STUDY}"
+STUDY_DOC = f"docs/{STUDY.replace('_', '-')}.md"
 
 
 def ac_sample(settings):
@@ -97,7 +101,7 @@ rule accuracy_run:
         state=f"{ACRES}/{{case}}/{{run}}.h5",
         timing=f"{ACRES}/{{case}}/{{run}}.timing.csv",
     log:
-        f"{RES}/logs/accuracy_cost/{{case}}/{{run}}.log",
+        f"{RES}/logs/{STUDY}/{{case}}/{{run}}.log",
     wildcard_constraints:
         case=r"[a-z0-9_]+",
         run=r"[A-Za-z0-9.+_-]+",
@@ -136,7 +140,7 @@ rule accuracy_table:
         preset=PRESET,
         root=ACRES,
     log:
-        f"{RES}/logs/accuracy_cost/table.log",
+        f"{RES}/logs/{STUDY}/table.log",
     script:
         "../scripts/accuracy_cost.py"
 
@@ -147,25 +151,25 @@ rule accuracy_figure:
         table=f"{ACRES}/accuracy_cost.csv",
         timing=[f"{ACRES}/{c}/default.timing.csv" for c in (AC["cases"] if AC else [])],
     output:
-        png=f"{RES}/figures/accuracy_cost.png",
-        pdf=f"{RES}/figures/accuracy_cost.pdf",
-        stages_png=f"{RES}/figures/accuracy_cost_stages.png",
-        stages_pdf=f"{RES}/figures/accuracy_cost_stages.pdf",
+        png=f"{RES}/figures/{STUDY}.png",
+        pdf=f"{RES}/figures/{STUDY}.pdf",
+        stages_png=f"{RES}/figures/{STUDY}_stages.png",
+        stages_pdf=f"{RES}/figures/{STUDY}_stages.pdf",
     params:
         cases=list(AC["cases"]) if AC else [],
         preset=PRESET,
     log:
-        f"{RES}/logs/figures/accuracy_cost.log",
+        f"{RES}/logs/figures/{STUDY}.log",
     script:
         "../../paper_figures/accuracy_cost.py"
 
 
 rule accuracy_doc:
-    """The paper preset's study becomes docs/accuracy-cost.md (generated, never typed)."""
+    """The paper preset's study becomes docs/<study>.md (generated, never typed)."""
     input:
-        "results/paper/accuracy_cost/accuracy-cost.md",
+        f"results/paper/{STUDY}/accuracy-cost.md",
     output:
-        "docs/accuracy-cost.md",
+        STUDY_DOC,
     shell:
         "cp {input} {output}"
 
@@ -174,6 +178,6 @@ rule accuracy_cost:
     input:
         f"{ACRES}/accuracy_cost.csv",
         f"{ACRES}/accuracy-cost.md",
-        f"{RES}/figures/accuracy_cost.png",
-        f"{RES}/figures/accuracy_cost_stages.png",
-        ["docs/accuracy-cost.md"] if PRESET == "paper" else [],
+        f"{RES}/figures/{STUDY}.png",
+        f"{RES}/figures/{STUDY}_stages.png",
+        [STUDY_DOC] if PRESET == "paper" else [],

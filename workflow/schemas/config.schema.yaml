@@ -90,6 +90,8 @@ properties:
     additionalProperties: false
     required: [sample, end_strain, record_every, cases, defaults, sweeps, seeds, reference]
     properties:
+      study: {type: string, pattern: "^[a-z][a-z0-9_]*$"}   # results/<preset>/<study>/, docs/<study>.md
+      run_cases: {type: array, minItems: 1, items: {type: string}}   # run only these cases
       sample: {type: string, pattern: "^[a-z]+_[0-9.]+MPa$"}
       end_strain: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
       record_every: {$ref: "#/definitions/pos"}

@@ -115,9 +115,33 @@ def reference(section, case, knob):
     return knob, float(ref)
 
 
+DEFAULT_STUDY = "accuracy_cost"
+
+
+def study_name(section):
+    """The study's name: its results go to results/<preset>/<name>/, its generated page
+    (paper preset) to docs/<name with '-' for '_'>.md. Default: the accuracy-cost study."""
+    return section.get("study", DEFAULT_STUDY)
+
+
+def selected(section):
+    """The section restricted to `run_cases` (default: every case). An overlay merged over
+    the paper preset cannot delete the preset's cases, so a study of one case names it."""
+    only = section.get("run_cases")
+    if not only:
+        return section
+    return dict(section, cases={c: section["cases"][c] for c in only if c in section["cases"]})
+
+
 def validate(section):
     """Errors naming the key; the schema checks types, this checks the cross-references."""
     errs = []
+    for c in section.get("run_cases") or []:
+        if c not in section["cases"]:
+            errs.append(f"accuracy_cost.run_cases: '{c}' is not a case (cases: {', '.join(section['cases'])})")
+    if errs:
+        return errs
+    section = selected(section)
     for k in section["sweeps"]:
         if k not in KNOBS:
             errs.append(f"accuracy_cost.sweeps.{k}: unknown knob (allowed: {', '.join(KNOBS)})")

@@ -3,9 +3,10 @@
 // k_t = 8 G* sqrt(R* u) acting at the lever l = r - u/2, so its angular frequency is
 // sqrt(2 k_t l^2 / (0.4 m r^2)) and the leapfrog is stable only for dt < 2 / that. At
 // u = 0.35 r (deepest overlaps measured at paper scale: 0.30-0.51 r, docs/robustness.md)
-// this limit, not the Rayleigh time, bounds how far the safety factor can be raised:
-// the default 0.3 is 0.70 of it here (0.63 in the paper's scenes, whose step is the
-// smaller grains'), and the spin turns unstable within 3 % above it (docs/performance.md).
+// this limit, not the Rayleigh time, bounds how far the safety factor can be raised
+// (local damping lowers it by sqrt(1 + c), docs/robustness.md): the default 0.3 is 0.70
+// of it here (0.63 in the paper's scenes, whose step is the smaller grains'), and the
+// spin turns unstable within 3 % above it (docs/performance.md).
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -21,8 +21,9 @@ triaxial:
                            # the quasi-static study (docs/clean-sand.md: 25 vs 12.5 /s differ
                            # by < 3 % in peak q) and checked by the accuracy-cost study
                            # (docs/performance.md): clean E within 1 %; hydrate peak q +4.8 %
-                           # above I = 1e-4 and +9.4 % above I = 3e-5 (not converged; slower
-                           # loading costs 1/I: the paper at 3e-5, estimated ~35 h here)
+                           # above I = 1e-4, +9.4 % above 3e-5, +13.8 % above 1e-5 (not converged,
+                           # docs/accuracy-rate.md; slower loading costs 1/I: the paper at 1e-5
+                           # would take ~78 h here)
   end_strain: 0.15         # paper figures run to 15 %
   record_every: 0.001      # 0.1 % axial strain
   checkpoint_every: 0.01

@@ -153,7 +153,9 @@ def test_a_named_one_case_study_runs_only_its_case_and_has_its_own_folder():
     sel = accuracy_plan.selected(RATE)
     assert list(sel["cases"]) == ["hydrate"]
     runs = accuracy_plan.runs(sel)
-    assert sorted(r for _, r in runs) == sorted(["I1e-05", "I0.0001", "default"])
+    assert sorted(r for _, r in runs) == sorted(["I1e-05", "I0.0001", "default", "damp0.1", "damp0.3", "damp0.5",
+                                                 "damp0.9"])
+    assert accuracy_plan.reference(sel, "hydrate", "damping") == ("inertial", 1e-5)
     assert accuracy_plan.reference(sel, "hydrate", "inertial") == ("inertial", 1e-5)
     assert accuracy_plan.study_name(sel) == "accuracy_rate" and accuracy_plan.study_name(PAPER) == "accuracy_cost"
     bad = dict(RATE, run_cases=["hydrat"])
@@ -163,6 +165,6 @@ def test_a_named_one_case_study_runs_only_its_case_and_has_its_own_folder():
                        cwd=ROOT, capture_output=True, text=True)
     assert r.returncode == 0, r.stdout + r.stderr
     m = re.search(r"^accuracy_run\s+(\d+)", r.stdout, re.M)
-    assert m and int(m.group(1)) == 3, r.stdout
+    assert m and int(m.group(1)) == 7, r.stdout
     assert "results/plan-test/accuracy_rate/hydrate/I1e-05.csv" in r.stdout
     assert "results/plan-test/accuracy_cost/" not in r.stdout

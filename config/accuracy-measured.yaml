@@ -5,7 +5,8 @@
 # skin sweeps around true hydrate mass (kept as the case `hydrate_true_mass`).
 # Second pass (2026-12-16): sample size (clean, 3 seeds each); the hydrate rate and skin
 # sweeps around the new default, hydrate mass x10, down to I = 3e-5.
-# Not measured: hydrate I = 1e-5 (~1.5 h at mass x10), hydrate safety/damping/threads sweeps.
+# Measured since in config/accuracy-rate.yaml (docs/accuracy-rate.md): hydrate I = 1e-5 and the
+# hydrate damping sweep. Not measured: the hydrate safety and threads sweeps.
 accuracy_cost:
   cases:
     clean:

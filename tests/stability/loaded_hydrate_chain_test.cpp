@@ -9,7 +9,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
-#include "support/test_world.hpp"
+#include "support/hydrate_chain.hpp"
 
 namespace hydem {
 namespace {
@@ -18,25 +18,11 @@ constexpr double R = 1e-4;    // sand grain
 constexpr double r = 1.5e-5;  // hydrate (k = 0.15)
 constexpr double target = 0.35;  // static overlap / r at each of the two contacts
 
-// Two sand grains and two hydrates on the z axis of a periodic cell whose z edge closes
-// the chain sand - hydrate - sand - hydrate - (sand image) with a total overlap of
-// 4 x target x r (the cell must hold twice the pair cutoff, so one grain is not enough).
-// The first hydrate starts off-centre (overlaps 0.25 r and 0.45 r) and must find its place.
+// The chain's total overlap is 4 x target x r; the first hydrate starts off-centre
+// (overlaps 0.25 r and 0.45 r) and must find its place.
 constexpr std::array<double, 4> start = {0.25, 0.45, 0.35, 0.35};  // overlap / r, contact by contact
 
-World chain() {
-  std::vector<Vec3> x;
-  std::vector<double> radius = {R, r, R, r};
-  double z = 1e-4;
-  for (int k = 0; k < 4; ++k) {
-    x.push_back(Vec3(3e-4, 3e-4, z));
-    z += R + r - start[k] * r;
-  }
-  World w = test::cube_world(6e-4, x, radius, {0, 1, 0, 1});
-  w.cell.H(2, 2) = z - 1e-4;  // the last step reaches the image of the first grain
-  w.cell.H0 = w.cell.H;
-  return w;
-}
+World chain() { return test::sand_hydrate_chain(R, r, start); }
 
 const std::string chain_effects =
     "  neighbor_list: {skin: 0.5}\n  contact_forces: {}\n  coulomb_friction: {}\n"

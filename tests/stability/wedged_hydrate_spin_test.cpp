@@ -13,7 +13,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
-#include "support/test_world.hpp"
+#include "support/hydrate_chain.hpp"
 
 namespace hydem {
 namespace {
@@ -22,21 +22,9 @@ constexpr double R = 1e-4;       // sand grain
 constexpr double r = 1.5e-5;     // hydrate (k = 0.15)
 constexpr double wedge = 0.35;   // overlap / r at each contact, the static state
 
-// sand - hydrate - sand - hydrate - (image of the first grain) along z, every contact at
-// the same overlap: a static chain, so the only motion is the spin given to hydrate 1.
-World chain() {
-  std::vector<Vec3> x;
-  std::vector<double> radius = {R, r, R, r};
-  double z = 1e-4;
-  for (int k = 0; k < 4; ++k) {
-    x.push_back(Vec3(3e-4, 3e-4, z));
-    z += R + r - wedge * r;
-  }
-  World w = test::cube_world(6e-4, x, radius, {0, 1, 0, 1});
-  w.cell.H(2, 2) = z - 1e-4;
-  w.cell.H0 = w.cell.H;
-  return w;
-}
+// Every contact of the chain at the same overlap: a static chain, so the only motion is
+// the spin given to hydrate 1.
+World chain() { return test::sand_hydrate_chain(R, r, {wedge, wedge, wedge, wedge}); }
 
 // Spin only: translation is not declared, so the chain stays exactly straight (a sphere
 // squeezed between two others on a line is laterally unstable: free to translate it

@@ -9,6 +9,7 @@
 #include "core/energy_ledger.hpp"
 #include "core/materials.hpp"
 #include "core/neighbor_list.hpp"
+#include "core/pair_stress.hpp"
 #include "core/particles.hpp"
 #include "core/periodic_cell.hpp"
 
@@ -62,6 +63,9 @@ struct World {
 
   // Energy bookkeeping, active only when the scene declares the energy_ledger effect.
   EnergyLedger ledger;
+
+  // The stress sum the contact kernel formed this step, for the stress servo.
+  KernelStress kernel_stress;
 };
 
 // Fills mass from radius and material density, and inverse inertial mass with the

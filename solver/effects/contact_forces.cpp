@@ -1,5 +1,6 @@
 #include "effects/contact_forces.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/clumps.hpp"
@@ -19,7 +20,10 @@ inline Vec3 rotate_between(const Vec3& v, const Vec3& a, const Vec3& b) {
   return v + cv + c.cross(cv) / (1.0 + cosang);
 }
 
-template <bool Friction, bool Rotation>
+// Stress: also form this step's Love–Weber block sums (core/pair_stress.hpp) for the
+// stress servo, so that it needs no second pass over the pairs. The pairs are walked in
+// reduction blocks for that reason (any chunking gives the same forces).
+template <bool Friction, bool Rotation, bool Stress>
 void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& table) {
   Particles& p = w.particles;
   Pairs& c = w.pairs;
@@ -30,102 +34,133 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
   double* const loss = w.ledger.active && Friction ? w.ledger.friction_loss.data() : nullptr;
   double* const spring = w.ledger.active && Friction ? w.ledger.pair_spring_change.data() : nullptr;
   const World::Carriers carriers = w.carriers();
-  parallel::for_range(c.size(), parallel::pair_grain, [&](std::size_t b, std::size_t e) {
-    for (std::size_t q = b; q < e; ++q) {
-      const Index i = c.i[q], j = c.j[q];
-      const Vec3 d = p.x[j] + H * c.shift[q].cast<double>() - p.x[i];
-      const double ri = p.radius[i], rj = p.radius[j];
-      const double sum_r = ri + rj;
-      const double dist2 = d.squaredNorm();
-      if (dist2 >= sum_r * sum_r) {
-        // Slots of separated pairs are already zero unless they touched last step:
-        // skipping the writes keeps the kernel's memory traffic for listed-but-apart
-        // pairs (most pairs in hydrate scenes) to reads only.
-        if (c.fn[q] == 0) continue;
-        if constexpr (Friction)
-          if (spring && c.kn[q] > 0)  // the opening contact drops its spring energy
-            spring[q] = -0.5 * c.ft[q].squaredNorm() * table[p.material[i] * n_mat + p.material[j]].e_star /
-                        (4.0 * table[p.material[i] * n_mat + p.material[j]].g_star * c.kn[q]);
-        c.force[q].setZero();
-        c.fn[q] = 0;
-        c.kn[q] = 0;
-        c.sliding[q] = 0;
-        if constexpr (Friction) {
-          c.ft[q].setZero();
-          c.normal[q].setZero();
-        }
-        if constexpr (Rotation) {
-          c.torque_i[q].setZero();
-          c.torque_j[q].setZero();
-        }
-        continue;
-      }
-      // Branch vectors are read only where fn > 0 (stress, fabric, guards): writing them
-      // for separated pairs would double the kernel's memory traffic in hydrate scenes.
-      c.branch[q] = d;
-      const double dist = std::sqrt(dist2);
-      const Vec3 nrm = d / dist;
-      const double overlap = sum_r - dist;
-      const double r_star = ri * rj / sum_r;
-      const auto& pc = table[p.material[i] * n_mat + p.material[j]];
-      const double a = std::sqrt(r_star * overlap);
-      const double fn = 4.0 / 3.0 * pc.e_star * a * overlap;
-      const double kn_old = c.kn[q];
-      c.fn[q] = fn;
-      c.kn[q] = 2.0 * pc.e_star * a;
-      Vec3 force = -fn * nrm;
-      if constexpr (Friction) {
-        Vec3 ft = c.ft[q];
-        const Vec3& n_old = c.normal[q];
-        const double li = ri - 0.5 * overlap, lj = rj - 0.5 * overlap;
-        if (n_old.squaredNorm() > 0) {
-          ft = rotate_between(ft, n_old, nrm);
-          if constexpr (Rotation) {
-            // Twist of the contact plane about the normal with the pair's mean spin.
-            const double s = 0.5 * dt * (p.omega[i] + p.omega[j]).dot(nrm);
-            const Vec3 cv = s * nrm.cross(ft);
-            ft = ft + cv + s * nrm.cross(cv) / (1.0 + std::sqrt(std::max(0.0, 1.0 - s * s)));
+  const std::size_t n_pairs = c.size();
+  constexpr std::size_t block = parallel::reduction_block;
+  static_assert(parallel::pair_grain % block == 0, "kernel chunks are whole reduction blocks");
+  const std::size_t n_blocks = (n_pairs + block - 1) / block;
+  KernelStress& ks = w.kernel_stress;
+  if constexpr (Stress) ks.blocks.resize(n_blocks);
+  parallel::for_range(n_blocks, parallel::pair_grain / block, [&](std::size_t b0, std::size_t b1) {
+    for (std::size_t blk = b0; blk < b1; ++blk) {
+      [[maybe_unused]] PairStressSum stress;
+      const std::size_t q_end = std::min(n_pairs, (blk + 1) * block);
+      for (std::size_t q = blk * block; q < q_end; ++q) {
+        const Index i = c.i[q], j = c.j[q];
+        const Vec3 d = p.x[j] + H * c.shift[q].cast<double>() - p.x[i];
+        const double ri = p.radius[i], rj = p.radius[j];
+        const double sum_r = ri + rj;
+        const double dist2 = d.squaredNorm();
+        if (dist2 >= sum_r * sum_r) {
+          // Slots of separated pairs are already zero unless they touched last step:
+          // skipping the writes keeps the kernel's memory traffic for listed-but-apart
+          // pairs (most pairs in hydrate scenes) to reads only.
+          if (c.fn[q] == 0) continue;
+          if constexpr (Friction)
+            if (spring && c.kn[q] > 0)  // the opening contact drops its spring energy
+              spring[q] = -0.5 * c.ft[q].squaredNorm() * table[p.material[i] * n_mat + p.material[j]].e_star /
+                          (4.0 * table[p.material[i] * n_mat + p.material[j]].g_star * c.kn[q]);
+          c.force[q].setZero();
+          c.fn[q] = 0;
+          c.kn[q] = 0;
+          c.sliding[q] = 0;
+          if constexpr (Friction) {
+            c.ft[q].setZero();
+            c.normal[q].setZero();
           }
-          ft -= ft.dot(nrm) * nrm;
+          if constexpr (Rotation) {
+            c.torque_i[q].setZero();
+            c.torque_j[q].setZero();
+          }
+          continue;
         }
-        // Velocity of j relative to i at the contact point, affine part of the image
-        // pair included (of the clump centres for clump members).
-        Vec3 vrel = p.v[j] - p.v[i] + L * carried_branch(d, i, j, carriers.clump_of, carriers.arm);
-        if constexpr (Rotation) vrel -= (li * p.omega[i] + lj * p.omega[j]).cross(nrm);
-        const Vec3 vt = vrel - vrel.dot(nrm) * nrm;
-        const double kt = 8.0 * pc.g_star * a;
-        if (spring) {  // spring energy before this step's increment minus last step's
-          const double e_old = kn_old > 0 ? 0.5 * c.ft[q].squaredNorm() * pc.e_star / (4.0 * pc.g_star * kn_old) : 0.0;
-          spring[q] = 0.5 * ft.squaredNorm() / kt - e_old;
+        // Branch vectors are read only where fn > 0 (stress, fabric, guards): writing them
+        // for separated pairs would double the kernel's memory traffic in hydrate scenes.
+        c.branch[q] = d;
+        const double dist = std::sqrt(dist2);
+        const Vec3 nrm = d / dist;
+        const double overlap = sum_r - dist;
+        const double r_star = ri * rj / sum_r;
+        const auto& pc = table[p.material[i] * n_mat + p.material[j]];
+        const double a = std::sqrt(r_star * overlap);
+        const double fn = 4.0 / 3.0 * pc.e_star * a * overlap;
+        const double kn_old = c.kn[q];
+        const double kn = 2.0 * pc.e_star * a;
+        c.fn[q] = fn;
+        c.kn[q] = kn;
+        Vec3 force = -fn * nrm;
+        if constexpr (Friction) {
+          Vec3 ft = c.ft[q];
+          const Vec3& n_old = c.normal[q];
+          const double li = ri - 0.5 * overlap, lj = rj - 0.5 * overlap;
+          if (n_old.squaredNorm() > 0) {
+            ft = rotate_between(ft, n_old, nrm);
+            if constexpr (Rotation) {
+              // Twist of the contact plane about the normal with the pair's mean spin.
+              const double s = 0.5 * dt * (p.omega[i] + p.omega[j]).dot(nrm);
+              const Vec3 cv = s * nrm.cross(ft);
+              ft = ft + cv + s * nrm.cross(cv) / (1.0 + std::sqrt(std::max(0.0, 1.0 - s * s)));
+            }
+            ft -= ft.dot(nrm) * nrm;
+          }
+          // Velocity of j relative to i at the contact point, affine part of the image
+          // pair included (of the clump centres for clump members).
+          Vec3 vrel = p.v[j] - p.v[i] + L * carried_branch(d, i, j, carriers.clump_of, carriers.arm);
+          if constexpr (Rotation) vrel -= (li * p.omega[i] + lj * p.omega[j]).cross(nrm);
+          const Vec3 vt = vrel - vrel.dot(nrm) * nrm;
+          const double kt = 8.0 * pc.g_star * a;
+          if (spring) {  // spring energy before this step's increment minus last step's
+            const double e_old = kn_old > 0 ? 0.5 * c.ft[q].squaredNorm() * pc.e_star / (4.0 * pc.g_star * kn_old) : 0.0;
+            spring[q] = 0.5 * ft.squaredNorm() / kt - e_old;
+          }
+          ft += (kt * dt) * vt;
+          const double cap = pc.friction * fn;
+          const double ft2 = ft.squaredNorm();
+          std::uint8_t slide = 0;
+          if (ft2 > cap * cap) {
+            if (loss) loss[q] = (std::sqrt(ft2) - cap) * cap / kt;  // energy ledger: work lost to sliding
+            ft *= ft2 > 0 ? cap / std::sqrt(ft2) : 0.0;
+            slide = 1;
+          }
+          c.sliding[q] = slide;
+          c.ft[q] = ft;
+          c.normal[q] = nrm;
+          force += ft;
+          if constexpr (Rotation) {
+            const Vec3 nxft = nrm.cross(ft);
+            c.torque_i[q] = li * nxft;
+            c.torque_j[q] = lj * nxft;
+          }
+        } else {
+          c.sliding[q] = 0;
+          if constexpr (Rotation) {
+            c.torque_i[q].setZero();
+            c.torque_j[q].setZero();
+          }
         }
-        ft += (kt * dt) * vt;
-        const double cap = pc.friction * fn;
-        const double ft2 = ft.squaredNorm();
-        std::uint8_t slide = 0;
-        if (ft2 > cap * cap) {
-          if (loss) loss[q] = (std::sqrt(ft2) - cap) * cap / kt;  // energy ledger: work lost to sliding
-          ft *= ft2 > 0 ? cap / std::sqrt(ft2) : 0.0;
-          slide = 1;
-        }
-        c.sliding[q] = slide;
-        c.ft[q] = ft;
-        c.normal[q] = nrm;
-        force += ft;
-        if constexpr (Rotation) {
-          const Vec3 nxft = nrm.cross(ft);
-          c.torque_i[q] = li * nxft;
-          c.torque_j[q] = lj * nxft;
-        }
-      } else {
-        c.sliding[q] = 0;
-        if constexpr (Rotation) {
-          c.torque_i[q].setZero();
-          c.torque_j[q].setZero();
-        }
+        c.force[q] = force;
+        // The full pass skips fn <= 0 (a touching pair whose force rounds to zero).
+        if constexpr (Stress)
+          if (!(fn <= 0)) add_pair_stress(stress, force, d, d, kn);
       }
-      c.force[q] = force;
+      if constexpr (Stress) ks.blocks[blk] = stress;
     }
   });
+  if constexpr (Stress) {
+    ks.filled = true;
+    ks.step = w.step;
+    ks.pairs = n_pairs;
+  }
+}
+
+template <bool Friction, bool Rotation>
+void pair_kernel_for(World& w, const std::vector<hertz_mindlin::PairConstants>& table) {
+  // Clump members' carried branches move before the servo reads the sums: full pass then.
+  const bool stress = w.kernel_stress.requested && !w.has_clumps();
+  w.kernel_stress.filled = false;
+  if (stress)
+    pair_kernel<Friction, Rotation, true>(w, table);
+  else
+    pair_kernel<Friction, Rotation, false>(w, table);
 }
 
 }  // namespace
@@ -146,13 +181,13 @@ void ContactForces::evaluate(World& w, const std::vector<hertz_mindlin::PairCons
     w.ledger.pair_spring_change.resize(w.pairs.size(), 0.0);
   }
   if (w.friction && w.rotation)
-    pair_kernel<true, true>(w, table);
+    pair_kernel_for<true, true>(w, table);
   else if (w.friction)
-    pair_kernel<true, false>(w, table);
+    pair_kernel_for<true, false>(w, table);
   else if (w.rotation)
-    pair_kernel<false, true>(w, table);
+    pair_kernel_for<false, true>(w, table);
   else
-    pair_kernel<false, false>(w, table);
+    pair_kernel_for<false, false>(w, table);
   gather_pair_forces(w);
 }
 

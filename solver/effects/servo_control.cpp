@@ -6,8 +6,10 @@
 
 namespace hydem {
 
+void ServoControl::setup(World& w) { w.kernel_stress.requested = true; }
+
 void ServoControl::run(World& w) {
-  last_ = love_weber_stress(w);
+  last_ = stress_of_this_step(w);
   for (int k = 0; k < 3; ++k) {
     if (!s_.controlled[k]) continue;
     const double err = last_.sigma(k, k) - s_.target[k];

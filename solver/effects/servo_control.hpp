@@ -23,6 +23,8 @@ class ServoControl final : public Stage {
   explicit ServoControl(const ServoSettings& s) : s_(s) {}
   std::string name() const override { return "servo_control"; }
   Phase phase() const override { return Phase::cell; }
+  // Asks the contact kernel for this step's stress sums (saves a pass over all pairs).
+  void setup(World& w) override;
   void run(World& w) override;
 
   ServoSettings& settings() { return s_; }

@@ -6,38 +6,45 @@
 #include "core/world.hpp"
 
 namespace hydem {
+namespace {
+
+StressState from_sum(const World& w, const PairStressSum& total) {
+  const double vol = w.cell.volume();
+  return StressState{total.s / vol, total.k / vol};
+}
+
+}  // namespace
 
 StressState love_weber_stress(const World& w) {
   const Pairs& c = w.pairs;
   // Rigid bodies: lever arms from the body's centre, not the sphere's (the members'
   // internal forces never appear as contacts), i.e. the carried branch.
   const World::Carriers carriers = w.carriers();
-  struct Acc {
-    Mat3 s = Mat3::Zero();
-    Vec3 k = Vec3::Zero();
-  };
-  const Acc total = parallel::reduce(
-      c.size(), Acc{},
+  const PairStressSum total = parallel::reduce(
+      c.size(), PairStressSum{},
       [&](std::size_t b, std::size_t e) {
-        Acc a;
+        PairStressSum a;
         for (std::size_t q = b; q < e; ++q) {
           if (c.fn[q] <= 0) continue;
           const Vec3& d = c.branch[q];
-          a.s -= c.force[q] * carried_branch(d, c.i[q], c.j[q], carriers.clump_of, carriers.arm).transpose();  // force on j is -force[q]
-          const double d2 = d.squaredNorm();
-          const Vec3 d4 = d.array().square().square();
-          a.k += (c.kn[q] / d2) * d4;
+          add_pair_stress(a, c.force[q], d, carried_branch(d, c.i[q], c.j[q], carriers.clump_of, carriers.arm), c.kn[q]);
         }
         return a;
       },
-      [](const Acc& x, const Acc& y) {
-        Acc r;
-        r.s = x.s + y.s;
-        r.k = x.k + y.k;
-        return r;
-      });
-  const double vol = w.cell.volume();
-  return StressState{total.s / vol, total.k / vol};
+      add_blocks);
+  return from_sum(w, total);
+}
+
+bool kernel_stress_current(const World& w) {
+  const KernelStress& k = w.kernel_stress;
+  return k.filled && k.step == w.step && k.pairs == w.pairs.size() && !w.has_clumps();
+}
+
+StressState stress_of_this_step(const World& w) {
+  if (!kernel_stress_current(w)) return love_weber_stress(w);
+  PairStressSum total;  // the same combination, in block order, as parallel::reduce
+  for (const PairStressSum& b : w.kernel_stress.blocks) total = add_blocks(total, b);
+  return from_sum(w, total);
 }
 
 }  // namespace hydem

@@ -16,6 +16,13 @@ struct StressState {
   Vec3 stiffness = Vec3::Zero(); // [Pa]
 };
 
+// The full pass over the pair store.
 StressState love_weber_stress(const World& w);
+
+// The same value, bit for bit, from the block sums the contact kernel formed this step
+// (core/pair_stress.hpp) when they are current; otherwise the full pass. For stages that
+// run after this step's force phase (the stress servo).
+StressState stress_of_this_step(const World& w);
+bool kernel_stress_current(const World& w);
 
 }  // namespace hydem

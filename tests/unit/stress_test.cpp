@@ -5,7 +5,9 @@
 
 #include "effects/contact_forces.hpp"
 #include "observables/sample_state.hpp"
+#include "core/parallel.hpp"
 #include "observables/stress.hpp"
+#include "support/random_gas.hpp"
 #include "support/test_world.hpp"
 
 namespace hydem {
@@ -48,6 +50,42 @@ TEST(Stress, LoveWeberWithTangentialForceAcrossAFace) {
   const Mat3 expected = -(fi * d.transpose()) / (edge * edge * edge);
   const StressState st = love_weber_stress(s.world);
   EXPECT_LT((st.sigma - expected).norm(), 1e-12 * expected.norm());
+}
+
+// The stress servo takes its stress from block sums the contact kernel forms on the way
+// (core/pair_stress.hpp); it must equal the full pass bit for bit, at any thread count,
+// after friction history, rebuilds and wrapping.
+TEST(Stress, KernelBlockSumsEqualTheFullPassBitForBit) {
+  for (int threads : {1, 2}) {
+    parallel::set_threads(threads);
+    // The gas scene declares the servo; skin 0.5 lists pairs for several reduction blocks.
+    Simulation s = make_sim(test::random_gas(3000, 0.4, 5), test::gas_scene(), {"effects.neighbor_list.skin=0.5"});
+    ASSERT_TRUE(s.world.kernel_stress.requested);
+    const auto table = ContactForces::pair_table(s.world);
+    for (int round = 0; round < 4; ++round) {
+      s.run_steps(60);
+      ContactForces::evaluate(s.world, table);
+      ASSERT_TRUE(kernel_stress_current(s.world));
+      ASSERT_GT(s.world.kernel_stress.blocks.size(), 4u) << "want several reduction blocks";
+      const StressState fused = stress_of_this_step(s.world);
+      const StressState full = love_weber_stress(s.world);
+      ASSERT_GT(full.sigma.norm(), 0);
+      for (int k = 0; k < 9; ++k) EXPECT_EQ(fused.sigma(k), full.sigma(k)) << "threads " << threads << " round " << round;
+      for (int k = 0; k < 3; ++k) EXPECT_EQ(fused.stiffness[k], full.stiffness[k]);
+    }
+    // The sums belong to the step they were formed in: a later step takes the full pass.
+    ++s.world.step;
+    EXPECT_FALSE(kernel_stress_current(s.world));
+  }
+  parallel::set_threads(0);
+}
+
+TEST(Stress, KernelFormsNoSumsUnlessTheServoIsDeclared) {
+  Simulation s = make_sim(test::random_gas(200, 0.35, 5), test::scene_yaml(test::all_effects));
+  ContactForces::evaluate(s.world, ContactForces::pair_table(s.world));
+  EXPECT_FALSE(s.world.kernel_stress.requested);
+  EXPECT_FALSE(kernel_stress_current(s.world));
+  EXPECT_TRUE(s.world.kernel_stress.blocks.empty());
 }
 
 TEST(SampleState, PorosityCoordinationAndEnergy) {

@@ -1,0 +1,48 @@
+// The Love–Weber pair sum and its servo stiffness, block by block (observables/stress.hpp
+// has the formulas). One definition of a pair's term serves both places that form the
+// sum: the full pass over the pair store (love_weber_stress) and the contact kernel,
+// which adds each touching pair's term while the pair's force is still in registers
+// when the stress servo asked for it (KernelStress). Both sum the pairs of a reduction
+// block in slot order and the blocks in block order, so the two agree bit for bit.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "core/types.hpp"
+
+namespace hydem {
+
+struct PairStressSum {
+  Mat3 s = Mat3::Zero();  // sum of -force (x) carried branch [N m]
+  Vec3 k = Vec3::Zero();  // sum of k_n d_k^4 / |d|^2 [N m]
+};
+
+// One touching pair: force on i, branch d = x_j + H n - x_i, carried = d between body
+// centres (d itself for single spheres), kn = dF_n/du_n.
+inline void add_pair_stress(PairStressSum& a, const Vec3& force, const Vec3& d, const Vec3& carried, double kn) {
+  a.s -= force * carried.transpose();  // force on j is -force
+  const double d2 = d.squaredNorm();
+  const Vec3 d4 = d.array().square().square();
+  a.k += (kn / d2) * d4;
+}
+
+inline PairStressSum add_blocks(const PairStressSum& x, const PairStressSum& y) {
+  PairStressSum r;
+  r.s = x.s + y.s;
+  r.k = x.k + y.k;
+  return r;
+}
+
+// The block sums the contact kernel formed at `step` over `pairs` slots. Filled only
+// while `requested` (set by the stress servo's setup) and the scene has no clumps: a
+// clump member's carried branch uses its arm, which moves in the integrate phase before
+// the servo runs, so clumped scenes take the full pass.
+struct KernelStress {
+  bool requested = false;
+  bool filled = false;
+  std::uint64_t step = 0;
+  std::size_t pairs = 0;
+  std::vector<PairStressSum> blocks;
+};
+
+}  // namespace hydem

@@ -168,3 +168,18 @@ def test_a_named_one_case_study_runs_only_its_case_and_has_its_own_folder():
     assert m and int(m.group(1)) == 7, r.stdout
     assert "results/plan-test/accuracy_rate/hydrate/I1e-05.csv" in r.stdout
     assert "results/plan-test/accuracy_cost/" not in r.stdout
+
+
+SAFETY = merged(PAPER_ALL, yaml.safe_load((ROOT / "config/accuracy-safety.yaml").read_text()))["accuracy_cost"]
+
+
+def test_the_hydrate_safety_study_sweeps_the_step_and_the_threads_against_their_references():
+    assert accuracy_plan.validate(SAFETY) == []
+    sel = accuracy_plan.selected(SAFETY)
+    assert list(sel["cases"]) == ["hydrate"]
+    runs = sorted(r for _, r in accuracy_plan.runs(sel))
+    # safety 0.3 and threads 2 are the defaults: one run serves both sweeps
+    assert runs == sorted(["sf0.05", "sf0.1", "sf0.2", "default", "sf0.4", "sf0.5", "t1"])
+    assert accuracy_plan.reference(sel, "hydrate", "safety") == ("safety", 0.05)
+    assert accuracy_plan.reference(sel, "hydrate", "threads") == ("threads", 1)
+    assert accuracy_plan.study_name(sel) == "accuracy_safety"

@@ -31,19 +31,28 @@ inline constexpr std::size_t pair_grain = 512;
 // Block size of every reduction: independent of thread count by construction.
 inline constexpr std::size_t reduction_block = 512;
 
+// Reductions over fewer blocks than this run on the calling thread: summing a few
+// thousand values takes less time than handing half of them to another core (the guards
+// and the rebuild check of the 1,300-grain sample, every step). Same blocks, same result.
+inline constexpr std::size_t parallel_reduction_blocks = 16;
+
 // Deterministic reduction: block b covers [b*block, min(n,(b+1)*block)); partial(b,e)
 // returns that block's value; the results are combined in ascending block order.
 template <class T, class Partial, class Combine>
 T reduce(std::size_t n, T identity, Partial partial, Combine combine) {
   const std::size_t nb = (n + reduction_block - 1) / reduction_block;
   std::vector<T> parts(nb, identity);
-  for_range(nb, 1, [&](std::size_t b0, std::size_t b1) {
+  const auto blocks = [&](std::size_t b0, std::size_t b1) {
     for (std::size_t b = b0; b < b1; ++b) {
       const std::size_t s = b * reduction_block;
       const std::size_t e = s + reduction_block < n ? s + reduction_block : n;
       parts[b] = partial(s, e);
     }
-  });
+  };
+  if (nb < parallel_reduction_blocks)
+    blocks(0, nb);
+  else
+    for_range(nb, 1, blocks);
   T acc = identity;
   for (const T& p : parts) acc = combine(acc, p);
   return acc;

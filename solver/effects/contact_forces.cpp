@@ -60,6 +60,7 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
               spring[q] = -0.5 * c.ft[q].squaredNorm() * table[p.material[i] * n_mat + p.material[j]].e_star /
                           (4.0 * table[p.material[i] * n_mat + p.material[j]].g_star * c.kn[q]);
           c.force[q].setZero();
+          c.j_force[c.j_slot[q]].setZero();
           c.fn[q] = 0;
           c.kn[q] = 0;
           c.sliding[q] = 0;
@@ -69,7 +70,7 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
           }
           if constexpr (Rotation) {
             c.torque_i[q].setZero();
-            c.torque_j[q].setZero();
+            c.j_torque[c.j_slot[q]].setZero();
           }
           continue;
         }
@@ -128,16 +129,17 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
           if constexpr (Rotation) {
             const Vec3 nxft = nrm.cross(ft);
             c.torque_i[q] = li * nxft;
-            c.torque_j[q] = lj * nxft;
+            c.j_torque[c.j_slot[q]] = lj * nxft;
           }
         } else {
           c.sliding[q] = 0;
           if constexpr (Rotation) {
             c.torque_i[q].setZero();
-            c.torque_j[q].setZero();
+            c.j_torque[c.j_slot[q]].setZero();
           }
         }
         c.force[q] = force;
+        c.j_force[c.j_slot[q]] = -force;  // where particle j gathers it
         // The full pass skips fn <= 0 (a touching pair whose force rounds to zero).
         if constexpr (Stress)
           if (!(fn <= 0)) add_pair_stress(stress, force, d, d, kn);

@@ -1,0 +1,76 @@
+// The per-particle gather: each particle's force and torque are its incident slots summed
+// in ascending slot order (the j sides streamed from the kernel's j entries,
+// core/contacts.hpp). Checked bit for bit against that sum written out plainly, in a
+// dense frictional, rotating gas after rebuilds and wrapping, at 1 and 2 threads.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "core/parallel.hpp"
+#include "effects/contact_forces.hpp"
+#include "support/random_gas.hpp"
+
+namespace hydem {
+namespace {
+
+TEST(Gather, JEntriesAreEachParticlesOwnInSlotOrder) {
+  Simulation s = test::make_sim(test::random_gas(800, 0.4, 3), test::gas_scene());
+  s.run_steps(20);
+  const Pairs& c = s.world.pairs;
+  const std::size_t n = s.world.particles.size();
+  ASSERT_EQ(c.i_begin.size(), n + 1);
+  ASSERT_EQ(c.i_begin[n], c.size());
+  std::set<Index> seen;
+  for (std::size_t q = 0; q < c.size(); ++q) {
+    const Index j = c.j[q];
+    EXPECT_GE(c.j_slot[q], c.offset[j] - c.i_begin[j]);
+    EXPECT_LT(c.j_slot[q], c.offset[j + 1] - c.i_begin[j + 1]);
+    EXPECT_TRUE(seen.insert(c.j_slot[q]).second) << "two pairs share a j entry";
+    EXPECT_GE(q, c.i_begin[c.i[q]]);
+    EXPECT_LT(q, c.i_begin[c.i[q] + 1]);
+    if (q > 0 && c.j[q - 1] == j) EXPECT_EQ(c.j_slot[q], c.j_slot[q - 1] + 1);  // ascending slots
+  }
+}
+
+TEST(Gather, EqualsTheAscendingSlotSumBitForBit) {
+  for (int threads : {1, 2}) {
+    parallel::set_threads(threads);
+    Simulation s = test::make_sim(test::random_gas(3000, 0.4, 9), test::gas_scene());
+    const auto table = ContactForces::pair_table(s.world);
+    for (int round = 0; round < 3; ++round) {
+      s.run_steps(80);  // rebuilds, wrapping, contacts opening and closing
+      ContactForces::evaluate(s.world, table);
+      const Pairs& c = s.world.pairs;
+      const Particles& p = s.world.particles;
+      std::size_t touching = 0, loaded = 0;
+      for (std::size_t k = 0; k < p.size(); ++k) {
+        Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+        for (Index e = c.offset[k]; e < c.offset[k + 1]; ++e) {
+          const Index q = c.incident[e] & ~Pairs::j_side;
+          if (c.fn[q] == 0) continue;
+          if (c.incident[e] & Pairs::j_side) {
+            f -= c.force[q];
+            // torque on j, as the kernel forms it: lever r_j - u/2 times n x F_t
+            const double overlap = (p.radius[c.i[q]] + p.radius[c.j[q]]) - c.branch[q].norm();
+            t += (p.radius[c.j[q]] - 0.5 * overlap) * c.normal[q].cross(c.ft[q]);
+          } else {
+            f += c.force[q];
+            t += c.torque_i[q];
+          }
+        }
+        for (int a = 0; a < 3; ++a) {
+          ASSERT_EQ(p.f[k][a], f[a]) << "particle " << k << " threads " << threads;
+          ASSERT_EQ(p.torque[k][a], t[a]) << "particle " << k << " threads " << threads;
+        }
+        loaded += p.f[k].squaredNorm() > 0;
+      }
+      for (std::size_t q = 0; q < c.size(); ++q) touching += c.fn[q] > 0;
+      EXPECT_GT(touching, 80u);
+      EXPECT_GT(loaded, 160u);
+    }
+  }
+  parallel::set_threads(0);
+}
+
+}  // namespace
+}  // namespace hydem

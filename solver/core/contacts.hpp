@@ -25,24 +25,13 @@ struct Pairs {
   std::vector<double> fn;      // normal force magnitude [N], 0 when not touching
   std::vector<double> kn;      // normal tangent stiffness dF_n/du_n [N/m]
   std::vector<std::uint8_t> sliding;  // 1 when |F_t| was capped at mu F_n
-  Vec3Array torque_i;                 // torque on i; allocated only when rotation is declared
+  Vec3Array torque_i, torque_j;       // allocated only when rotation is declared
 
   // Incidence list: for particle p, slots incident[offset[p] .. offset[p+1]); the top
   // bit of an entry marks that p is the pair's j.
   std::vector<Index> offset;
   std::vector<Index> incident;
   static constexpr Index j_side = Index(1) << 31;
-
-  // The gather's layout. Since i < j and slots are sorted by i, particle k's incident
-  // slots in ascending order are first those where it is j, then its own contiguous
-  // block [i_begin[k], i_begin[k+1]) where it is i. The kernel writes each pair's j side
-  // where j reads it: j_force[j_slot[q]] = -force[q] and j_torque[j_slot[q]] = torque on
-  // j, particle k's j entries being [offset[k] - i_begin[k], offset[k+1] - i_begin[k+1]),
-  // so the gather streams them instead of reading scattered slots; zero while apart.
-  std::vector<Index> i_begin;  // size n + 1
-  std::vector<Index> j_slot;   // per slot
-  Vec3Array j_force;           // per j entry [N]
-  Vec3Array j_torque;          // per j entry [N m]; allocated only when rotation is declared
 
   std::size_t size() const { return i.size(); }
 };

@@ -251,8 +251,10 @@ void NeighborList::finish_pairs(std::size_t n_particles, Pairs& pairs, bool with
   pairs.sliding.resize(m, 0);
   if (with_torques) {
     pairs.torque_i.resize(m, Vec3::Zero());
+    pairs.torque_j.resize(m, Vec3::Zero());
   } else {
     Vec3Array().swap(pairs.torque_i);
+    Vec3Array().swap(pairs.torque_j);
   }
   // Incidence CSR by counting sort in slot order: ascending slots per particle.
   pairs.offset.assign(n_particles + 1, 0);
@@ -267,19 +269,6 @@ void NeighborList::finish_pairs(std::size_t n_particles, Pairs& pairs, bool with
     pairs.incident[fill[pairs.i[q]]++] = static_cast<Index>(q);
     pairs.incident[fill[pairs.j[q]]++] = static_cast<Index>(q) | Pairs::j_side;
   }
-  // The j sides in the order each particle gathers them (contacts.hpp). The kernel
-  // writes every touching pair's entries before the gather reads them; the rest are zero.
-  pairs.i_begin.assign(n_particles + 1, 0);
-  for (std::size_t q = 0; q < m; ++q) ++pairs.i_begin[pairs.i[q] + 1];
-  std::partial_sum(pairs.i_begin.begin(), pairs.i_begin.end(), pairs.i_begin.begin());
-  for (std::size_t k = 0; k < n_particles; ++k) fill[k] = pairs.offset[k] - pairs.i_begin[k];
-  pairs.j_slot.resize(m);
-  for (std::size_t q = 0; q < m; ++q) pairs.j_slot[q] = fill[pairs.j[q]]++;
-  pairs.j_force.assign(m, Vec3::Zero());
-  if (with_torques)
-    pairs.j_torque.assign(m, Vec3::Zero());
-  else
-    Vec3Array().swap(pairs.j_torque);
 }
 
 }  // namespace hydem

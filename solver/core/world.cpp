@@ -33,20 +33,19 @@ void gather_pair_forces(World& w) {
     for (std::size_t k = b; k < e; ++k) {
       Vec3 f = Vec3::Zero();
       Vec3 t = Vec3::Zero();
-      // Ascending slot order (contacts.hpp): the pairs where k is j, streamed from the j
-      // entries (zero while apart: adding +-0 to a sum that starts at +0 changes no bit,
-      // and f + (-force) is f - force exactly), then k's own block.
-      const Index j_end = c.offset[k + 1] - c.i_begin[k + 1];
-      for (Index s = c.offset[k] - c.i_begin[k]; s < j_end; ++s) {
-        f += c.j_force[s];
-        if (torques) t += c.j_torque[s];
-      }
-      for (Index q = c.i_begin[k]; q < c.i_begin[k + 1]; ++q) {
+      for (Index s = c.offset[k]; s < c.offset[k + 1]; ++s) {
+        const Index entry = c.incident[s];
+        const Index q = entry & ~Pairs::j_side;
         // Separated pairs carry exactly zero force and torque (fn = 0 implies both): skip
-        // their force reads.
+        // their 24-byte force reads, most of the gather's traffic in hydrate scenes.
         if (c.fn[q] == 0) continue;
-        f += c.force[q];
-        if (torques) t += c.torque_i[q];
+        if (entry & Pairs::j_side) {
+          f -= c.force[q];
+          if (torques) t += c.torque_j[q];
+        } else {
+          f += c.force[q];
+          if (torques) t += c.torque_i[q];
+        }
       }
       p.f[k] = f;
       if (torques) p.torque[k] = t;

@@ -42,7 +42,10 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
   if constexpr (Stress) ks.blocks.resize(n_blocks);
   parallel::for_range(n_blocks, parallel::pair_grain / block, [&](std::size_t b0, std::size_t b1) {
     for (std::size_t blk = b0; blk < b1; ++blk) {
-      [[maybe_unused]] PairStressSum stress;
+      // Summed in place: a 12-double accumulator held in registers across the pair loop
+      // would crowd out the kernel's own values (measured slower).
+      PairStressSum* const stress = Stress ? &ks.blocks[blk] : nullptr;
+      if constexpr (Stress) *stress = PairStressSum{};
       const std::size_t q_end = std::min(n_pairs, (blk + 1) * block);
       for (std::size_t q = blk * block; q < q_end; ++q) {
         const Index i = c.i[q], j = c.j[q];
@@ -60,7 +63,6 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
               spring[q] = -0.5 * c.ft[q].squaredNorm() * table[p.material[i] * n_mat + p.material[j]].e_star /
                           (4.0 * table[p.material[i] * n_mat + p.material[j]].g_star * c.kn[q]);
           c.force[q].setZero();
-          c.j_force[c.j_slot[q]].setZero();
           c.fn[q] = 0;
           c.kn[q] = 0;
           c.sliding[q] = 0;
@@ -70,7 +72,7 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
           }
           if constexpr (Rotation) {
             c.torque_i[q].setZero();
-            c.j_torque[c.j_slot[q]].setZero();
+            c.torque_j[q].setZero();
           }
           continue;
         }
@@ -129,22 +131,20 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
           if constexpr (Rotation) {
             const Vec3 nxft = nrm.cross(ft);
             c.torque_i[q] = li * nxft;
-            c.j_torque[c.j_slot[q]] = lj * nxft;
+            c.torque_j[q] = lj * nxft;
           }
         } else {
           c.sliding[q] = 0;
           if constexpr (Rotation) {
             c.torque_i[q].setZero();
-            c.j_torque[c.j_slot[q]].setZero();
+            c.torque_j[q].setZero();
           }
         }
         c.force[q] = force;
-        c.j_force[c.j_slot[q]] = -force;  // where particle j gathers it
         // The full pass skips fn <= 0 (a touching pair whose force rounds to zero).
         if constexpr (Stress)
-          if (!(fn <= 0)) add_pair_stress(stress, force, d, d, kn);
+          if (!(fn <= 0)) add_pair_stress(*stress, force, d, d, kn);
       }
-      if constexpr (Stress) ks.blocks[blk] = stress;
     }
   });
   if constexpr (Stress) {

@@ -1,10 +1,9 @@
 // The per-particle gather: each particle's force and torque are its incident slots summed
-// in ascending slot order (the j sides streamed from the kernel's j entries,
-// core/contacts.hpp). Checked bit for bit against that sum written out plainly, in a
-// dense frictional, rotating gas after rebuilds and wrapping, at 1 and 2 threads.
+// in ascending slot order, the torque on j being (r_j - u/2) n x F_t. Checked bit for bit
+// against that sum written out plainly (torque on j formed from the pair's stored normal
+// and tangential force), in a frictional, rotating gas after rebuilds and wrapping, at 1
+// and 2 threads.
 #include <gtest/gtest.h>
-
-#include <set>
 
 #include "core/parallel.hpp"
 #include "effects/contact_forces.hpp"
@@ -12,25 +11,6 @@
 
 namespace hydem {
 namespace {
-
-TEST(Gather, JEntriesAreEachParticlesOwnInSlotOrder) {
-  Simulation s = test::make_sim(test::random_gas(800, 0.4, 3), test::gas_scene());
-  s.run_steps(20);
-  const Pairs& c = s.world.pairs;
-  const std::size_t n = s.world.particles.size();
-  ASSERT_EQ(c.i_begin.size(), n + 1);
-  ASSERT_EQ(c.i_begin[n], c.size());
-  std::set<Index> seen;
-  for (std::size_t q = 0; q < c.size(); ++q) {
-    const Index j = c.j[q];
-    EXPECT_GE(c.j_slot[q], c.offset[j] - c.i_begin[j]);
-    EXPECT_LT(c.j_slot[q], c.offset[j + 1] - c.i_begin[j + 1]);
-    EXPECT_TRUE(seen.insert(c.j_slot[q]).second) << "two pairs share a j entry";
-    EXPECT_GE(q, c.i_begin[c.i[q]]);
-    EXPECT_LT(q, c.i_begin[c.i[q] + 1]);
-    if (q > 0 && c.j[q - 1] == j) EXPECT_EQ(c.j_slot[q], c.j_slot[q - 1] + 1);  // ascending slots
-  }
-}
 
 TEST(Gather, EqualsTheAscendingSlotSumBitForBit) {
   for (int threads : {1, 2}) {

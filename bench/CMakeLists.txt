@@ -1,1 +1,7 @@
-# benchmarks live in the hydem executable (hydem bench); see bench/README.md
+# The solver's own benchmarks live in the hydem executable (hydem bench); see bench/README.md.
+# Machine-level probes use Google Benchmark (Debian: libbenchmark-dev), built when present.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(parallel_region_bench parallel_region_bench.cpp)
+  target_link_libraries(parallel_region_bench PRIVATE solver benchmark::benchmark)
+endif()

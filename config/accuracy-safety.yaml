@@ -10,12 +10,14 @@
 # real sample. The reference is the smallest step, 0.05 (6x the default's steps, ~15 min).
 # The threads sweep runs the default at 1 thread against the default's 2: results are
 # bit-identical by construction, so it measures what a second thread buys in wall time.
+# The skin sweep (added after the first pass) changes only when the list is rebuilt: its
+# spread is this case's noise floor, against which the safety errors are read.
 accuracy_cost:
   study: accuracy_safety   # results/paper/accuracy_safety/, docs/accuracy-safety.md
   run_cases: [hydrate]     # the clean case of paper.yaml is not part of this study
   cases:
     hydrate:
       variant: k0.2_d0.63  # the issue's hydrate case; defaults of paper.yaml (mass x10, ...)
-      sweeps: {safety: [0.05, 0.1, 0.2, 0.3, 0.4, 0.5], threads: [1, 2], inertial: [],
-               mass_scaling: [], damping: [], skin: [], grains: []}
+      sweeps: {safety: [0.05, 0.1, 0.2, 0.3, 0.4, 0.5], threads: [1, 2], skin: [0.2, 0.5, 1.0],
+               inertial: [], mass_scaling: [], damping: [], grains: []}
       reference: {safety: 0.05, threads: 1}

@@ -179,7 +179,7 @@ def test_the_hydrate_safety_study_sweeps_the_step_and_the_threads_against_their_
     assert list(sel["cases"]) == ["hydrate"]
     runs = sorted(r for _, r in accuracy_plan.runs(sel))
     # safety 0.3 and threads 2 are the defaults: one run serves both sweeps
-    assert runs == sorted(["sf0.05", "sf0.1", "sf0.2", "default", "sf0.4", "sf0.5", "t1"])
+    assert runs == sorted(["sf0.05", "sf0.1", "sf0.2", "default", "sf0.4", "sf0.5", "t1", "skin0.2", "skin1"])
     assert accuracy_plan.reference(sel, "hydrate", "safety") == ("safety", 0.05)
     assert accuracy_plan.reference(sel, "hydrate", "threads") == ("threads", 1)
     assert accuracy_plan.study_name(sel) == "accuracy_safety"

@@ -12,9 +12,13 @@
 //                            sample only particles near the halves' interfaces have
 //                            partners across (about a quarter of the pairs at 1,300 grains).
 // Time is per region (Region) or per write+read step (OwnerWriteRemoteRead); real time.
+// Region's counter off_caller: the fraction of chunks another thread ran, over 2,000
+// untimed regions (2 chunks per region: 0.5 means the second always ran on the worker).
 //   build/bench/parallel_region_bench
 #include <benchmark/benchmark.h>
 
+#include <atomic>
+#include <thread>
 #include <vector>
 
 #include "core/parallel.hpp"
@@ -40,8 +44,13 @@ struct Data {
   }
 };
 
-void integrate(Data& d) {
+void integrate(Data& d, std::atomic<long>* chunks = nullptr, std::atomic<long>* off_caller = nullptr) {
+  const std::thread::id caller = std::this_thread::get_id();
   hydem::parallel::for_range(d.x.size(), hydem::parallel::particle_grain, [&](std::size_t b, std::size_t e) {
+    if (chunks) {
+      ++*chunks;
+      if (std::this_thread::get_id() != caller) ++*off_caller;
+    }
     for (std::size_t k = b; k < e; ++k) {
       d.v[k] += 1e-6 * d.f[k];
       d.x[k] += 1e-6 * d.v[k];
@@ -62,7 +71,10 @@ void read_partners(Data& d) {
 void Region(benchmark::State& st) {
   hydem::parallel::set_threads(static_cast<int>(st.range(1)));
   Data d(static_cast<std::size_t>(st.range(0)));
+  std::atomic<long> chunks{0}, off_caller{0};  // counted in 2,000 untimed regions first:
+  for (int r = 0; r < 2000; ++r) integrate(d, &chunks, &off_caller);  // the atomics share a line
   for (auto _ : st) integrate(d);
+  st.counters["off_caller"] = static_cast<double>(off_caller) / static_cast<double>(chunks);
   hydem::parallel::set_threads(0);
 }
 

@@ -6,7 +6,8 @@
 # Second pass (2026-12-16): sample size (clean, 3 seeds each); the hydrate rate and skin
 # sweeps around the new default, hydrate mass x10, down to I = 3e-5.
 # Measured since in config/accuracy-rate.yaml (docs/accuracy-rate.md): hydrate I = 1e-5 and the
-# hydrate damping sweep. Not measured: the hydrate safety and threads sweeps.
+# hydrate damping sweep; in config/accuracy-safety.yaml (docs/accuracy-safety.md) the hydrate
+# safety and threads sweeps, with a skin sweep for that study's noise floor.
 accuracy_cost:
   cases:
     clean:

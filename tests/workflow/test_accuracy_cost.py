@@ -183,3 +183,21 @@ def test_the_hydrate_safety_study_sweeps_the_step_and_the_threads_against_their_
     assert accuracy_plan.reference(sel, "hydrate", "safety") == ("safety", 0.05)
     assert accuracy_plan.reference(sel, "hydrate", "threads") == ("threads", 1)
     assert accuracy_plan.study_name(sel) == "accuracy_safety"
+
+
+SIZE = merged(PAPER_ALL, yaml.safe_load((ROOT / "config/accuracy-size.yaml").read_text()))["accuracy_cost"]
+
+
+def test_the_hydrate_size_study_runs_every_size_and_seed_of_the_hydrate_case_only():
+    assert accuracy_plan.validate(SIZE) == []
+    sel = accuracy_plan.selected(SIZE)
+    assert list(sel["cases"]) == ["hydrate"]
+    runs = accuracy_plan.runs(sel)
+    assert len(runs) == 4 * len(PAPER["seeds"])  # every size with every seed, default included
+    assert accuracy_plan.study_name(sel) == "accuracy_size"
+    r = subprocess.run(["snakemake", "-n", "--cores", "2", "--configfile", "config/paper.yaml",
+                        "config/accuracy-size.yaml", "--config", "preset=plan-test", "--", "accuracy_cost"],
+                       cwd=ROOT, capture_output=True, text=True)
+    assert r.returncode == 0, r.stdout + r.stderr
+    m = re.search(r"^seed\s+(\d+)", r.stdout, re.M)
+    assert m and int(m.group(1)) == len(runs), r.stdout  # one seeded sample per size and seed

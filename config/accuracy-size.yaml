@@ -1,0 +1,19 @@
+# The hydrate sample-size sweep of the accuracy-cost study (issue 7: "sample size ... several
+# seeds each so that sample-to-sample scatter is visible"), merged over config/paper.yaml;
+# docs/accuracy-size.md is generated with
+#   snakemake --cores 2 --configfile config/paper.yaml config/accuracy-size.yaml -- accuracy_cost
+# The clean-sand sweep (docs/accuracy-cost.md) gave a seed-to-seed scatter of peak q of
+# 9.1 / 5.3 / 1.9 / 2.0 % at 650 / 1300 / 2600 / 5200 grains. This is the same for the
+# issue's hydrate case: each sized, seeded packing (paper.yaml's seeds 1-3) seeded with
+# k = 0.2 hydrates, tested at the defaults; the reference is the 5,200-grain mean.
+# Not run yet (planned 2026-12-17: 11 packings, 12 seedings, 12 runs; by the measured
+# per-particle rate of the 1,300-grain run, ~1.5-2 h on this machine, most of it the
+# three 5,200-grain runs of ~100,000 spheres each).
+accuracy_cost:
+  study: accuracy_size     # results/paper/accuracy_size/, docs/accuracy-size.md
+  run_cases: [hydrate]
+  cases:
+    hydrate:
+      variant: k0.2_d0.63
+      sweeps: {grains: [650, 1300, 2600, 5200], safety: [], threads: [], skin: [], inertial: [],
+               mass_scaling: [], damping: []}

@@ -32,6 +32,14 @@ PAPER = PAPER_ALL["accuracy_cost"]
 SMOKE = merged(PAPER_ALL, yaml.safe_load((ROOT / "config/smoke.yaml").read_text()))["accuracy_cost"]
 
 
+def dry_run(*configfiles):
+    """Snakemake's plan of the accuracy_cost target for these config files (preset plan-test)."""
+    r = subprocess.run(["snakemake", "-n", "--cores", "2", "--configfile", *configfiles, "--config", "preset=plan-test",
+                        "--", "accuracy_cost"], cwd=ROOT, capture_output=True, text=True)
+    assert r.returncode == 0, r.stdout + r.stderr
+    return r.stdout
+
+
 def test_paper_sweeps_expand_one_knob_at_a_time_with_shared_defaults():
     pts = accuracy_plan.points(PAPER)
     runs = accuracy_plan.runs(PAPER)
@@ -136,11 +144,9 @@ def test_errors_are_relative_for_stresses_absolute_for_strains_and_seeds_give_sc
 
 def test_the_workflow_plans_one_job_per_study_run():
     for cfg, sec in (("config/paper.yaml", PAPER), ("config/smoke.yaml", SMOKE)):
-        r = subprocess.run(["snakemake", "-n", "--cores", "2", "--configfile", cfg, "--config", "preset=plan-test",
-                            "--", "accuracy_cost"], cwd=ROOT, capture_output=True, text=True)
-        assert r.returncode == 0, r.stdout + r.stderr
-        m = re.search(r"^accuracy_run\s+(\d+)", r.stdout, re.M)
-        assert m and int(m.group(1)) == len(accuracy_plan.runs(sec)), r.stdout
+        out = dry_run(cfg)
+        m = re.search(r"^accuracy_run\s+(\d+)", out, re.M)
+        assert m and int(m.group(1)) == len(accuracy_plan.runs(sec)), out
 
 
 RATE = merged(PAPER_ALL, yaml.safe_load((ROOT / "config/accuracy-rate.yaml").read_text()))["accuracy_cost"]
@@ -160,14 +166,11 @@ def test_a_named_one_case_study_runs_only_its_case_and_has_its_own_folder():
     assert accuracy_plan.study_name(sel) == "accuracy_rate" and accuracy_plan.study_name(PAPER) == "accuracy_cost"
     bad = dict(RATE, run_cases=["hydrat"])
     assert any("accuracy_cost.run_cases" in e and "hydrat" in e for e in accuracy_plan.validate(bad))
-    r = subprocess.run(["snakemake", "-n", "--cores", "2", "--configfile", "config/paper.yaml",
-                        "config/accuracy-rate.yaml", "--config", "preset=plan-test", "--", "accuracy_cost"],
-                       cwd=ROOT, capture_output=True, text=True)
-    assert r.returncode == 0, r.stdout + r.stderr
-    m = re.search(r"^accuracy_run\s+(\d+)", r.stdout, re.M)
-    assert m and int(m.group(1)) == 7, r.stdout
-    assert "results/plan-test/accuracy_rate/hydrate/I1e-05.csv" in r.stdout
-    assert "results/plan-test/accuracy_cost/" not in r.stdout
+    out = dry_run("config/paper.yaml", "config/accuracy-rate.yaml")
+    m = re.search(r"^accuracy_run\s+(\d+)", out, re.M)
+    assert m and int(m.group(1)) == 7, out
+    assert "results/plan-test/accuracy_rate/hydrate/I1e-05.csv" in out
+    assert "results/plan-test/accuracy_cost/" not in out
 
 
 SAFETY = merged(PAPER_ALL, yaml.safe_load((ROOT / "config/accuracy-safety.yaml").read_text()))["accuracy_cost"]
@@ -195,9 +198,6 @@ def test_the_hydrate_size_study_runs_every_size_and_seed_of_the_hydrate_case_onl
     runs = accuracy_plan.runs(sel)
     assert len(runs) == 4 * len(PAPER["seeds"])  # every size with every seed, default included
     assert accuracy_plan.study_name(sel) == "accuracy_size"
-    r = subprocess.run(["snakemake", "-n", "--cores", "2", "--configfile", "config/paper.yaml",
-                        "config/accuracy-size.yaml", "--config", "preset=plan-test", "--", "accuracy_cost"],
-                       cwd=ROOT, capture_output=True, text=True)
-    assert r.returncode == 0, r.stdout + r.stderr
-    m = re.search(r"^seed\s+(\d+)", r.stdout, re.M)
-    assert m and int(m.group(1)) == len(runs), r.stdout  # one seeded sample per size and seed
+    out = dry_run("config/paper.yaml", "config/accuracy-size.yaml")
+    m = re.search(r"^seed\s+(\d+)", out, re.M)
+    assert m and int(m.group(1)) == len(runs), out  # one seeded sample per size and seed

@@ -2,21 +2,21 @@
 each k), with the least-squares Mohr-Coulomb envelope; phi and c printed."""
 import math
 import sys
+from pathlib import Path
 
 sys.path.insert(0, snakemake.scriptdir)  # noqa: F821  (shared style.py beside this script)
+sys.path.insert(0, str(Path(snakemake.scriptdir).parent / "workflow" / "scripts"))  # noqa: F821  (the analyses)
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from style import COLORS, fit_mohr_coulomb, read_series, run_label, save  # noqa: E402
+from style import COLORS, read_series, run_label, save  # noqa: E402
+from triaxial_metrics import fit_mohr_coulomb, peak_principal_stresses  # noqa: E402
 
 sm = snakemake  # noqa: F821
 groups = {}
 for path, label in zip(sm.input.series, sm.params.labels):
     variant = label.split("/")[-1]
-    d = read_series(path)
-    k = int(np.argmax(d["q"].to_numpy()))
-    s3 = 0.5 * (d["sigma_xx"].iloc[k] + d["sigma_yy"].iloc[k]) / 1e6
-    s1 = d["sigma_zz"].iloc[k] / 1e6
-    groups.setdefault(variant, []).append((s1, s3))
+    s1, s3 = peak_principal_stresses(read_series(path))
+    groups.setdefault(variant, []).append((s1 / 1e6, s3 / 1e6))
 n = len(groups)
 cols = min(3, n)
 rows = math.ceil(n / cols)

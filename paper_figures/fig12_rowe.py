@@ -3,13 +3,15 @@
 the hardening part (up to peak q), with the least-squares line; slope K, phi_cs =
 2 atan(sqrt(K)) - 90 deg and the intercept printed (a line through the origin means no
 true cohesion)."""
-import math
 import sys
+from pathlib import Path
 
 sys.path.insert(0, snakemake.scriptdir)  # noqa: F821  (shared style.py beside this script)
+sys.path.insert(0, str(Path(snakemake.scriptdir).parent / "workflow" / "scripts"))  # noqa: F821  (the analyses)
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from style import COLORS, panel_letters, read_series, run_label, save  # noqa: E402
+from triaxial_metrics import fit_rowe, rowe_points  # noqa: E402
 
 sm = snakemake  # noqa: F821
 fig, axes = plt.subplots(1, 2, figsize=(8, 3.6))
@@ -21,19 +23,13 @@ xs = {False: [], True: []}
 ys = {False: [], True: []}
 for i, (path, label) in enumerate(zip(sm.input.series, sm.params.labels)):
     pf0 = label.endswith("_pf0")
-    d = read_series(path)
-    ea, ev, q = d["eps_a"].to_numpy(), d["eps_v"].to_numpy(), d["q"].to_numpy()
-    k = int(np.argmax(q))
-    sel = slice(1, max(k + 1, 3))  # hardening part, first record (zero strain) excluded
-    D = 1 - np.gradient(ev, ea)[sel]
-    R = (d["sigma_zz"] / (0.5 * (d["sigma_xx"] + d["sigma_yy"]))).to_numpy()[sel]
+    D, R = rowe_points(read_series(path))
     groups[pf0].plot(D, R, "o", ms=3, color=COLORS[2 * (i // 2)], label=run_label(label))
     xs[pf0] += list(D)
     ys[pf0] += list(R)
 for pf0, ax in groups.items():
     if len(xs[pf0]) >= 2:
-        K, c = np.polyfit(xs[pf0], ys[pf0], 1)
-        phi = math.degrees(2 * math.atan(math.sqrt(max(K, 0.0)))) - 90
+        K, c, phi = fit_rowe(xs[pf0], ys[pf0])
         x = np.linspace(0, max(xs[pf0]) * 1.05, 10)
         ax.plot(x, K * x + c, "k--", lw=1, label=rf"fit: K = {K:.2f}, $\phi_{{cs}}$ = {phi:.1f}°, intercept = {c:.2f}")
     ax.set_xlim(left=0)

@@ -2,7 +2,6 @@
 
 Byte-stable output: Agg backend, fixed hash salt, no creation dates in PDF/PNG metadata.
 """
-import math
 from pathlib import Path
 
 import matplotlib
@@ -91,13 +90,3 @@ def run_label(label, metrics_like=None):
 def delta_from(path):
     return float(Path(path).read_text().strip())
 
-
-def fit_mohr_coulomb(s1, s3):
-    """Least squares of t = (s1-s3)/2 on s = (s1+s3)/2: t = a + s sin(phi); c = a / cos(phi)."""
-    s = (np.asarray(s1) + np.asarray(s3)) / 2
-    t = (np.asarray(s1) - np.asarray(s3)) / 2
-    if len(s) < 2:
-        return float("nan"), float("nan")
-    slope, a = np.polyfit(s, t, 1)
-    phi = math.asin(min(1.0, max(-1.0, slope)))
-    return math.degrees(phi), a / math.cos(phi)

@@ -36,6 +36,10 @@ gtest_discover_tests(hydem_protocol_tests DISCOVERY_TIMEOUT 60 PROPERTIES FIXTUR
 add_test(NAME workflow.plan
   COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_workflow_plan.py
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME workflow.paper_analyses
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_paper_analyses.py
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(workflow.paper_analyses PROPERTIES TIMEOUT 300)
 add_test(NAME workflow.accuracy_cost
   COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_accuracy_cost.py
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -34,10 +34,15 @@ rule paper_vs_ours:
                 for k in FIG["fig07"]["k"]],
         seeds=[f"{RES}/seeding/{sample_id(FIG['fig06']['density'], FIG['fig06']['stress_mpa'])}/k{fmt(k)}.h5"
                for k in FIG["fig06"]["k"]],
+        # the cohesion analyses read whole series (Mohr-Coulomb of Fig. 9, Rowe of Fig. 12)
+        mohr_coulomb=[series(r) for r in runs_for("fig09")] if "fig09" in enabled_figures() else [],
+        rowe=[series(r) for r in runs_for("fig12")] if "fig12" in enabled_figures() else [],
     output:
         f"{RES}/postprocess/paper-vs-ours.md",
     params:
         config=config,
+        mohr_coulomb_labels=[f"{r[0]}/{r[1]}" for r in runs_for("fig09")] if "fig09" in enabled_figures() else [],
+        rowe_labels=[f"{r[0]}/{r[1]}" for r in runs_for("fig12")] if "fig12" in enabled_figures() else [],
     log:
         f"{RES}/logs/postprocess/paper-vs-ours.log",
     script:

@@ -3,14 +3,82 @@
 Generated from results only. A trend "holds" when our numbers order the same way as the
 paper says; a number is reported with both values and the difference.
 """
+import sys
 from pathlib import Path
 
 import h5py
+import numpy as np
 import pandas as pd
+
+sys.path.insert(0, snakemake.scriptdir if "snakemake" in globals() else str(Path(__file__).parent))  # noqa: F821
+from triaxial_metrics import fit_mohr_coulomb, fit_rowe, peak_principal_stresses, rowe_points  # noqa: E402
+
+# "c ≈ 0" in the table: the intercept is below this fraction of the series' own peak shear
+# stress at its lowest σ3 (Mohr-Coulomb), or of its mean σ1/σ3 over the fitted points (Rowe).
+SMALL_INTERCEPT = 0.10
 
 
 def fmt(x):
     return f"{float(x):g}"
+
+
+def kpa(x):
+    """A stress in kPa with its sign, rounded (no "-0")."""
+    return f"{round(x / 1e3):+d}" if np.isfinite(x) else "nan"
+
+
+def mohr_coulomb_rows(series, labels, read=pd.read_csv):
+    """Fig. 9: (number rows, trend rows). One envelope per variant over its σ3 levels; the
+    paper: hydrates raise the apparent friction angle and the envelopes meet the origin."""
+    groups = {}
+    for path, label in zip(series, labels):
+        groups.setdefault(label.split("/")[-1], []).append(peak_principal_stresses(read(path)))
+    fits = {}
+    for variant, peaks in groups.items():
+        s1 = np.array([a for a, _ in peaks])
+        s3 = np.array([b for _, b in peaks])
+        phi, c = fit_mohr_coulomb(s1, s3)
+        lo = int(np.argmin(s3))
+        fits[variant] = (phi, c, (s1[lo] - s3[lo]) / 2, len(peaks))
+    numbers, trends = [], []
+    for variant, (phi, c, tau_lo, n) in fits.items():
+        paper = "φ ≈ 22°, c ≈ 0" if variant == "clean" else "φ above clean sand, c ≈ 0"
+        numbers.append(f"| Mohr–Coulomb envelope of peak states, {variant} ({n} σ3 levels) | {paper} | "
+                       f"φ = {phi:.1f}°, c = {kpa(c)} kPa | least squares on the peak circles |")
+    if "clean" in fits and len(fits) > 1:
+        others = {v: f for v, f in fits.items() if v != "clean"}
+        ok = all(f[0] > fits["clean"][0] for f in others.values())
+        trends.append(f"| hydrates raise the apparent friction angle (Fig. 9) | φ clean {fits['clean'][0]:.1f}° vs "
+                      f"{', '.join(f'{v} {f[0]:.1f}°' for v, f in others.items())} | {'yes' if ok else 'no'} |")
+    if fits:
+        rel = {v: abs(f[1]) / f[2] for v, f in fits.items()}
+        ok = all(r < SMALL_INTERCEPT for r in rel.values())
+        trends.append(f"| no cohesion intercept: envelopes through the origin (Fig. 9) | size of c relative to the peak τ at the lowest σ3: "
+                      f"{', '.join(f'{v} {100 * r:.1f} %' for v, r in rel.items())} | "
+                      f"{'yes' if ok else 'no'} (below {100 * SMALL_INTERCEPT:.0f} %) |")
+    return numbers, trends
+
+
+def rowe_rows(series, labels, sigma3, read=pd.read_csv):
+    """Fig. 12: trend rows. One line per group (with / without pore filling) through the
+    hardening points of its runs; the paper: a line from the origin (no true cohesion).
+    The intercept b implies an apparent cohesion c = b σ3 / (2 √K) (Rowe with cohesion)."""
+    groups = {}
+    for path, label in zip(series, labels):
+        D, R = rowe_points(read(path))
+        g = groups.setdefault("0 % pore filling" if label.endswith("_pf0") else "with pore filling", ([], []))
+        g[0].extend(D)
+        g[1].extend(R)
+    rows = []
+    for name, (D, R) in groups.items():
+        K, b, phi_cs = fit_rowe(D, R)
+        rel = abs(b) / float(np.mean(R))
+        c = b * sigma3 / (2 * np.sqrt(K)) if K > 0 else float("nan")
+        rows.append(f"| Rowe: σ1/σ3 against 1 − dε_v/dε_a is a line from the origin (Fig. 12, clumped, P = 50 %, {name}) | "
+                    f"K = {K:.2f} (φ_cs = {phi_cs:.1f}°), intercept {b:+.2f} = {100 * rel:.1f} % of mean σ1/σ3 "
+                    f"(apparent c = {kpa(c)} kPa) | {'yes' if rel < SMALL_INTERCEPT else 'no'} "
+                    f"(below {100 * SMALL_INTERCEPT:.0f} %) |")
+    return rows
 
 
 def main(sm):
@@ -42,6 +110,8 @@ def main(sm):
         paper = "≈ 18 %" if abs(k - 0.2) < 1e-9 else "18–22 %"
         lines.append(f"| S_h at k = {k:g} | {paper} | {100 * sh:.1f} % | single hydrate size, one seeding pass |")
     paper_d = dict(zip([float(k) for k in F["fig07"]["k"]], F["fig07"].get("paper_delta", [])))
+    mc_numbers, mc_trends = mohr_coulomb_rows(sm.input.mohr_coulomb, sm.params.mohr_coulomb_labels)
+    lines += mc_numbers
     for path, k in zip(sm.input.deltas, F["fig07"]["k"]):
         d = float(Path(path).read_text())
         pd_ = paper_d.get(float(k))
@@ -101,6 +171,9 @@ def main(sm):
         if free is not None and locked is not None:
             lines.append(f"| locking hydrate rotation (ω = 0) raises q | peak q {free.peak_q:.3g} free vs {locked.peak_q:.3g} locked | "
                          f"{'yes' if locked.peak_q > free.peak_q else 'no'} |")
+    lines += mc_trends
+    if sm.input.rowe:
+        lines += rowe_rows(sm.input.rowe, sm.params.rowe_labels, 1e6 * float(F["fig12"]["stress_mpa"]))
     Path(sm.output[0]).write_text("\n".join(lines) + "\n")
 
 

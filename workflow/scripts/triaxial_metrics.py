@@ -9,6 +9,13 @@ Definitions (also in docs/clean-sand.md):
   max_dilatancy     max of -d eps_v / d eps_a (central differences over records)
   eps_v_end         eps_v at the last record (dilation negative)
   porosity_end      porosity at the last record
+The paper's two cohesion analyses (SPEC "Analyses"; Figs. 9 and 12 and docs/paper-vs-ours.md
+use these, so the figure and the table cannot disagree):
+  Mohr-Coulomb      least squares of t = (s1 - s3)/2 on s = (s1 + s3)/2 over the peak
+                    states of one series at several sigma3: t = a + s sin(phi), c = a / cos(phi)
+  Rowe              sigma1/sigma3 against D = 1 - d eps_v / d eps_a over the hardening part
+                    (records after the first up to peak q); least-squares line R = K D + b,
+                    phi_cs = 2 atan(sqrt(K)) - 90 deg; b = 0 means no true cohesion
 """
 import math
 import sys
@@ -57,6 +64,43 @@ def metrics(df: pd.DataFrame) -> dict:
         "porosity_end": float(df["porosity"].iloc[-1]),
         "eps_a_end": m["eps_a_end"],
     }
+
+
+def peak_principal_stresses(df: pd.DataFrame) -> tuple:
+    """(sigma1, sigma3) at peak q: sigma_zz and the mean lateral stress."""
+    k = int(np.argmax(df["q"].to_numpy(dtype=float)))
+    return float(df["sigma_zz"].iloc[k]), float(0.5 * (df["sigma_xx"].iloc[k] + df["sigma_yy"].iloc[k]))
+
+
+def fit_mohr_coulomb(s1, s3) -> tuple:
+    """(phi in degrees, cohesion intercept c in the unit of the stresses) of the envelope of
+    the peak circles; NaN for fewer than two circles."""
+    s = (np.asarray(s1, dtype=float) + np.asarray(s3, dtype=float)) / 2
+    t = (np.asarray(s1, dtype=float) - np.asarray(s3, dtype=float)) / 2
+    if len(s) < 2:
+        return float("nan"), float("nan")
+    slope, a = np.polyfit(s, t, 1)
+    phi = math.asin(min(1.0, max(-1.0, slope)))
+    return math.degrees(phi), float(a / math.cos(phi))
+
+
+def rowe_points(df: pd.DataFrame) -> tuple:
+    """(D, sigma1/sigma3) over the hardening part of one series (at least two records)."""
+    ea = df["eps_a"].to_numpy(dtype=float)
+    ev = df["eps_v"].to_numpy(dtype=float)
+    k = int(np.argmax(df["q"].to_numpy(dtype=float)))
+    sel = slice(1, max(k + 1, 3))  # first record (zero strain, D undefined) excluded
+    D = 1 - np.gradient(ev, ea)[sel]
+    R = (df["sigma_zz"] / (0.5 * (df["sigma_xx"] + df["sigma_yy"]))).to_numpy(dtype=float)[sel]
+    return D, R
+
+
+def fit_rowe(D, R) -> tuple:
+    """(K, intercept, phi_cs in degrees) of the least-squares line R = K D + intercept."""
+    if len(D) < 2:
+        return float("nan"), float("nan"), float("nan")
+    K, b = np.polyfit(np.asarray(D, dtype=float), np.asarray(R, dtype=float), 1)
+    return float(K), float(b), math.degrees(2 * math.atan(math.sqrt(max(K, 0.0)))) - 90
 
 
 def main(paths):

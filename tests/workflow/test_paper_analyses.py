@@ -1,0 +1,87 @@
+"""The paper's two cohesion analyses (Mohr-Coulomb of peak states, Fig. 9; Rowe
+stress-dilatancy, Fig. 12) recover known values from synthetic triaxial series, and the
+paper-vs-ours rows say "yes" for a cohesionless input and "no" for a cohesive one."""
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
+import paper_vs_ours  # noqa: E402
+import triaxial_metrics  # noqa: E402
+
+
+def passive_ratio(phi_deg):
+    return math.tan(math.radians(45 + phi_deg / 2)) ** 2
+
+
+def series_with_peak(s3, s1_peak, n=21, peak_at=12):
+    """A series whose q peaks at record `peak_at` with sigma_zz = s1_peak there."""
+    ea = np.linspace(0, 0.15, n)
+    shape = np.minimum(ea / ea[peak_at], 1.0) - 0.3 * np.maximum(ea - ea[peak_at], 0.0) / 0.15
+    s1 = s3 + (s1_peak - s3) * shape
+    return pd.DataFrame({"eps_a": ea, "eps_v": -0.1 * ea, "sigma_xx": s3, "sigma_yy": s3, "sigma_zz": s1, "q": s1 - s3})
+
+
+def mohr_coulomb_frames(phi_deg, c, variant):
+    N = passive_ratio(phi_deg)
+    return {f"{variant}/{s3}": series_with_peak(s3, s3 * N + 2 * c * math.sqrt(N)) for s3 in (0.5e6, 1e6, 2e6, 4e6)}
+
+
+def test_mohr_coulomb_fit_recovers_the_envelope_of_the_peak_circles():
+    frames = mohr_coulomb_frames(31.0, 75e3, "x")
+    peaks = [triaxial_metrics.peak_principal_stresses(d) for d in frames.values()]
+    phi, c = triaxial_metrics.fit_mohr_coulomb([a for a, _ in peaks], [b for _, b in peaks])
+    assert phi == pytest.approx(31.0, abs=1e-9)
+    assert c == pytest.approx(75e3, rel=1e-9)
+    assert all(math.isnan(v) for v in triaxial_metrics.fit_mohr_coulomb([3e6], [1e6]))
+
+
+def rows_for(frames):
+    paths = list(frames)
+    labels = [f"loose_{p.split('/')[1]}/{p.split('/')[0]}" for p in paths]
+    return paper_vs_ours.mohr_coulomb_rows(paths, labels, read=frames.__getitem__)
+
+
+def test_mohr_coulomb_rows_hold_for_frictional_strength_and_fail_for_cohesion():
+    numbers, trends = rows_for({**mohr_coulomb_frames(22.0, 0.0, "clean"), **mohr_coulomb_frames(30.0, 0.0, "k0.2_d0.75")})
+    assert len(numbers) == 2 and "φ = 30.0°, c = +0 kPa" in numbers[1]
+    assert all(t.rstrip().endswith("|") for t in trends)
+    assert "| yes |" in trends[0] and "| yes (below 10 %) |" in trends[1]
+    # cohesion instead of friction: same clean sand, hydrates add c = 300 kPa at 22°
+    _, trends = rows_for({**mohr_coulomb_frames(22.0, 0.0, "clean"), **mohr_coulomb_frames(22.0, 300e3, "k0.2_d0.75")})
+    assert "| no |" in trends[0] and "| no (below 10 %) |" in trends[1]
+
+
+def rowe_series(K, b, s3=1e6, n=41, peak_at=25):
+    """eps_v quadratic in eps_a (np.gradient exact inside), so D = 1 - d eps_v/d eps_a is
+    known; sigma1/sigma3 = K D + b up to the peak record, falling after it."""
+    ea = np.linspace(0, 0.1, n)
+    ev = 0.2 * ea - 4.0 * ea ** 2          # compaction first, then dilation
+    D = 1 - (0.2 - 8.0 * ea)
+    R = K * D + b
+    R[peak_at + 1:] = R[peak_at] - 0.5 * (ea[peak_at + 1:] - ea[peak_at]) / 0.1
+    return pd.DataFrame({"eps_a": ea, "eps_v": ev, "sigma_xx": s3, "sigma_yy": s3, "sigma_zz": R * s3, "q": (R - 1) * s3})
+
+
+def test_rowe_fit_recovers_slope_intercept_and_phi_cs():
+    D, R = triaxial_metrics.rowe_points(rowe_series(2.5, 0.3))
+    assert len(D) == 25  # records 1..peak
+    K, b, phi_cs = triaxial_metrics.fit_rowe(D, R)
+    assert K == pytest.approx(2.5, rel=1e-9) and b == pytest.approx(0.3, abs=1e-9)
+    assert passive_ratio(phi_cs) == pytest.approx(2.5, rel=1e-9)
+
+
+def test_rowe_rows_hold_through_the_origin_and_fail_with_an_intercept():
+    frames = {"a": rowe_series(2.5, 0.0), "b": rowe_series(2.5, 0.0), "c": rowe_series(2.5, 1.2), "d": rowe_series(2.5, 1.2)}
+    labels = ["clumped_1MPa/k0.2_p0.5", "clumped_1MPa/k0.15_p0.5", "clumped_1MPa/k0.2_p0.5_pf0", "clumped_1MPa/k0.15_p0.5_pf0"]
+    rows = paper_vs_ours.rowe_rows(list(frames), labels, 1e6, read=frames.__getitem__)
+    assert len(rows) == 2
+    assert "with pore filling" in rows[0] and rows[0].endswith("| yes (below 10 %) |")
+    assert "0 % pore filling" in rows[1] and rows[1].endswith("| no (below 10 %) |")
+    # intercept 1.2 at K = 2.5 and 1 MPa is an apparent cohesion of 1.2e6 / (2 sqrt 2.5) = 379 kPa
+    assert "apparent c = +379 kPa" in rows[1]

@@ -37,7 +37,9 @@ StressState love_weber_stress(const World& w) {
 
 bool kernel_stress_current(const World& w) {
   const KernelStress& k = w.kernel_stress;
-  return k.filled && k.step == w.step && k.pairs == w.pairs.size() && !w.has_clumps();
+  // The kernel decides when it fills the sums (not for clumped scenes, whose members' arms
+  // move after it runs: effects/contact_forces.cpp); here only whether they are this step's.
+  return k.filled && k.step == w.step && k.pairs == w.pairs.size();
 }
 
 StressState stress_of_this_step(const World& w) {

@@ -132,9 +132,10 @@ Scene parse_scene(const std::string& yaml_text, const std::string& label, const 
   ts.finish();
 
   Params gd = top.child("guards");
-  s.guards.enabled = gd.flag("enabled", true);
-  s.guards.max_overlap = gd.number("max_overlap", 0.5, 0, 1, true);
-  s.guards.every = static_cast<int>(gd.integer("every", 10, 0, 1000000));
+  const GuardSettings guard_defaults;  // the defaults live once, in core/guards.hpp
+  s.guards.enabled = gd.flag("enabled", guard_defaults.enabled);
+  s.guards.max_overlap = gd.number("max_overlap", guard_defaults.max_overlap, 0, 1, true);
+  s.guards.every = static_cast<int>(gd.integer("every", guard_defaults.every, 0, 1000000));
   gd.finish();
 
   top.finish();

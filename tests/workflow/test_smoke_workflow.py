@@ -10,6 +10,7 @@ import subprocess
 from pathlib import Path
 
 import pandas as pd
+import yaml
 
 ROOT = Path(__file__).resolve().parents[2]
 PRESET = "smoke-ci"
@@ -61,6 +62,13 @@ def test_smoke_workflow_end_to_end_and_reproducible():
     assert len(t) == len(s) and (t["wall_s"] > 0).all() and (t["cpu_s"] >= 0).all()
     # Every run reports the deepest overlap it met, below the watchdog's default limit.
     assert ((t["deepest_overlap"] > 0) & (t["deepest_overlap"] <= 0.5)).all(), t
+    # The limit the solver applied is the workflow's rule for each sample's stress; at and
+    # below 1 MPa the workflow passes nothing (its SOLVER_MAX_OVERLAP copy of the solver's
+    # default), so this fails if the two defaults drift apart.
+    wd = yaml.safe_load((ROOT / "config/paper.yaml").read_text())["watchdog_overlap"]
+    sigma = t["sample"].str.extract(r"_([0-9.]+)MPa")[0].astype(float)
+    expected = [float(f"{min(wd['max'], wd['at_1mpa'] * max(1.0, s) ** (2 / 3)):.3g}") for s in sigma]
+    assert (t["watchdog_limit"].to_numpy() == expected).all() and (sigma <= 1).any() and (sigma > 1).any(), t
     assert "Sum over the" in (RES / "postprocess/summary.md").read_text()
     ac = pd.read_csv(RES / "accuracy_cost/accuracy_cost.csv")
     assert set(ac["case"]) == {"clean", "hydrate"} and len(ac) >= 8

@@ -29,7 +29,9 @@ def triaxial_inputs(w):
     return ins
 
 
-SOLVER_MAX_OVERLAP = 0.5  # the solver's default watchdog limit (solver/scene/scene.cpp)
+# The solver's default watchdog limit (GuardSettings, solver/core/guards.hpp), not passed so that
+# the 1 MPa runs keep their command; the smoke test fails if the two drift apart.
+SOLVER_MAX_OVERLAP = 0.5
 
 
 def watchdog_limit(sample):

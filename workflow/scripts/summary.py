@@ -9,20 +9,22 @@ COLUMNS = ["sample", "variant", "k", "delta", "participation", "S_h", "hydrates"
            "strain_at_peak", "stiffness_E01", "max_dilatancy", "eps_v_end", "porosity_end", "inertial_number"]
 
 
-DEEPEST = re.compile(r"deepest overlap: ([0-9.eE+-]+) of the smaller radius")
+DEEPEST = re.compile(r"deepest overlap: ([0-9.eE+-]+) of the smaller radius.*watchdog limit ([0-9.eE+-]+)\)")
 EARLIER = re.compile(r"whole run: (\d+) sittings; earlier sittings ([0-9.eE+-]+) s wall, ([0-9.eE+-]+) s CPU")
 
 
 def from_log(log):
-    """What `hydem triaxial` reports at the end of its log: the deepest overlap (NaN if
-    none: a log from before 2026-12-16; a resumed run reports only its own part) and, for
-    a run resumed from a checkpoint, its sittings and their wall and CPU time up to it."""
+    """What `hydem triaxial` reports at the end of its log: the deepest overlap and the
+    watchdog limit that applied (NaN if none: a log from before 2026-12-16; a resumed run
+    reports only its own part) and, for a run resumed from a checkpoint, its sittings and
+    their wall and CPU time up to it."""
     p = Path(log)
     text = p.read_text(errors="replace") if p.is_file() else ""
     deep = DEEPEST.findall(text)
     earlier = EARLIER.findall(text)
     sittings, wall, cpu = earlier[-1] if earlier else (1, 0.0, 0.0)
-    return float(deep[-1]) if deep else math.nan, int(sittings), float(wall), float(cpu)
+    deepest, limit = (float(deep[-1][0]), float(deep[-1][1])) if deep else (math.nan, math.nan)
+    return deepest, limit, int(sittings), float(wall), float(cpu)
 
 
 def main(metric_files, timing_files, out_csv, out_md, out_timing):
@@ -32,11 +34,12 @@ def main(metric_files, timing_files, out_csv, out_md, out_timing):
     for p in timing_files:
         t = pd.read_csv(p, sep="\t")
         parts = Path(p).parts
-        deepest, sittings, earlier_wall, earlier_cpu = from_log(str(p).replace(".time.tsv", ".log"))
+        deepest, limit, sittings, earlier_wall, earlier_cpu = from_log(str(p).replace(".time.tsv", ".log"))
         # Snakemake measures this sitting; earlier sittings of a resumed run come from its log.
         times.append({"sample": parts[-2], "variant": Path(p).name.replace(".time.tsv", ""),
                       "wall_s": float(t["s"].iloc[0]) + earlier_wall, "cpu_s": float(t["cpu_time"].iloc[0]) + earlier_cpu,
-                      "sittings": sittings, "deepest_overlap": deepest})
+                      "sittings": sittings, "deepest_overlap": deepest,
+                      "watchdog_limit": limit})
     tdf = pd.DataFrame(times)
     tdf.to_csv(out_timing, index=False, float_format="%.4g")
     show = df.merge(tdf, on=["sample", "variant"], how="left")
@@ -54,8 +57,9 @@ def main(metric_files, timing_files, out_csv, out_md, out_timing):
         "resumed from a checkpoint as its log reports them; not reproducible by nature, so they "
         "are kept out of summary.csv; CPU well below threads x wall says the run shared the machine; Snakemake samples "
         "CPU time, so a job of a few seconds can show 0); "
-        "deepest_overlap is the deepest contact overlap the run met, relative to the smaller radius (from its log; "
-        "the watchdog stops a run above its limit, docs/robustness.md).\n\n"
+        "deepest_overlap is the deepest contact overlap the run met, relative to the smaller radius, and "
+        "watchdog_limit the limit that applied (both from its log; the watchdog stops a run above its limit, "
+        "docs/robustness.md).\n\n"
         + "\n".join(lines) + "\n\n"
         + f"Sum over the {len(tdf)} triaxial runs: wall {total_wall / 3600:.3g} h, CPU {total_cpu / 3600:.3g} h.\n")
 

@@ -79,9 +79,8 @@ def test_rowe_fit_recovers_slope_intercept_and_phi_cs():
 def test_rowe_rows_hold_through_the_origin_and_fail_with_an_intercept():
     frames = {"a": rowe_series(2.5, 0.0), "b": rowe_series(2.5, 0.0), "c": rowe_series(2.5, 1.2), "d": rowe_series(2.5, 1.2)}
     labels = ["clumped_1MPa/k0.2_p0.5", "clumped_1MPa/k0.15_p0.5", "clumped_1MPa/k0.2_p0.5_pf0", "clumped_1MPa/k0.15_p0.5_pf0"]
-    rows = paper_vs_ours.rowe_rows(list(frames), labels, 1e6, read=frames.__getitem__)
+    rows = paper_vs_ours.rowe_rows(list(frames), labels, read=frames.__getitem__)
     assert len(rows) == 2
     assert "with pore filling" in rows[0] and rows[0].endswith("| yes (below 10 %) |")
     assert "0 % pore filling" in rows[1] and rows[1].endswith("| no (below 10 %) |")
-    # intercept 1.2 at K = 2.5 and 1 MPa is an apparent cohesion of 1.2e6 / (2 sqrt 2.5) = 379 kPa
-    assert "apparent c = +379 kPa" in rows[1]
+    assert "K = 2.50" in rows[1] and "intercept +1.20" in rows[1]

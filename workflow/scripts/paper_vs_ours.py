@@ -59,10 +59,11 @@ def mohr_coulomb_rows(series, labels, read=pd.read_csv):
     return numbers, trends
 
 
-def rowe_rows(series, labels, sigma3, read=pd.read_csv):
+def rowe_rows(series, labels, read=pd.read_csv):
     """Fig. 12: trend rows. One line per group (with / without pore filling) through the
-    hardening points of its runs; the paper: a line from the origin (no true cohesion).
-    The intercept b implies an apparent cohesion c = b σ3 / (2 √K) (Rowe with cohesion)."""
+    hardening points of its runs; the paper: a line from the origin (no true cohesion;
+    in its Eq. 5 a cohesion would steepen the line at low σ3, and SPEC reads an intercept
+    as the sign of one)."""
     groups = {}
     for path, label in zip(series, labels):
         D, R = rowe_points(read(path))
@@ -73,10 +74,9 @@ def rowe_rows(series, labels, sigma3, read=pd.read_csv):
     for name, (D, R) in groups.items():
         K, b, phi_cs = fit_rowe(D, R)
         rel = abs(b) / float(np.mean(R))
-        c = b * sigma3 / (2 * np.sqrt(K)) if K > 0 else float("nan")
         rows.append(f"| Rowe: σ1/σ3 against 1 − dε_v/dε_a is a line from the origin (Fig. 12, clumped, P = 50 %, {name}) | "
-                    f"K = {K:.2f} (φ_cs = {phi_cs:.1f}°), intercept {b:+.2f} = {100 * rel:.1f} % of mean σ1/σ3 "
-                    f"(apparent c = {kpa(c)} kPa) | {'yes' if rel < SMALL_INTERCEPT else 'no'} "
+                    f"K = {K:.2f} (φ_cs = {phi_cs:.1f}°), intercept {b:+.2f} = {100 * rel:.1f} % of the mean σ1/σ3 "
+                    f"| {'yes' if rel < SMALL_INTERCEPT else 'no'} "
                     f"(below {100 * SMALL_INTERCEPT:.0f} %) |")
     return rows
 
@@ -173,7 +173,7 @@ def main(sm):
                          f"{'yes' if locked.peak_q > free.peak_q else 'no'} |")
     lines += mc_trends
     if sm.input.rowe:
-        lines += rowe_rows(sm.input.rowe, sm.params.rowe_labels, 1e6 * float(F["fig12"]["stress_mpa"]))
+        lines += rowe_rows(sm.input.rowe, sm.params.rowe_labels)
     Path(sm.output[0]).write_text("\n".join(lines) + "\n")
 
 

@@ -40,6 +40,10 @@ add_test(NAME workflow.paper_analyses
   COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_paper_analyses.py
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(workflow.paper_analyses PROPERTIES TIMEOUT 300)
+add_test(NAME workflow.main_job_time
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_main_job_time.py
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(workflow.main_job_time PROPERTIES TIMEOUT 300)
 add_test(NAME workflow.accuracy_cost
   COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_accuracy_cost.py
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

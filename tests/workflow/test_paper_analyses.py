@@ -84,3 +84,19 @@ def test_rowe_rows_hold_through_the_origin_and_fail_with_an_intercept():
     assert "with pore filling" in rows[0] and rows[0].endswith("| yes (below 10 %) |")
     assert "0 % pore filling" in rows[1] and rows[1].endswith("| no (below 10 %) |")
     assert "K = 2.50" in rows[1] and "intercept +1.20" in rows[1]
+
+
+def test_trend_verdict_separates_noise_from_a_reversal():
+    noise = {"peak_q": 0.025, "max_dilatancy": 0.041}
+    v = paper_vs_ours.trend_verdict
+    assert v([1.0, 1.1, 1.3], True, "peak_q", noise) == "yes"
+    # a 1.8 % dip inside a rising series, against a 2.5 % floor
+    assert v([1.10, 1.11, 1.09, 1.31], True, "peak_q", noise) == \
+        "yes, within noise (largest step against it 1.8 %, noise floor 2.5 %)"
+    assert v([1.0, 0.9, 1.3], True, "peak_q", noise).startswith("no (largest step against it 10.0 %")
+    # decreasing trend, absolute floor for the dilatancy rate
+    assert v([0.95, 0.65, 0.69], False, "max_dilatancy", noise) == \
+        "yes, within noise (largest step against it 0.04, noise floor 0.041)"
+    assert v([0.95, 0.65, 0.75], False, "max_dilatancy", noise).startswith("no (")
+    # no floor configured: strict
+    assert v([1.10, 1.09], True, "peak_q", {}) == "no (largest step against it 0.9 %)"

@@ -85,6 +85,13 @@ properties:
     properties:
       at_1mpa: {type: number, exclusiveMinimum: 0, maximum: 1}
       max: {type: number, exclusiveMinimum: 0, maximum: 1}
+  trend_noise:
+    type: object
+    additionalProperties: false
+    properties:
+      peak_q: {type: number, minimum: 0, maximum: 1}          # relative
+      stiffness_E01: {type: number, minimum: 0, maximum: 1}   # relative
+      max_dilatancy: {type: number, minimum: 0, maximum: 10}  # absolute
   accuracy_cost:
     type: object
     additionalProperties: false

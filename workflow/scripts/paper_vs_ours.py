@@ -27,6 +27,34 @@ def kpa(x):
     return f"{round(x / 1e3):+d}" if np.isfinite(x) else "nan"
 
 
+# How each metric's noise floor is measured: relative to the value, or absolute.
+RELATIVE = {"peak_q": True, "stiffness_E01": True, "max_dilatancy": False}
+
+
+def trend_verdict(vals, increasing, col, noise):
+    """'yes' if the values order as the paper says; 'yes, within noise' if every step
+    against it is below the metric's noise floor (config trend_noise); else 'no'. The
+    largest step against the trend is shown whenever there is one."""
+    sign = 1 if increasing else -1
+    worst, worst_text = 0.0, ""
+    for a, b in zip(vals, vals[1:]):
+        step = sign * (b - a)
+        if step >= 0:
+            continue
+        size = -step / abs(a) if RELATIVE.get(col, True) else -step
+        if size > worst:
+            worst = size
+            worst_text = f"{100 * size:.1f} %" if RELATIVE.get(col, True) else f"{size:.3g}"
+    if not worst_text:
+        return "yes"
+    floor = noise.get(col) if col else None
+    if floor is None:
+        return f"no (largest step against it {worst_text})"
+    shown = f"{100 * floor:.1f} %" if RELATIVE.get(col, True) else f"{floor:.3g}"
+    verdict = "yes, within noise" if worst <= floor else "no"
+    return f"{verdict} (largest step against it {worst_text}, noise floor {shown})"
+
+
 def mohr_coulomb_rows(series, labels, read=pd.read_csv):
     """Fig. 9: (number rows, trend rows). One envelope per variant over its σ3 levels; the
     paper: hydrates raise the apparent friction angle and the envelopes meet the origin."""
@@ -119,16 +147,18 @@ def main(sm):
                      f"{'' if pd_ is None else f'difference {d - pd_:+.3f}'} |")
     lines += ["", "## Trends", "", "| paper says | our runs | holds? |", "|---|---|---|"]
 
-    def trend(text, values, increasing=True, tol=0.0):
+    noise = cfg.get("trend_noise", {})
+
+    def trend(text, values, increasing=True, col=None):
         vals = [v for v in values if v is not None]
-        ok = all((b - a) * (1 if increasing else -1) >= -tol for a, b in zip(vals, vals[1:]))
-        return f"| {text} | {' → '.join(f'{v:.3g}' for v in vals)} | {'yes' if ok else 'no'} |"
+        return f"| {text} | {' → '.join(f'{v:.3g}' for v in vals)} | {trend_verdict(vals, increasing, col, noise)} |"
 
     d5 = [float(x) for x in F["fig05"]["delta"]]
     rows5 = [run(s5, f"k{fmt(F['fig05']['k'])}_d{fmt(d)}") for d in d5]
     if all(r is not None for r in rows5) and clean is not None:
         for col, name in (("peak_q", "peak q [Pa]"), ("stiffness_E01", "E_0.1 [Pa]"), ("max_dilatancy", "max −dε_v/dε_a")):
-            lines.append(trend(f"higher δ ⇒ higher {name} (δ = {', '.join(fmt(d) for d in d5)})", [getattr(r, col) for r in rows5]))
+            lines.append(trend(f"higher δ ⇒ higher {name} (δ = {', '.join(fmt(d) for d in d5)})", [getattr(r, col) for r in rows5],
+                               col=col))
         r0 = rows5[0]
         rel = (r0.peak_q - clean.peak_q) / clean.peak_q
         lines.append(f"| δ = 0 close to clean sand | peak q {r0.peak_q:.3g} vs clean {clean.peak_q:.3g} ({100 * rel:+.1f} %) | "
@@ -139,7 +169,7 @@ def main(sm):
     if all(r is not None for r in rows6):
         for col, name in (("peak_q", "peak q [Pa]"), ("stiffness_E01", "E_0.1 [Pa]"), ("max_dilatancy", "max −dε_v/dε_a")):
             lines.append(trend(f"smaller k ⇒ higher {name} (k = {', '.join(fmt(k) for k in k6)})",
-                               [getattr(r, col) for r in rows6], increasing=False))
+                               [getattr(r, col) for r in rows6], increasing=False, col=col))
     s7 = f"{F['fig07']['density']}_{fmt(F['fig07']['stress_mpa'])}MPa"
     p = fmt(F["fig07"]["participation"])
     rows7 = [run(s7, f"k{fmt(k)}_p{p}") for k in F["fig07"]["k"]]

@@ -32,27 +32,19 @@ add_test(NAME fixture.pack_sample200
 set_tests_properties(fixture.pack_sample200 PROPERTIES FIXTURES_SETUP sample200)
 gtest_discover_tests(hydem_protocol_tests DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED sample200)
 
-# Workflow tests (pytest under Debian's interpreter): the DAG plan, and the smoke run.
-add_test(NAME workflow.plan
-  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_workflow_plan.py
-  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-add_test(NAME workflow.paper_analyses
-  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_paper_analyses.py
-  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(workflow.paper_analyses PROPERTIES TIMEOUT 300)
-add_test(NAME workflow.main_job_time
-  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_main_job_time.py
-  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(workflow.main_job_time PROPERTIES TIMEOUT 300)
-add_test(NAME workflow.accuracy_cost
-  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_accuracy_cost.py
-  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(workflow.accuracy_cost PROPERTIES TIMEOUT 600)
-add_test(NAME workflow.smoke_end_to_end
-  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_smoke_workflow.py
-  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(workflow.smoke_end_to_end PROPERTIES RUN_SERIAL TRUE TIMEOUT 1500)
-set_tests_properties(workflow.plan PROPERTIES TIMEOUT 600)
+# Workflow tests (pytest under Debian's interpreter): the DAG plan, the analyses, the
+# accuracy-cost study, the job-time reader, and the smoke run end to end.
+function(add_workflow_pytest name file timeout)
+  add_test(NAME workflow.${name}
+    COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/workflow/${file}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(workflow.${name} PROPERTIES TIMEOUT ${timeout} ${ARGN})
+endfunction()
+add_workflow_pytest(plan test_workflow_plan.py 600)
+add_workflow_pytest(paper_analyses test_paper_analyses.py 300)
+add_workflow_pytest(main_job_time test_main_job_time.py 300)
+add_workflow_pytest(accuracy_cost test_accuracy_cost.py 600)
+add_workflow_pytest(smoke_end_to_end test_smoke_workflow.py 1500 RUN_SERIAL TRUE)
 
 # Table-driven bad-input sweep (issue 8): pytest over the hydem binary.
 add_test(NAME stability.bad_input

@@ -201,3 +201,13 @@ def test_the_hydrate_size_study_runs_every_size_and_seed_of_the_hydrate_case_onl
     out = dry_run("config/paper.yaml", "config/accuracy-size.yaml")
     m = re.search(r"^seed\s+(\d+)", out, re.M)
     assert m and int(m.group(1)) == len(runs), out  # one seeded sample per size and seed
+
+
+def test_the_first_size_pass_drops_only_the_largest_samples():
+    first = merged(merged(PAPER_ALL, yaml.safe_load((ROOT / "config/accuracy-size.yaml").read_text())),
+                   yaml.safe_load((ROOT / "config/accuracy-size-to2600.yaml").read_text()))["accuracy_cost"]
+    assert accuracy_plan.validate(first) == []
+    runs = accuracy_plan.runs(accuracy_plan.selected(first))
+    assert len(runs) == 3 * len(PAPER["seeds"]) and not [r for _, r in runs if r.startswith("n5200")]
+    assert first["reference"]["grains"] == 2600 and first["reference"]["safety"] == PAPER["reference"]["safety"]
+    assert accuracy_plan.study_name(accuracy_plan.selected(first)) == "accuracy_size"

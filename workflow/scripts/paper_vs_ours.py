@@ -1,7 +1,9 @@
 """Snakemake script: docs-ready table of the paper's numbers and trends next to ours.
 
 Generated from results only. A trend "holds" when our numbers order the same way as the
-paper says; a number is reported with both values and the difference.
+paper says, or "within noise" when every step against it is below the measured noise
+floor (config trend_noise); a number is reported with both values and the difference.
+The cohesion claims (Figs. 9 and 12) use the fits of triaxial_metrics.py, as the figures do.
 """
 import sys
 from pathlib import Path

@@ -4,7 +4,8 @@ Run under Debian's interpreter:  /usr/bin/python3 tools/main_job_time.py [--pres
 
 A reproduction that was stopped and given again runs in several sittings (one Snakemake
 invocation each). For every sitting that ran jobs of the preset (outputs under
-results/<preset>/, the accuracy-cost studies excluded: they are not part of `all`), this
+results/<preset>/, the accuracy-cost studies and their sized samples excluded: they are
+not part of `all`), this
 prints its start, end (last timestamp in its log: a job finishing, failing or the stop),
 elapsed time and jobs per rule, then the elapsed time of all sittings together (where two
 overlapped, that time counts once). Each job's own duration
@@ -24,6 +25,9 @@ RULE = re.compile(r"^(?:local)?rule (\w+):$")
 JOBID = re.compile(r"^\s+jobid: (\d+)$")
 OUTPUT = re.compile(r"^\s+output: (.*)$")
 FINISHED = re.compile(r"^Finished job (\d+)\.$")
+# The accuracy studies' sized samples (<sample>_n<grains>_s<seed>, workflow/scripts/
+# accuracy_plan.py) are packed and seeded by the shared rules but are not the main job's.
+STUDY_SAMPLE = re.compile(r"_n\d+_s\d+[/.]")
 
 
 def parse(path, preset):
@@ -43,15 +47,14 @@ def parse(path, preset):
             outputs = m.group(1)
         elif (m := JOBID.match(line)) and rule:
             if f"results/{preset}/" in outputs and not rule.startswith("accuracy") and \
-                    f"results/{preset}/accuracy" not in outputs:
+                    f"results/{preset}/accuracy" not in outputs and not STUDY_SAMPLE.search(outputs):
                 jobs[m.group(1)] = rule
                 started[m.group(1)] = now
         elif (m := FINISHED.match(line)) and m.group(1) in started:
             durations[jobs[m.group(1)]] += (now - started.pop(m.group(1))).total_seconds()
     if not jobs:
         return None
-    first = min(t for t in [*started.values()] + stamps if t is not None)
-    return first, stamps[-1], Counter(jobs.values()), dict(durations)
+    return stamps[0], stamps[-1], Counter(jobs.values()), dict(durations)
 
 
 def main(argv):

@@ -36,6 +36,10 @@ def write_logs(d):
     (d / "2026-12-16T102000.000000.snakemake.log").write_text(
         job("Wed Dec 16 10:20:00 2026", "triaxial", 5, "results/paper/triaxial/loose_1MPa/k0.2_d0.75.csv")
         + done("Wed Dec 16 10:50:00 2026", 5))
+    # an accuracy study's sized sample, packed by the shared rule (not the main job)
+    (d / "2026-12-16T110000.000000.snakemake.log").write_text(
+        job("Wed Dec 16 11:00:00 2026", "pack_sized", 1, "results/paper/packing/loose_1MPa_n650_s1.h5")
+        + done("Wed Dec 16 11:02:00 2026", 1))
     # another preset's sitting
     (d / "2026-12-16T120000.000000.snakemake.log").write_text(
         job("Wed Dec 16 12:00:00 2026", "pack", 1, "results/smoke/packing/loose_1MPa.h5")

@@ -26,6 +26,11 @@ rule summary:
         "../scripts/summary.py"
 
 
+def enabled_runs(name):
+    """A figure's runs, or none when the config disables it."""
+    return runs_for(name) if name in enabled_figures() else []
+
+
 rule paper_vs_ours:
     """Each number and trend the paper states next to ours (generated, never typed)."""
     input:
@@ -35,14 +40,14 @@ rule paper_vs_ours:
         seeds=[f"{RES}/seeding/{sample_id(FIG['fig06']['density'], FIG['fig06']['stress_mpa'])}/k{fmt(k)}.h5"
                for k in FIG["fig06"]["k"]],
         # the cohesion analyses read whole series (Mohr-Coulomb of Fig. 9, Rowe of Fig. 12)
-        mohr_coulomb=[series(r) for r in runs_for("fig09")] if "fig09" in enabled_figures() else [],
-        rowe=[series(r) for r in runs_for("fig12")] if "fig12" in enabled_figures() else [],
+        mohr_coulomb=[series(r) for r in enabled_runs("fig09")],
+        rowe=[series(r) for r in enabled_runs("fig12")],
     output:
         f"{RES}/postprocess/paper-vs-ours.md",
     params:
         config=config,
-        mohr_coulomb_labels=[f"{r[0]}/{r[1]}" for r in runs_for("fig09")] if "fig09" in enabled_figures() else [],
-        rowe_labels=[f"{r[0]}/{r[1]}" for r in runs_for("fig12")] if "fig12" in enabled_figures() else [],
+        mohr_coulomb_labels=[f"{r[0]}/{r[1]}" for r in enabled_runs("fig09")],
+        rowe_labels=[f"{r[0]}/{r[1]}" for r in enabled_runs("fig12")],
     log:
         f"{RES}/logs/postprocess/paper-vs-ours.log",
     script:

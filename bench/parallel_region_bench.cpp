@@ -46,7 +46,7 @@ struct Data {
 
 void integrate(Data& d, std::atomic<long>* chunks = nullptr, std::atomic<long>* off_caller = nullptr) {
   const std::thread::id caller = std::this_thread::get_id();
-  hydem::parallel::for_range(d.x.size(), hydem::parallel::particle_grain, [&](std::size_t b, std::size_t e) {
+  hydem::parallel::for_particles(d.x.size(), [&](std::size_t b, std::size_t e) {
     if (chunks) {
       ++*chunks;
       if (std::this_thread::get_id() != caller) ++*off_caller;
@@ -59,7 +59,7 @@ void integrate(Data& d, std::atomic<long>* chunks = nullptr, std::atomic<long>* 
 }
 
 void read_partners(Data& d) {
-  hydem::parallel::for_range(d.x.size(), hydem::parallel::particle_grain, [&](std::size_t b, std::size_t e) {
+  hydem::parallel::for_particles(d.x.size(), [&](std::size_t b, std::size_t e) {
     for (std::size_t k = b; k < e; ++k) {
       Vec3 s = Vec3::Zero();
       for (int m = 0; m < 8; ++m) s += d.x[d.partner[8 * k + m]] - d.x[k];

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "app/commands.hpp"
+#include "app/core_handoff.hpp"
 #include "core/error.hpp"
 #include "core/parallel.hpp"
 #include "core/spatial_order.hpp"
@@ -75,6 +76,18 @@ BenchResult measure(const World& start, const Scene& scene, int threads, std::ui
   return r;
 }
 
+// The 2-thread speed-up of a small scene follows this latency, which a VM can change
+// between runs: it is measured and printed next to the scenes it explains.
+void print_core_handoff(const char* when) {
+  const HandoffLatency h = measure_core_handoff();
+  if (!h.measured) {
+    std::printf("cross-core line hand-off %s: not measured (fewer than two CPUs allowed)\n", when);
+    return;
+  }
+  std::printf("cross-core line hand-off %s (CPUs %d and %d): %.0f ns median, %.0f-%.0f ns over rounds\n", when,
+              h.cpu_a, h.cpu_b, h.median_ns, h.min_ns, h.max_ns);
+}
+
 }  // namespace
 
 std::function<int()> register_bench(CLI::App& app) {
@@ -118,6 +131,7 @@ std::function<int()> register_bench(CLI::App& app) {
     std::printf("hydem bench: %llu timed steps after %llu warm-up steps; scene %s\n",
                 static_cast<unsigned long long>(steps), static_cast<unsigned long long>(warmup), scene_path.c_str());
     std::vector<double> per_thread_ps;
+    print_core_handoff("before the scenes");
     for (const auto& [label, world] : cases) {
       std::printf("\n%s: %zu particles\n", label.c_str(), world.particles.size());
       std::printf("%8s %14s %14s %10s %12s %10s %s\n", "threads", "particle-st/s", "contacts/s", "contacts",
@@ -142,6 +156,7 @@ std::function<int()> register_bench(CLI::App& app) {
       std::printf("peak memory so far: %.1f MiB\n", peak_rss_kib() / 1024.0);
       if (!identical) return static_cast<int>(ExitCode::runtime);
     }
+    print_core_handoff("after the scenes");
     if (per_thread_ps.size() == 2)
       std::printf("\ncost per particle-step, (b) / (a): %.2f\n", per_thread_ps[0] / per_thread_ps[1]);
     return 0;

@@ -16,7 +16,7 @@ constexpr std::size_t none = std::numeric_limits<std::size_t>::max();
 
 template <class Bad>
 std::size_t first_bad(std::size_t n, Bad bad) {
-  return parallel::reduce(
+  return parallel::reduce_exact_over_particles(
       n, none,
       [&](std::size_t b, std::size_t e) {
         for (std::size_t k = b; k < e; ++k)

@@ -53,7 +53,7 @@ bool NeighborList::needs_rebuild(const Particles& p, const PeriodicCell& cell) c
   const double r_max = p.size() ? *std::max_element(p.radius.begin(), p.radius.end()) : 0.0;
   const double affine = (2.0 * r_max + skin) * strain.norm();
   const Mat3 H = cell.H;
-  const double max_disp = parallel::reduce(
+  const double max_disp = parallel::reduce_exact_over_particles(
       p.size(), 0.0,
       [&](std::size_t b, std::size_t e) {
         double m = 0;
@@ -73,7 +73,7 @@ void NeighborList::rebuild(Particles& p, const PeriodicCell& cell, Pairs& pairs,
 
   // 1. Wrap into the cell and remember the fractional reference positions.
   s_ref.resize(n);
-  parallel::for_range(n, parallel::particle_grain, [&](std::size_t b, std::size_t e) {
+  parallel::for_particles(n, [&](std::size_t b, std::size_t e) {
     for (std::size_t k = b; k < e; ++k) {
       Vec3 s = Hinv * p.x[k];
       for (int a = 0; a < 3; ++a) {

@@ -6,6 +6,7 @@
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/partitioner.h>
 
+#include <algorithm>
 #include <memory>
 
 namespace hydem::parallel {
@@ -35,6 +36,21 @@ void for_range(std::size_t n, std::size_t grain, const RangeFn& fn) {
   tbb::parallel_for(
       tbb::blocked_range<std::size_t>(0, n, grain),
       [&](const tbb::blocked_range<std::size_t>& r) { fn(r.begin(), r.end()); },
+      tbb::static_partitioner());
+}
+
+void for_particles(std::size_t n, const RangeFn& fn) {
+  if (n == 0) return;
+  if (n <= particle_grain || threads() == 1) {
+    fn(0, n);
+    return;
+  }
+  const std::size_t units = (n + particle_unit - 1) / particle_unit;
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, units, particle_grain / particle_unit),
+      [&](const tbb::blocked_range<std::size_t>& r) {
+        fn(r.begin() * particle_unit, std::min(n, r.end() * particle_unit));
+      },
       tbb::static_partitioner());
 }
 

@@ -19,6 +19,14 @@ using RangeFn = std::function<void(std::size_t begin, std::size_t end)>;
 // Runs fn over [0, n) in chunks of about `grain` indices or more.
 void for_range(std::size_t n, std::size_t grain, const RangeFn& fn);
 
+// Runs fn over the particles [0, n) in chunks of about particle_grain, each starting at a
+// multiple of particle_unit: every per-particle loop over the same n gets the same chunks
+// (and, by the static partitioner, the same threads), no two threads write one cache line
+// of an array of doubles or vectors at a chunk boundary, and a chunk can be named by
+// begin / particle_unit.
+void for_particles(std::size_t n, const RangeFn& fn);
+inline constexpr std::size_t particle_unit = 64;
+
 // Chunk sizes of per-particle and per-pair loops. Chunks are handed to threads by a
 // static partitioner, so the same particles (and, as pairs are sorted by i, their
 // pairs) stay on the same core step after step. Results never depend on chunking.
@@ -27,13 +35,15 @@ void for_range(std::size_t n, std::size_t grain, const RangeFn& fn);
 // way, bench/README.md).
 inline constexpr std::size_t particle_grain = 512;
 inline constexpr std::size_t pair_grain = 512;
+static_assert(particle_grain % particle_unit == 0, "particle chunks are whole units");
 
 // Block size of every reduction: independent of thread count by construction.
 inline constexpr std::size_t reduction_block = 512;
 
 // Reductions over fewer blocks than this run on the calling thread: summing a few
-// thousand values takes less time than handing half of them to another core (the guards
-// and the rebuild check of the 1,300-grain sample, every step). Same blocks, same result.
+// thousand values takes less time than handing half of them to another core (records and
+// the energy ledger of the 1,300-grain sample). Same blocks, same result. The per-step
+// checks (guards, rebuild test) use reduce_exact_over_particles below instead.
 inline constexpr std::size_t parallel_reduction_blocks = 16;
 
 // Deterministic reduction: block b covers [b*block, min(n,(b+1)*block)); partial(b,e)
@@ -53,6 +63,22 @@ T reduce(std::size_t n, T identity, Partial partial, Combine combine) {
     blocks(0, nb);
   else
     for_range(nb, 1, blocks);
+  T acc = identity;
+  for (const T& p : parts) acc = combine(acc, p);
+  return acc;
+}
+
+// Reduction over particles for a combine that gives the same result in any grouping
+// (max, min, first index): run over the chunks of the per-particle loops (for_particles), so that each
+// thread reads only the particles it wrote in those loops. Run on the calling thread
+// instead (as `reduce` does for small n), it would pull every line the other core wrote
+// this step across, and that core would pull them back on its next write: on the
+// 1,300-grain scene, four arrays per step (bench/README.md). Chunks of for_particles
+// start at multiples of particle_unit, so begin / particle_unit gives each its own slot.
+template <class T, class Partial, class Combine>
+T reduce_exact_over_particles(std::size_t n, T identity, Partial partial, Combine combine) {
+  std::vector<T> parts(n / particle_unit + 1, identity);
+  for_particles(n, [&](std::size_t b, std::size_t e) { parts[b / particle_unit] = partial(b, e); });
   T acc = identity;
   for (const T& p : parts) acc = combine(acc, p);
   return acc;

@@ -29,7 +29,7 @@ void gather_pair_forces(World& w) {
   Particles& p = w.particles;
   const Pairs& c = w.pairs;
   const bool torques = w.rotation && !c.torque_i.empty();
-  parallel::for_range(p.size(), parallel::particle_grain, [&](std::size_t b, std::size_t e) {
+  parallel::for_particles(p.size(), [&](std::size_t b, std::size_t e) {
     for (std::size_t k = b; k < e; ++k) {
       Vec3 f = Vec3::Zero();
       Vec3 t = Vec3::Zero();

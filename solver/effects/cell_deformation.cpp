@@ -12,7 +12,7 @@ void CellDeformation::setup(World& w) {
 void CellDeformation::run(World& w) {
   const Mat3 F = w.cell.advance(w.dt);
   Particles& p = w.particles;
-  parallel::for_range(p.size(), parallel::particle_grain, [&](std::size_t b, std::size_t e) {
+  parallel::for_particles(p.size(), [&](std::size_t b, std::size_t e) {
     for (std::size_t k = b; k < e; ++k) p.x[k] = F * p.x[k];
   });
   for (auto& X : w.clumps.X) X = F * X;  // clump centres move with space too

@@ -34,7 +34,7 @@ void LocalDamping::run(World& w) {
       dtq = w.ledger.damping_torque.data();
     }
   }
-  parallel::for_range(p.size(), parallel::particle_grain, [&](std::size_t b, std::size_t e) {
+  parallel::for_particles(p.size(), [&](std::size_t b, std::size_t e) {
     for (std::size_t k = b; k < e; ++k) {
       if (body && body[k] >= 0) continue;
       const Vec3 f0 = p.f[k];

@@ -1,0 +1,73 @@
+#include "app/core_handoff.hpp"
+
+#include <pthread.h>
+#include <sched.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <thread>
+#include <vector>
+
+namespace hydem::app {
+namespace {
+
+bool pin_to(int cpu) {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  CPU_SET(cpu, &set);
+  return pthread_setaffinity_np(pthread_self(), sizeof(set), &set) == 0;
+}
+
+// One round: the counter's line bounces between the two cores 2 * round_trips times.
+double one_round_ns(int cpu_a, int cpu_b, int round_trips) {
+  alignas(64) std::atomic<long> turn{0};
+  std::atomic<bool> ready{false};
+  std::thread partner([&] {
+    pin_to(cpu_b);
+    ready.store(true, std::memory_order_release);
+    for (long k = 0; k < round_trips; ++k) {
+      while (turn.load(std::memory_order_acquire) != 2 * k + 1) {}
+      turn.store(2 * k + 2, std::memory_order_release);
+    }
+  });
+  while (!ready.load(std::memory_order_acquire)) {}
+  const auto t0 = std::chrono::steady_clock::now();
+  for (long k = 0; k < round_trips; ++k) {
+    turn.store(2 * k + 1, std::memory_order_release);
+    while (turn.load(std::memory_order_acquire) != 2 * k + 2) {}
+  }
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  partner.join();
+  return 1e9 * s / (2.0 * round_trips);
+}
+
+}  // namespace
+
+HandoffLatency measure_core_handoff(int rounds, int round_trips) {
+  HandoffLatency out;
+  cpu_set_t allowed;
+  CPU_ZERO(&allowed);
+  if (sched_getaffinity(0, sizeof(allowed), &allowed) != 0) return out;
+  std::vector<int> cpus;
+  for (int c = 0; c < CPU_SETSIZE && cpus.size() < 2; ++c)
+    if (CPU_ISSET(c, &allowed)) cpus.push_back(c);
+  if (cpus.size() < 2) return out;
+  // The calling thread is pinned for the measurement only, then given its CPUs back.
+  cpu_set_t before;
+  pthread_getaffinity_np(pthread_self(), sizeof(before), &before);
+  pin_to(cpus[0]);
+  std::vector<double> ns;
+  for (int r = 0; r < rounds; ++r) ns.push_back(one_round_ns(cpus[0], cpus[1], round_trips));
+  pthread_setaffinity_np(pthread_self(), sizeof(before), &before);
+  std::sort(ns.begin(), ns.end());
+  out.measured = true;
+  out.cpu_a = cpus[0];
+  out.cpu_b = cpus[1];
+  out.median_ns = ns[ns.size() / 2];
+  out.min_ns = ns.front();
+  out.max_ns = ns.back();
+  return out;
+}
+
+}  // namespace hydem::app

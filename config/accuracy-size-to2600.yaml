@@ -2,8 +2,9 @@
 # 5,200-grain samples, which need ~1 h of the ~1.5-2 h alone; merged over both:
 #   snakemake --cores 2 --configfile config/paper.yaml config/accuracy-size.yaml \
 #             config/accuracy-size-to2600.yaml -- accuracy_cost
-# The reference is then the 2,600-grain mean. Run 2026-12-17 (docs/accuracy-size.md); the
-# full study reuses these runs and adds the 5,200-grain ones (give it `-R accuracy_table`).
+# The reference is then the 2,600-grain mean. Run 2026-12-17; the full study
+# (config/accuracy-size.yaml, run the same day, docs/accuracy-size.md) reused these runs
+# and added the 5,200-grain ones.
 accuracy_cost:
   cases:
     hydrate:

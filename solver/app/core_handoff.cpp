@@ -19,27 +19,39 @@ bool pin_to(int cpu) {
   return pthread_setaffinity_np(pthread_self(), sizeof(set), &set) == 0;
 }
 
-// One round: the counter's line bounces between the two cores 2 * round_trips times.
-double one_round_ns(int cpu_a, int cpu_b, int round_trips) {
+// One round: the counter's line bounces between the two cores 2 * round_trips times, or
+// for at most `limit` seconds (a CPU busy with another process would otherwise stall the
+// bench): the time per hand-off is over the round trips done.
+double one_round_ns(int cpu_b, long round_trips, double limit) {
+  constexpr long stop = -1;
   alignas(64) std::atomic<long> turn{0};
   std::atomic<bool> ready{false};
   std::thread partner([&] {
     pin_to(cpu_b);
     ready.store(true, std::memory_order_release);
-    for (long k = 0; k < round_trips; ++k) {
-      while (turn.load(std::memory_order_acquire) != 2 * k + 1) {}
+    for (long k = 0;; ++k) {
+      long t;
+      while ((t = turn.load(std::memory_order_acquire)) != 2 * k + 1 && t != stop) {}
+      if (t == stop) return;
       turn.store(2 * k + 2, std::memory_order_release);
     }
   });
   while (!ready.load(std::memory_order_acquire)) {}
-  const auto t0 = std::chrono::steady_clock::now();
-  for (long k = 0; k < round_trips; ++k) {
-    turn.store(2 * k + 1, std::memory_order_release);
-    while (turn.load(std::memory_order_acquire) != 2 * k + 2) {}
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
+  long done = 0;
+  for (; done < round_trips; ++done) {
+    turn.store(2 * done + 1, std::memory_order_release);
+    while (turn.load(std::memory_order_acquire) != 2 * done + 2) {}
+    if (done % 256 == 255 && std::chrono::duration<double>(clock::now() - t0).count() > limit) {
+      ++done;
+      break;
+    }
   }
-  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double s = std::chrono::duration<double>(clock::now() - t0).count();
+  turn.store(stop, std::memory_order_release);
   partner.join();
-  return 1e9 * s / (2.0 * round_trips);
+  return 1e9 * s / (2.0 * static_cast<double>(done));
 }
 
 }  // namespace
@@ -58,7 +70,7 @@ HandoffLatency measure_core_handoff(int rounds, int round_trips) {
   pthread_getaffinity_np(pthread_self(), sizeof(before), &before);
   pin_to(cpus[0]);
   std::vector<double> ns;
-  for (int r = 0; r < rounds; ++r) ns.push_back(one_round_ns(cpus[0], cpus[1], round_trips));
+  for (int r = 0; r < rounds; ++r) ns.push_back(one_round_ns(cpus[1], round_trips, 0.25));
   pthread_setaffinity_np(pthread_self(), sizeof(before), &before);
   std::sort(ns.begin(), ns.end());
   out.measured = true;

@@ -15,7 +15,7 @@ struct HandoffLatency {
 };
 
 // Two threads pinned to the first two allowed CPUs pass a counter back and forth
-// (`round_trips` per round, `rounds` rounds).
+// (`round_trips` per round, at most 0.25 s each, `rounds` rounds).
 HandoffLatency measure_core_handoff(int rounds = 9, int round_trips = 20000);
 
 }  // namespace hydem::app

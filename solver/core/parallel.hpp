@@ -21,8 +21,7 @@ void for_range(std::size_t n, std::size_t grain, const RangeFn& fn);
 
 // Runs fn over the particles [0, n) in chunks of about particle_grain, each starting at a
 // multiple of particle_unit: every per-particle loop over the same n gets the same chunks
-// (and, by the static partitioner, the same threads), no two threads write one cache line
-// of an array of doubles or vectors at a chunk boundary, and a chunk can be named by
+// (and, by the static partitioner, the same threads), and a chunk can be named by
 // begin / particle_unit.
 void for_particles(std::size_t n, const RangeFn& fn);
 inline constexpr std::size_t particle_unit = 64;

@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Scene (a)'s 2-thread speed-up next to the cross-core hand-off latency the bench measures
+# in the same run, repeated over time: on this VM both move with the machine's phase, and
+# a series shows whether they move together (bench/README.md). One line per run.
+#   bash bench/handoff_series.sh [runs] [seconds between runs] [steps] [binary]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+RUNS=${1:-10}
+GAP=${2:-120}
+STEPS=${3:-3000}
+BIN=${4:-build/hydem}
+echo "time      hand-off before [ns]  after [ns]  (a) 1 thread [M/s]  2 threads [M/s]  speed-up"
+for r in $(seq 1 "$RUNS"); do
+  "$BIN" bench --steps "$STEPS" --hydrates 0 --threads 1,2 2>/dev/null | awk -v t="$(date +%H:%M:%S)" '
+    /hand-off before/ { before = $(NF-6) }
+    /hand-off after/ { after = $(NF-6) }
+    $1 == "1" && $2 ~ /^[0-9.e+]+$/ { one = $2 }
+    $1 == "2" && $2 ~ /^[0-9.e+]+$/ { two = $2 }
+    END { printf "%s  %20s  %10s  %18.2f  %15.2f  %8.2f\n", t, before, after, one / 1e6, two / 1e6, two / one }'
+  [ "$r" -lt "$RUNS" ] && sleep "$GAP"
+done

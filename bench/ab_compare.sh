@@ -4,6 +4,7 @@
 # count. Interleaving spreads this VM's slow drifts over both; medians drop outliers
 # (single runs here vary by up to 1.5x). Run it on an otherwise idle machine.
 #   bash bench/ab_compare.sh BIN_A BIN_B [rounds] [steps] [threads...]
+# BENCH_ARGS adds bench options, e.g. BENCH_ARGS="--hydrates 0" for scene (a) alone.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 A=$1
@@ -20,7 +21,8 @@ for r in $(seq 1 "$ROUNDS"); do
   for side in A B; do
     bin=$A; [ $side = B ] && bin=$B
     # Rows of the table: thread count, particle-steps/s, ...; scene (a) rows, then (b).
-    "$bin" bench --threads "${THREADS[@]}" --steps "$STEPS" 2>/dev/null |
+    # shellcheck disable=SC2086  # BENCH_ARGS is a list of options
+    "$bin" bench --threads "${THREADS[@]}" --steps "$STEPS" ${BENCH_ARGS:-} 2>/dev/null |
       awk -v side=$side -v nt=${#THREADS[@]} '$1 ~ /^[0-9]+$/ && $2 ~ /^[0-9.e+]+$/ {
         n++; scene = (n <= nt) ? "a" : "b"; print side, scene, $1, $2 }' >> "$tmp/rates"
   done

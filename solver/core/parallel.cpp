@@ -40,18 +40,12 @@ void for_range(std::size_t n, std::size_t grain, const RangeFn& fn) {
 }
 
 void for_particles(std::size_t n, const RangeFn& fn) {
-  if (n == 0) return;
-  if (n <= particle_grain || threads() == 1) {
-    fn(0, n);
-    return;
-  }
+  // for_range over units of particle_unit particles: it runs serially exactly when n
+  // would fit one grain (units <= grain / unit), as a loop over particles would.
   const std::size_t units = (n + particle_unit - 1) / particle_unit;
-  tbb::parallel_for(
-      tbb::blocked_range<std::size_t>(0, units, particle_grain / particle_unit),
-      [&](const tbb::blocked_range<std::size_t>& r) {
-        fn(r.begin() * particle_unit, std::min(n, r.end() * particle_unit));
-      },
-      tbb::static_partitioner());
+  for_range(units, particle_grain / particle_unit, [&](std::size_t u0, std::size_t u1) {
+    fn(u0 * particle_unit, std::min(n, u1 * particle_unit));
+  });
 }
 
 }  // namespace hydem::parallel

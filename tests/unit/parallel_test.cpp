@@ -53,13 +53,14 @@ TEST(ParallelParticles, ChunksAreUnitAlignedCoverEveryParticleOnceAndRepeat) {
 TEST(ParallelParticles, ExactReductionEqualsTheSerialResultForAnyThreadCount) {
   constexpr std::size_t none = std::numeric_limits<std::size_t>::max();
   Random rng(3);
+  constexpr double hit = 0.9;  // the "bad" particles of the first-index search: ~5 % of them
   for (std::size_t n : {1u, 600u, 1300u, 40200u}) {
     std::vector<double> v(n);
     for (double& x : v) x = rng.uniform(-1, 1);
     const double serial_max = *std::max_element(v.begin(), v.end());
     std::size_t serial_first = none;
     for (std::size_t k = 0; k < n; ++k)
-      if (v[k] > 0.999 - 0.5 * (n < 1000)) {
+      if (v[k] > hit) {
         serial_first = k;
         break;
       }
@@ -74,7 +75,7 @@ TEST(ParallelParticles, ExactReductionEqualsTheSerialResultForAnyThreadCount) {
           n, none,
           [&](std::size_t b, std::size_t e) {
             for (std::size_t k = b; k < e; ++k)
-              if (v[k] > 0.999 - 0.5 * (n < 1000)) return k;
+              if (v[k] > hit) return k;
             return none;
           },
           [](std::size_t a, std::size_t b) { return std::min(a, b); });

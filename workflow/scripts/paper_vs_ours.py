@@ -38,23 +38,17 @@ def trend_verdict(vals, increasing, col, noise):
     against it is below the metric's noise floor (config trend_noise); else 'no'. The
     largest step against the trend is shown whenever there is one."""
     sign = 1 if increasing else -1
-    worst, worst_text = 0.0, ""
-    for a, b in zip(vals, vals[1:]):
-        step = sign * (b - a)
-        if step >= 0:
-            continue
-        size = -step / abs(a) if RELATIVE.get(col, True) else -step
-        if size > worst:
-            worst = size
-            worst_text = f"{100 * size:.1f} %" if RELATIVE.get(col, True) else f"{size:.3g}"
-    if not worst_text:
+    relative = RELATIVE.get(col, True)
+    shown = (lambda x: f"{100 * x:.1f} %") if relative else (lambda x: f"{x:.3g}")
+    against = [-sign * (b - a) / (abs(a) if relative else 1.0) for a, b in zip(vals, vals[1:]) if sign * (b - a) < 0]
+    if not against:
         return "yes"
+    worst = max(against)
     floor = noise.get(col) if col else None
     if floor is None:
-        return f"no (largest step against it {worst_text})"
-    shown = f"{100 * floor:.1f} %" if RELATIVE.get(col, True) else f"{floor:.3g}"
+        return f"no (largest step against it {shown(worst)})"
     verdict = "yes, within noise" if worst <= floor else "no"
-    return f"{verdict} (largest step against it {worst_text}, noise floor {shown})"
+    return f"{verdict} (largest step against it {shown(worst)}, noise floor {shown(floor)})"
 
 
 def mohr_coulomb_rows(series, labels, read=pd.read_csv):

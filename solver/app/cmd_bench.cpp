@@ -30,6 +30,7 @@ struct BenchResult {
   std::vector<std::pair<std::string, double>> per_step_us;
   std::uint64_t hash = 0;
   std::size_t particles = 0, pairs = 0;
+  double dt = 0, skin = 0;  // the scene's resolved time step and neighbor skin [s, m]
 };
 
 std::uint64_t state_hash(const World& w) {
@@ -73,6 +74,8 @@ BenchResult measure(const World& start, const Scene& scene, int threads, std::ui
   for (std::size_t k = 0; k < names.size(); ++k)
     r.per_step_us.emplace_back(names[k], 1e6 * sim.pipeline.stage_seconds()[k] / double(steps));
   r.hash = state_hash(sim.world);
+  r.dt = sim.world.dt;
+  r.skin = sim.world.neighbors.skin;
   return r;
 }
 
@@ -136,7 +139,7 @@ std::function<int()> register_bench(CLI::App& app) {
       std::printf("\n%s: %zu particles\n", label.c_str(), world.particles.size());
       std::printf("%8s %14s %14s %10s %12s %10s %s\n", "threads", "particle-st/s", "contacts/s", "contacts",
                   "wall [s]", "speed-up", "stages [us/step]");
-      double base = 0;
+      double base = 0, dt = 0, skin = 0;
       std::uint64_t hash0 = 0;
       bool identical = true;
       for (int t : thread_list) {
@@ -144,6 +147,8 @@ std::function<int()> register_bench(CLI::App& app) {
         if (base == 0) {
           base = r.seconds;
           hash0 = r.hash;
+          dt = r.dt;
+          skin = r.skin;
         }
         identical = identical && r.hash == hash0;
         std::ostringstream st;
@@ -152,6 +157,8 @@ std::function<int()> register_bench(CLI::App& app) {
                     r.mean_contacts, r.seconds, base / r.seconds, st.str().c_str());
         if (t == thread_list.front()) per_thread_ps.push_back(r.particle_steps_per_s / t);
       }
+      // Printed so that another code can run the same scene with the same step (bench/liggghts_side_by_side.sh).
+      std::printf("time step %.6e s, neighbor skin %.6e m\n", dt, skin);
       std::printf("final states bit-identical across thread counts: %s\n", identical ? "yes" : "NO");
       std::printf("peak memory so far: %.1f MiB\n", peak_rss_kib() / 1024.0);
       if (!identical) return static_cast<int>(ExitCode::runtime);

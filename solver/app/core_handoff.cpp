@@ -32,26 +32,32 @@ double one_round_ns(int cpu_b, long round_trips, double limit) {
     for (long k = 0;; ++k) {
       long t;
       while ((t = turn.load(std::memory_order_acquire)) != 2 * k + 1 && t != stop) {}
-      if (t == stop) return;
-      turn.store(2 * k + 2, std::memory_order_release);
+      // A swap, not a store: the caller may have given up on this round trip and written
+      // `stop` meanwhile, which a plain store would overwrite (and the join would hang).
+      if (t == stop || !turn.compare_exchange_strong(t, 2 * k + 2, std::memory_order_acq_rel)) return;
     }
   });
   while (!ready.load(std::memory_order_acquire)) {}
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
+  const auto late = [&] { return std::chrono::duration<double>(clock::now() - t0).count() > limit; };
   long done = 0;
-  for (; done < round_trips; ++done) {
+  bool gave_up = false;
+  for (; done < round_trips && !gave_up; ++done) {
     turn.store(2 * done + 1, std::memory_order_release);
-    while (turn.load(std::memory_order_acquire) != 2 * done + 2) {}
-    if (done % 256 == 255 && std::chrono::duration<double>(clock::now() - t0).count() > limit) {
-      ++done;
-      break;
-    }
+    // The clock is read inside the wait too: with the partner's CPU taken by another
+    // process (or under valgrind) a single round trip can take a whole time slice.
+    for (long spins = 1; turn.load(std::memory_order_acquire) != 2 * done + 2; ++spins)
+      if (spins % 4096 == 0 && late()) {
+        gave_up = true;
+        break;
+      }
+    if (done % 256 == 255 && late()) gave_up = true;
   }
   const double s = std::chrono::duration<double>(clock::now() - t0).count();
   turn.store(stop, std::memory_order_release);
   partner.join();
-  return 1e9 * s / (2.0 * static_cast<double>(done));
+  return 1e9 * s / (2.0 * static_cast<double>(done));  // done >= 1: the loop ran once
 }
 
 }  // namespace

@@ -101,6 +101,7 @@ std::function<int()> register_bench(CLI::App& app) {
   static std::size_t hydrates = 23000;
   static double hydrate_radius = 2.0e-5;
   static std::vector<int> thread_list = {1, 2};
+  static std::vector<std::string> overrides;
   cmd->add_option("--packing", packing, "text packing (x y z r)");
   cmd->add_option("--scene", scene_path, "scene with groups 'sand' and 'hydrate'");
   cmd->add_option("--steps", steps, "timed steps per measurement")->check(CLI::Range(1, 100000000));
@@ -109,8 +110,9 @@ std::function<int()> register_bench(CLI::App& app) {
   cmd->add_option("--hydrate-radius", hydrate_radius, "their radius [m]")->check(CLI::PositiveNumber);
   cmd->add_option("--threads", thread_list, "thread counts to measure")->delimiter(',');
   cmd->add_option("--seed", seed, "seed for the small spheres' positions");
+  cmd->add_option("--set", overrides, "scene override key.path=value (repeatable), e.g. to time an option");
   return [] {
-    const Scene scene = load_scene(scene_path);
+    const Scene scene = load_scene(scene_path, overrides);
     const int sand = scene.table.group_index("sand");
     const int hyd = scene.table.group_index("hydrate");
     if (sand < 0 || hyd < 0) throw input_error(scene_path, "groups", "bench needs groups 'sand' and 'hydrate'");
@@ -133,6 +135,7 @@ std::function<int()> register_bench(CLI::App& app) {
     }
     std::printf("hydem bench: %llu timed steps after %llu warm-up steps; scene %s\n",
                 static_cast<unsigned long long>(steps), static_cast<unsigned long long>(warmup), scene_path.c_str());
+    for (const auto& o : overrides) std::printf("scene override: %s\n", o.c_str());
     std::vector<double> per_thread_ps;
     print_core_handoff("before the scenes");
     for (const auto& [label, world] : cases) {

@@ -30,6 +30,11 @@ struct World {
   // specialised on these at compile time.
   bool friction = false;
   bool rotation = false;
+  // How a stored tangential spring is carried to this step's contact plane
+  // (coulomb_friction.spring_frame): true = rigid rotation with the plane plus the twist
+  // of the pair's mean spin (SPEC, default); false = projection onto the new plane with
+  // the magnitude kept (cheaper, blind to twist; docs/modelling-choices.md).
+  bool spring_rotates = true;
 
   // True while a run continues from its own checkpoint (initial conditions of
   // effects, such as a starting velocity gradient, are then not re-applied).

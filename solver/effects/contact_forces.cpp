@@ -23,7 +23,7 @@ inline Vec3 rotate_between(const Vec3& v, const Vec3& a, const Vec3& b) {
 // Stress: also form this step's Love–Weber block sums (core/pair_stress.hpp) for the
 // stress servo, so that it needs no second pass over the pairs. The pairs are walked in
 // reduction blocks for that reason (any chunking gives the same forces).
-template <bool Friction, bool Rotation, bool Stress>
+template <bool Friction, bool Rotation, bool Stress, bool SpringRotates>
 void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& table) {
   Particles& p = w.particles;
   Pairs& c = w.pairs;
@@ -96,14 +96,22 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
           const Vec3& n_old = c.normal[q];
           const double li = ri - 0.5 * overlap, lj = rj - 0.5 * overlap;
           if (n_old.squaredNorm() > 0) {
-            ft = rotate_between(ft, n_old, nrm);
-            if constexpr (Rotation) {
-              // Twist of the contact plane about the normal with the pair's mean spin.
-              const double s = 0.5 * dt * (p.omega[i] + p.omega[j]).dot(nrm);
-              const Vec3 cv = s * nrm.cross(ft);
-              ft = ft + cv + s * nrm.cross(cv) / (1.0 + std::sqrt(std::max(0.0, 1.0 - s * s)));
+            if constexpr (SpringRotates) {
+              ft = rotate_between(ft, n_old, nrm);
+              if constexpr (Rotation) {
+                // Twist of the contact plane about the normal with the pair's mean spin.
+                const double s = 0.5 * dt * (p.omega[i] + p.omega[j]).dot(nrm);
+                const Vec3 cv = s * nrm.cross(ft);
+                ft = ft + cv + s * nrm.cross(cv) / (1.0 + std::sqrt(std::max(0.0, 1.0 - s * s)));
+              }
+              ft -= ft.dot(nrm) * nrm;
+            } else {
+              // spring_frame: project. Drop the part along the new normal, keep the length.
+              const double before2 = ft.squaredNorm();
+              ft -= ft.dot(nrm) * nrm;
+              const double after2 = ft.squaredNorm();
+              if (after2 > 0) ft *= std::sqrt(before2 / after2);
             }
-            ft -= ft.dot(nrm) * nrm;
           }
           // Velocity of j relative to i at the contact point, affine part of the image
           // pair included (of the clump centres for clump members).
@@ -154,15 +162,15 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
   }
 }
 
-template <bool Friction, bool Rotation>
+template <bool Friction, bool Rotation, bool SpringRotates>
 void pair_kernel_for(World& w, const std::vector<hertz_mindlin::PairConstants>& table) {
   // Clump members' carried branches move before the servo reads the sums: full pass then.
   const bool stress = w.kernel_stress.requested && !w.has_clumps();
   w.kernel_stress.filled = false;
   if (stress)
-    pair_kernel<Friction, Rotation, true>(w, table);
+    pair_kernel<Friction, Rotation, true, SpringRotates>(w, table);
   else
-    pair_kernel<Friction, Rotation, false>(w, table);
+    pair_kernel<Friction, Rotation, false, SpringRotates>(w, table);
 }
 
 }  // namespace
@@ -182,14 +190,19 @@ void ContactForces::evaluate(World& w, const std::vector<hertz_mindlin::PairCons
     w.ledger.friction_loss.resize(w.pairs.size(), 0.0);
     w.ledger.pair_spring_change.resize(w.pairs.size(), 0.0);
   }
-  if (w.friction && w.rotation)
-    pair_kernel_for<true, true>(w, table);
+  // The spring's frame matters only with friction (no spring otherwise).
+  if (w.friction && w.rotation && w.spring_rotates)
+    pair_kernel_for<true, true, true>(w, table);
+  else if (w.friction && w.rotation)
+    pair_kernel_for<true, true, false>(w, table);
+  else if (w.friction && w.spring_rotates)
+    pair_kernel_for<true, false, true>(w, table);
   else if (w.friction)
-    pair_kernel_for<true, false>(w, table);
+    pair_kernel_for<true, false, false>(w, table);
   else if (w.rotation)
-    pair_kernel_for<false, true>(w, table);
+    pair_kernel_for<false, true, true>(w, table);
   else
-    pair_kernel_for<false, false>(w, table);
+    pair_kernel_for<false, false, true>(w, table);
   gather_pair_forces(w);
 }
 

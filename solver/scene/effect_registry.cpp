@@ -68,9 +68,11 @@ const std::vector<EffectRow>& effect_table() {
        "Hertz normal contact (and the Mindlin tangential spring when coulomb_friction is declared)",
        [](Params&, World&) { return std::make_unique<ContactForces>(); }},
       {"coulomb_friction", "setup", {"contact_forces"}, "per-pair tangential force and normal history",
-       "Mindlin tangential spring capped at mu F_n (mu = min of the two materials)",
-       [](Params&, World& w) {
+       "Mindlin tangential spring capped at mu F_n (mu = min of the two materials); spring_frame: rotate "
+       "(rigid rotation with the contact plane and twist, default) or project (onto the new plane, magnitude kept)",
+       [](Params& p, World& w) {
          w.friction = true;
+         w.spring_rotates = p.text("spring_frame", "rotate", {"rotate", "project"}) == "rotate";
          return std::unique_ptr<Stage>();
        }},
       {"mass_scaling", "setup", {"translation"}, "nothing (scales inverse inertial mass per material)",
@@ -130,6 +132,7 @@ Pipeline assemble(const Scene& scene, World& w, const AssembleOptions& opt) {
   w.table = scene.table;
   w.friction = false;
   w.rotation = false;
+  w.spring_rotates = true;
   w.ledger.active = false;
   w.mass_scale.assign(w.table.materials.size(), 1.0);
   for (std::size_t k = 0; k < w.particles.size(); ++k) {

@@ -85,6 +85,13 @@ TEST(EffectRegistry, OutOfRangeParametersNameKeyAndRange) {
   EXPECT_NE(g.find("materials.sand.shear_modulus"), std::string::npos) << g;
 }
 
+TEST(EffectRegistry, UnknownSpringFrameNamesKeyAndChoices) {
+  const std::string msg = error_of(
+      scene_yaml("  neighbor_list: {}\n  contact_forces: {}\n  coulomb_friction: {spring_frame: rigid}\n"));
+  EXPECT_NE(msg.find("effects.coulomb_friction.spring_frame"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("rotate, project"), std::string::npos) << msg;
+}
+
 TEST(EffectRegistry, MalformedYamlNamesTheLine) {
   const std::string msg = error_of("materials:\n  sand: {shear_modulus: 3e10\ngroups: [\n");
   EXPECT_NE(msg.find("scene.yaml: line"), std::string::npos) << msg;

@@ -30,6 +30,7 @@ command -v mpirun > /dev/null || missing+=(mpi-default-bin)
 /usr/bin/python3 -c 'import yaml' 2> /dev/null || missing+=(python3-yaml)
 if [ ${#missing[@]} -gt 0 ]; then
   echo "liggghts_side_by_side: installing ${missing[*]} (for this comparison only)" >&2
+  apt-get update -qq > /dev/null
   apt-get install -y -qq --no-install-recommends "${missing[@]}" > /dev/null
 fi
 

@@ -62,3 +62,9 @@ add_test(NAME stability.energy_ledger
           /usr/bin/python3 -m pytest -q -s -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/stability/test_energy_ledger.py
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(stability.energy_ledger PROPERTIES FIXTURES_REQUIRED sample200 TIMEOUT 900)
+# `hydem bench` end to end on short runs, and the LIGGGHTS deck it feeds (no LIGGGHTS needed).
+add_test(NAME stability.bench_command
+  COMMAND ${CMAKE_COMMAND} -E env HYDEM=$<TARGET_FILE:hydem>
+          /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/stability/test_bench_command.py
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(stability.bench_command PROPERTIES TIMEOUT 300)

@@ -1,4 +1,4 @@
-"""Shared by the stability suites (bad input, hard cases, energy ledger): where the binary
+"""Shared by the stability suites (bad input, hard cases, energy ledger, bench command): where the binary
 and the 200-grain sample are, a runner, and the sample fixture.
 
 HYDEM = the hydem binary (default build/hydem); HYDEM_SAMPLE = a small packed state made by

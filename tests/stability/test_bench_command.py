@@ -1,0 +1,94 @@
+"""`hydem bench` as a user runs it: both scenes at 1 and 2 threads with the bench's own
+bit-identity check, the time step and skin it prints (which bench/liggghts_side_by_side.sh
+hands to LIGGGHTS) against the scene's Rayleigh rule, scene overrides echoed and
+validated, and the LIGGGHTS deck written from those numbers (no LIGGGHTS needed)."""
+import math
+import re
+import subprocess
+import sys
+
+import pytest
+import yaml
+
+from conftest import ROOT, SCENES, hydem, run_hydem
+
+PACKING = ROOT.parent / "shared" / "data" / "sand1300_loose.txt"
+SCENE = SCENES / "bench_triaxial.yaml"
+
+
+def approx(x):
+    return pytest.approx(x, rel=1e-6)  # the bench prints 7 significant digits
+
+
+def short_bench(*extra):
+    return hydem("bench", "--packing", PACKING, "--scene", SCENE, "--steps", 20, "--warmup", 5,
+                 "--hydrates", 300, "--threads", "1,2", *extra).stdout
+
+
+def sand_material():
+    scene = yaml.safe_load(SCENE.read_text())
+    mat = scene["materials"][scene["groups"]["sand"]["material"]]
+    # float(): PyYAML reads YAML 1.1, where 3.0e10 (no sign in the exponent) is a string.
+    return {k: float(v) for k, v in mat.items()}, scene
+
+
+def smallest_radius():
+    return min(float(line.split()[3]) for line in PACKING.read_text().splitlines()[1:] if line.strip())
+
+
+def printed_step_and_skin(out):
+    m = re.search(r"^time step (\S+) s, neighbor skin (\S+) m$", out, re.M)
+    assert m, out
+    return float(m.group(1)), float(m.group(2))
+
+
+def test_bench_runs_both_scenes_bit_identically_and_prints_the_scene_step():
+    out = short_bench()
+    assert "(a) sand packing: 1300 particles" in out
+    b = re.search(r"\(b\) sand \+ small spheres: (\d+) particles", out)
+    assert b and int(b.group(1)) > 1300, out
+    assert out.count("final states bit-identical across thread counts: yes") == 2, out
+    rates = re.findall(r"^\s+([12])\s+([0-9.e+]+)\s", out, re.M)
+    assert [t for t, _ in rates] == ["1", "2", "1", "2"], out
+    assert all(float(r) > 0 for _, r in rates)
+    mat, scene = sand_material()
+    # Rayleigh time of the smallest sand sphere times the scene's safety factor (SPEC).
+    r = smallest_radius()
+    rayleigh = math.pi * r * math.sqrt(mat["density"] / mat["shear_modulus"]) / (0.1631 * mat["poisson"] + 0.8766)
+    dt, skin = printed_step_and_skin(out)
+    assert dt == approx(float(scene["timestep"]["safety"]) * rayleigh)
+    assert skin == approx(float(scene["effects"]["neighbor_list"]["skin"]) * r)
+
+
+def test_bench_applies_and_echoes_a_scene_override():
+    out = short_bench("--set", "effects.coulomb_friction.spring_frame=project")
+    assert "scene override: effects.coulomb_friction.spring_frame=project" in out
+    assert out.count("final states bit-identical across thread counts: yes") == 2, out
+
+
+def test_bench_rejects_a_bad_override_by_key():
+    r = run_hydem("bench", "--packing", PACKING, "--scene", SCENE, "--steps", 5, "--hydrates", 0,
+                  "--set", "effects.coulomb_friction.spring_frame=sideways")
+    assert r.returncode == 2, r.stdout + r.stderr
+    assert "effects.coulomb_friction.spring_frame" in r.stderr and "rotate, project" in r.stderr, r.stderr
+
+
+def test_liggghts_deck_carries_the_bench_scene(tmp_path):
+    dt, skin = printed_step_and_skin(short_bench())
+    subprocess.run([sys.executable, str(ROOT / "bench" / "liggghts_deck.py"), "--packing", str(PACKING),
+                    "--scene", str(SCENE), "--dt", repr(dt), "--skin", repr(skin), "--steps", "100",
+                    "--out", str(tmp_path)], check=True)
+    deck = (tmp_path / "in.bench").read_text()
+    data = (tmp_path / "sand.data").read_text()
+    mat, _ = sand_material()
+    assert "1300 atoms" in data
+    atoms = data.split("Atoms\n\n", 1)[1].splitlines()
+    assert len(atoms) == 1300
+    first = atoms[0].split()
+    x, y, z, r = (float(v) for v in PACKING.read_text().splitlines()[1].split())
+    assert float(first[2]) == approx(2 * r) and float(first[4]) == approx(x)
+    young = float(re.search(r"youngsModulus peratomtype (\S+)", deck).group(1))
+    assert young == approx(2 * mat["shear_modulus"] * (1 + mat["poisson"]))
+    assert float(re.search(r"^timestep (\S+)$", deck, re.M).group(1)) == approx(dt)
+    assert float(re.search(r"^neighbor (\S+) bin$", deck, re.M).group(1)) == approx(skin)
+    assert "pair_style gran model hertz tangential history" in deck

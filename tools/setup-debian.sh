@@ -4,7 +4,7 @@ set -euo pipefail
 packages=(cmake g++ make ninja-build pkg-config libeigen3-dev libtbb-dev libhdf5-dev
   libyaml-cpp-dev libcli11-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev
   snakemake python3-pandas python3-matplotlib python3-h5py python3-numpy python3-scipy
-  python3-pytest)
+  python3-pytest python3-yaml)  # python3-yaml comes with snakemake; named for the bench test and deck
 missing=()
 for p in "${packages[@]}"; do
   # Installed, not merely known: `dpkg -s` also succeeds for a removed package whose

@@ -12,6 +12,8 @@
 # runs (threads: 1, two jobs side by side).
 #   bash bench/ab_triaxial.sh BIN_A BIN_B STATE [rounds] [end_strain] [scene]
 # e.g. bash bench/ab_triaxial.sh old/hydem build/hydem results/paper/seeding/loose_1MPa/k0.15.h5
+# A_ARGS / B_ARGS add options to one side's command line, so one binary can be compared
+# with and without a setting, e.g. B_ARGS="--set effects.coulomb_friction.spring_frame=project".
 set -euo pipefail
 cd "$(dirname "$0")/.."
 A=$1
@@ -23,21 +25,22 @@ END=${5:-0.0005}
 SCENE=${6:-config/scenes/triaxial_hydrate.yaml}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-run() {  # side binary core: the paper preset's hydrate settings (mass x10), 1 thread
-  taskset -c "$3" "$2" triaxial --scene "$SCENE" --in "$STATE" --sigma3 1e6 --strain-rate 24.5 \
+run() {  # side binary core [extra options]: the paper preset's hydrate settings (mass x10), 1 thread
+  # shellcheck disable=SC2086  # $4 is a list of options
+  taskset -c "$3" "$2" triaxial $4 --scene "$SCENE" --in "$STATE" --sigma3 1e6 --strain-rate 24.5 \
     --end-strain "$END" --record-every "$END" --set 'effects.mass_scaling={hydrate: 10}' --threads 1 --quiet \
     --overwrite --out "$tmp/$1.h5" --series "$tmp/$1.csv" --timing "$tmp/$1.timing.csv" > "$tmp/$1.log" 2>&1
 }
 for r in $(seq 1 "$ROUNDS"); do
   ca=$(( (r + 1) % 2 )); cb=$(( r % 2 ))
-  run A "$A" $ca & pa=$!
-  run B "$B" $cb & pb=$!
+  run A "$A" $ca "${A_ARGS:-}" & pa=$!
+  run B "$B" $cb "${B_ARGS:-}" & pb=$!
   wait $pa $pb
   echo "$(awk -F, '$1 == "total" { print $2 }' "$tmp/A.timing.csv") $(awk -F, '$1 == "total" { print $2 }' "$tmp/B.timing.csv")" >> "$tmp/walls"
   echo "round $r of $ROUNDS done (A on core $ca)" >&2
 done
 same=no; cmp -s "$tmp/A.csv" "$tmp/B.csv" && same=yes
-/usr/bin/python3 - "$tmp/walls" "$A" "$B" "$same" "$(tail -2 "$tmp/B.timing.csv" | head -1)" <<'PY'
+/usr/bin/python3 - "$tmp/walls" "$A ${A_ARGS:-}" "$B ${B_ARGS:-}" "$same" "$(tail -2 "$tmp/B.timing.csv" | head -1)" <<'PY'
 import statistics, sys
 rows = [list(map(float, l.split())) for l in open(sys.argv[1])]
 print(f"A = {sys.argv[2]}\nB = {sys.argv[3]}\n{sys.argv[5]}")

@@ -34,8 +34,7 @@ def read_packing(path):
     return cell, spheres
 
 
-def sand_material(scene_path):
-    scene = yaml.safe_load(pathlib.Path(scene_path).read_text())
+def sand_material(scene, scene_path):
     try:
         mat = scene["materials"][scene["groups"]["sand"]["material"]]
         return {k: float(mat[k]) for k in ("shear_modulus", "poisson", "density", "friction")}
@@ -43,8 +42,7 @@ def sand_material(scene_path):
         fail(f"{scene_path}: key {e}: need groups.sand.material and its shear_modulus, poisson, density, friction")
 
 
-def axial_rate(scene_path):
-    scene = yaml.safe_load(pathlib.Path(scene_path).read_text())
+def axial_rate(scene):
     try:
         return float(scene["effects"]["cell_deformation"]["velocity_gradient"][2][2])
     except (KeyError, TypeError, IndexError):
@@ -64,7 +62,8 @@ def main():
     if not (a.dt > 0 and math.isfinite(a.dt)) or not (a.skin > 0 and math.isfinite(a.skin)):
         fail("--dt and --skin must be positive")
     cell, spheres = read_packing(a.packing)
-    m = sand_material(a.scene)
+    scene = yaml.safe_load(pathlib.Path(a.scene).read_text())
+    m = sand_material(scene, a.scene)
     young = 2.0 * m["shear_modulus"] * (1.0 + m["poisson"])
     out = pathlib.Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -101,7 +100,7 @@ pair_style gran model hertz tangential history
 pair_coeff * *
 timestep {a.dt:.9e}
 fix integr all nve/sphere
-fix def all deform 1 z erate {axial_rate(a.scene)} remap v
+fix def all deform 1 z erate {axial_rate(scene)} remap v
 thermo {max(a.steps, 1)}
 run {a.warmup}
 run {a.steps}

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# A/B of two hydem binaries (or one binary with and without options) on `hydem bench`,
+# 1 thread, both pinned to the same core and alternated A, B, A, B ... in short runs, so
+# that this VM's slow phase changes (minutes) fall on both alike; prints the medians and
+# the median and geometric mean of the per-round time ratios B/A. The same binary against
+# itself gave a median of 1.01 (bench/README.md).
+#   A_ARGS=... B_ARGS=... bash bench/ab_alternating.sh BIN_A BIN_B [rounds] [steps] [core]
+# e.g. B_ARGS="--set effects.coulomb_friction.spring_frame=project" \
+#        bash bench/ab_alternating.sh build/hydem build/hydem 16 5000
+# Both sides get --hydrates 0 (scene (a)) unless BENCH_ARGS says otherwise.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+A=$1
+B=$2
+ROUNDS=${3:-16}
+STEPS=${4:-5000}
+CORE=${5:-0}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+wall() {  # binary, extra args -> wall seconds of the 1-thread row of the first scene
+  # shellcheck disable=SC2086  # the *_ARGS are lists of options
+  taskset -c "$CORE" "$1" bench ${BENCH_ARGS:---hydrates 0} --steps "$STEPS" --threads 1 $2 |
+    awk '$1 == 1 && $2 ~ /^[0-9.e+]+$/ { print $5; exit }'
+}
+for r in $(seq 1 "$ROUNDS"); do
+  echo "$(wall "$A" "${A_ARGS:-}") $(wall "$B" "${B_ARGS:-}")" >> "$tmp/walls"
+done
+/usr/bin/python3 - "$tmp/walls" "$A ${A_ARGS:-}" "$B ${B_ARGS:-}" <<'PY'
+import statistics as st, sys
+rows = [tuple(map(float, l.split())) for l in open(sys.argv[1])]
+q = [b / a for a, b in rows]
+print(f"A = {sys.argv[2]}\nB = {sys.argv[3]}")
+print(f"wall [s] medians: A {st.median([a for a, _ in rows]):.3f}, B {st.median([b for _, b in rows]):.3f}; "
+      f"time ratio B/A per round: median {st.median(q):.3f}, geometric mean {st.geometric_mean(q):.3f}, "
+      f"range {min(q):.3f}-{max(q):.3f} ({len(q)} rounds)")
+PY

@@ -15,12 +15,14 @@ B=$2
 ROUNDS=${3:-16}
 STEPS=${4:-5000}
 CORE=${5:-0}
+# shellcheck source=bench/bench_output.sh
+. bench/bench_output.sh
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 wall() {  # binary, extra args -> wall seconds of the 1-thread row of the first scene
   # shellcheck disable=SC2086  # the *_ARGS are lists of options
-  taskset -c "$CORE" "$1" bench ${BENCH_ARGS:---hydrates 0} --steps "$STEPS" --threads 1 $2 |
-    awk '$1 == 1 && $2 ~ /^[0-9.e+]+$/ { print $5; exit }'
+  taskset -c "$CORE" "$1" bench ${BENCH_ARGS:---hydrates 0} --steps "$STEPS" --threads 1 $2 > "$tmp/out.txt"
+  bench_field "$tmp/out.txt" 1 5
 }
 for r in $(seq 1 "$ROUNDS"); do
   echo "$(wall "$A" "${A_ARGS:-}") $(wall "$B" "${B_ARGS:-}")" >> "$tmp/walls"

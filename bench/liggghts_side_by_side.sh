@@ -34,10 +34,12 @@ if [ ${#missing[@]} -gt 0 ]; then
   apt-get install -y -qq --no-install-recommends "${missing[@]}" > /dev/null
 fi
 
+# shellcheck source=bench/bench_output.sh
+. bench/bench_output.sh
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 "$HYDEM" bench --hydrates 0 --steps 1 --warmup 0 --threads 1 > "$tmp/probe.txt"
-read -r DT SKIN < <(awk '/^time step/ { print $3, $7; exit }' "$tmp/probe.txt")
+read -r DT SKIN < <(bench_step_and_skin "$tmp/probe.txt")
 [ -n "${DT:-}" ] || { echo "liggghts_side_by_side: no time step in hydem bench output" >&2; exit 1; }
 
 deck() {  # steps folder
@@ -47,10 +49,8 @@ deck() {  # steps folder
 lig_rate() {  # log -> particle-steps/s of the last run
   awk '/^Loop time of/ { t = $4; n = $9; a = $12 } END { if (t > 0) printf "%.4g\n", n * a / t }' "$1"
 }
-hyd_rate() {  # log threads -> particle-steps/s of scene (a) at that thread count
-  awk -v t="$2" '$1 == t && $2 ~ /^[0-9.e+]+$/ { print $2; exit }' "$1"
-}
-handoff() { awk '/hand-off before/ { print $(NF-6); exit }' "$1"; }
+hyd_rate() { bench_field "$1" "$2" 2; }  # log threads -> particle-steps/s of scene (a)
+handoff() { bench_handoff "$1" before; }
 
 deck "$STEPS" "$tmp/seq"
 LSTEPS=$STEPS

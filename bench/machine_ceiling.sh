@@ -12,9 +12,9 @@ STEPS=${2:-3000}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
-rate() {  # particle-steps/s of the 1-thread scene (a) line of a bench output
-  awk '$1 == 1 && $2 ~ /^[0-9.e+]+$/ { print $2; exit }' "$1"
-}
+# shellcheck source=bench/bench_output.sh
+. bench/bench_output.sh
+rate() { bench_field "$1" 1 2; }  # particle-steps/s of the 1-thread scene (a) row
 
 "$HYDEM" bench --threads 1 --hydrates 0 --steps "$STEPS" > "$tmp/alone.txt"
 "$HYDEM" bench --threads 1 --hydrates 0 --steps "$STEPS" > "$tmp/pair1.txt" &

@@ -1,7 +1,8 @@
 # Readers of `hydem bench` output, sourced by the bench scripts so that its format is read
 # in one place. Each reads a saved bench output file.
 #   bench_field FILE THREADS COLUMN  -> that column of the first scene's row for THREADS
-#                                       (2 = particle-steps/s, 5 = wall seconds)
+#                                       (2 = particle-steps/s, 4 = mean contacts,
+#                                       5 = wall seconds)
 #   bench_handoff FILE before|after  -> the median cross-core hand-off [ns] it printed
 #   bench_step_and_skin FILE         -> "dt skin": the time step [s] and skin [m] it printed
 bench_field() {

@@ -2,9 +2,13 @@
 """Writes a LIGGGHTS 3.8 input deck for hydem's bench scene (a), for a side-by-side
 throughput comparison (bench/liggghts_side_by_side.sh). Not a project dependency.
 
-Same spheres, cell, material (group 'sand' of the scene), time step and neighbor skin as
-`hydem bench` prints; Hertz-Mindlin with tangential history and Coulomb friction on both
-sides. What LIGGGHTS 3.8 has no counterpart for is written into the deck's header."""
+Same spheres, cell, material (group 'sand' of the scene), strain path of the cell, time
+step and neighbor skin as `hydem bench` prints; Hertz-Mindlin with tangential history and
+Coulomb friction on both sides. The scene must prescribe the cell's motion (a diagonal
+velocity gradient, no stress servo: LIGGGHTS 3.8 has none; config/scenes/bench_strain_path.yaml).
+The deck prints the number of contacts ten times per timed run, so that a rate is read
+together with the work behind it. What LIGGGHTS has no counterpart for is written into the
+deck's header."""
 import argparse
 import math
 import pathlib
@@ -42,11 +46,23 @@ def sand_material(scene, scene_path):
         fail(f"{scene_path}: key {e}: need groups.sand.material and its shear_modulus, poisson, density, friction")
 
 
-def axial_rate(scene):
+def strain_rates(scene, scene_path):
+    """The cell's diagonal true strain rates [1/s]; the scene may not servo the stress."""
+    effects = scene.get("effects") or {}
+    if "servo_control" in effects:
+        fail(f"{scene_path}: key effects.servo_control: LIGGGHTS 3.8 has no stress servo; "
+             "use a scene whose cell follows a prescribed strain path (config/scenes/bench_strain_path.yaml)")
     try:
-        return float(scene["effects"]["cell_deformation"]["velocity_gradient"][2][2])
-    except (KeyError, TypeError, IndexError):
-        return 0.0
+        grad = effects["cell_deformation"]["velocity_gradient"]
+        rates = [[float(v) for v in row] for row in grad]
+    except (KeyError, TypeError, ValueError):
+        fail(f"{scene_path}: key effects.cell_deformation.velocity_gradient: need a 3x3 list of numbers")
+    if len(rates) != 3 or any(len(row) != 3 for row in rates):
+        fail(f"{scene_path}: key effects.cell_deformation.velocity_gradient: need a 3x3 list of numbers")
+    if any(rates[a][b] != 0.0 for a in range(3) for b in range(3) if a != b):
+        fail(f"{scene_path}: key effects.cell_deformation.velocity_gradient: off-diagonal entries must be 0 "
+             "(the deck deforms an orthogonal box)")
+    return [rates[a][a] for a in range(3)]
 
 
 def main():
@@ -64,6 +80,8 @@ def main():
     cell, spheres = read_packing(a.packing)
     scene = yaml.safe_load(pathlib.Path(a.scene).read_text())
     m = sand_material(scene, a.scene)
+    rates = strain_rates(scene, a.scene)
+    deform = " ".join(f"{axis} trate {r:.9g}" for axis, r in zip("xyz", rates) if r != 0.0)
     young = 2.0 * m["shear_modulus"] * (1.0 + m["poisson"])
     out = pathlib.Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -77,10 +95,12 @@ def main():
     deck = f"""# hydem bench scene (a) for LIGGGHTS 3.8 (written by bench/liggghts_deck.py).
 # Same as hydem: spheres, periodic cell, E = 2G(1+nu) = {young:.6g} Pa, nu, density, friction,
 # time step, neighbor skin, Hertz normal + Mindlin tangential spring with history, Coulomb cap,
-# sphere rotation, axial compression of the cell at the scene's rate.
+# sphere rotation, the cell's strain path (true strain rates {", ".join(f"{r:g}" for r in rates)} /s, positions
+# remapped affinely).
 # Different: LIGGGHTS' Hertz model needs a coefficient of restitution (viscous damping, 0.9
-# here; hydem's scene has none) and has no local (Cundall) damping and no stress servo (the
-# lateral cell sides stay fixed). Work per step is therefore close but not equal.
+# here; hydem's scene has none) and has no local (Cundall) damping; LIGGGHTS' relative
+# velocity at a contact leaves out the cell's affine velocity across the pair. Work per step
+# is therefore close but not equal: the thermo lines give the contacts behind the rate.
 atom_style granular
 atom_modify map array
 boundary p p p
@@ -100,8 +120,11 @@ pair_style gran model hertz tangential history
 pair_coeff * *
 timestep {a.dt:.9e}
 fix integr all nve/sphere
-fix def all deform 1 z erate {axial_rate(scene)} remap v
-thermo {max(a.steps, 1)}
+{f"fix def all deform 1 {deform} remap x" if deform else "# the scene holds the cell still"}
+compute contacts all contact/atom
+compute contact_sum all reduce sum c_contacts
+thermo_style custom step atoms c_contact_sum
+thermo {max(a.steps // 10, 1)}
 run {a.warmup}
 run {a.steps}
 """

@@ -1,7 +1,11 @@
 #!/usr/bin/env bash
 # hydem against LIGGGHTS 3.8 (Debian's package) on bench scene (a): the imported
-# 1,300-grain packing, Hertz-Mindlin with tangential history, same material, time step and
-# neighbor skin (bench/liggghts_deck.py writes the deck and says what differs). Installs
+# 1,300-grain packing, Hertz-Mindlin with tangential history, same material, cell strain
+# path, time step and neighbor skin (bench/liggghts_deck.py writes the deck and says what
+# differs). The scene is config/scenes/bench_strain_path.yaml, scene (a) with a prescribed
+# strain path in place of the lateral stress servo LIGGGHTS lacks: with its lateral sides
+# merely fixed, LIGGGHTS' packing unjams and keeps 2-7 % of its contacts, and its rate then
+# times pairs that do not touch (this script's first version did that, 2026-12-17). Installs
 # liggghts and an MPI launcher from Debian if missing — for this comparison only, never
 # as a project dependency.
 #   bash bench/liggghts_side_by_side.sh [rounds] [steps] [hydem binary]
@@ -13,14 +17,16 @@
 #    LIGGGHTS' step count follows the previous round's rates so both run about as long;
 #  * two cores, back to back: LIGGGHTS on 1 and 2 ranks, `hydem bench --threads 1,2`,
 #    and the cross-core hand-off latency hydem's bench measures.
-# Rates are particle-steps/s over the timed steps (LIGGGHTS: its "Loop time" line).
+# Rates are particle-steps/s over the timed steps (LIGGGHTS: its "Loop time" line), each
+# with the mean number of contacts behind it (hydem: its bench's "contacts" column, sampled
+# every 50 steps; LIGGGHTS: the deck's thermo lines, ten per run), and contact-steps/s.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ROUNDS=${1:-6}
 STEPS=${2:-20000}
 HYDEM=${3:-build/hydem}
 PACKING=../shared/data/sand1300_loose.txt
-SCENE=config/scenes/bench_triaxial.yaml
+SCENE=config/scenes/bench_strain_path.yaml
 [ $((ROUNDS % 2)) -eq 0 ] || { echo "liggghts_side_by_side: rounds must be even (each code on each core)" >&2; exit 2; }
 [ -x "$HYDEM" ] || { echo "liggghts_side_by_side: $HYDEM not found (bash tools/build.sh)" >&2; exit 2; }
 
@@ -38,7 +44,7 @@ fi
 . bench/bench_output.sh
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-"$HYDEM" bench --hydrates 0 --steps 1 --warmup 0 --threads 1 > "$tmp/probe.txt"
+"$HYDEM" bench --scene "$SCENE" --hydrates 0 --steps 1 --warmup 0 --threads 1 > "$tmp/probe.txt"
 read -r DT SKIN < <(bench_step_and_skin "$tmp/probe.txt")
 [ -n "${DT:-}" ] || { echo "liggghts_side_by_side: no time step in hydem bench output" >&2; exit 1; }
 
@@ -49,40 +55,53 @@ deck() {  # steps folder
 lig_rate() {  # log -> particle-steps/s of the last run
   awk '/^Loop time of/ { t = $4; n = $9; a = $12 } END { if (t > 0) printf "%.4g\n", n * a / t }' "$1"
 }
-hyd_rate() { bench_field "$1" "$2" 2; }  # log threads -> particle-steps/s of scene (a)
+lig_contacts() {  # log -> mean contacts over the last run's thermo lines (contact/atom sums / 2)
+  awk '/^ +Step +Atoms/ { n = 0; s = 0; on = 1; next } /^Loop time of/ { on = 0 }
+       on && $1 ~ /^[0-9]+$/ { s += $3 / 2; n++ } END { if (n > 0) printf "%.0f\n", s / n }' "$1"
+}
+hyd_rate() { bench_field "$1" "$2" 2; }      # log threads -> particle-steps/s of scene (a)
+hyd_contacts() { bench_field "$1" "$2" 4; }  # log threads -> its mean contacts
 handoff() { bench_handoff "$1" before; }
 
 deck "$STEPS" "$tmp/seq"
 LSTEPS=$STEPS
-echo "round  cores  LIGGGHTS-1core  hydem-1core  hydem/LIGGGHTS | hand-off[ns]  L-1rank  L-2ranks  L-speed-up  h-1thr  h-2thr  h-speed-up"
+echo "particle-steps/s; contacts in brackets; per-contact ratio = (hydem/LIGGGHTS) of contact-steps/s"
+echo "round  cores  LIGGGHTS-1core  hydem-1core  hydem/LIGGGHTS  per-contact | hand-off[ns]  L-1rank  L-2ranks  L-speed-up  h-1thr  h-2thr  h-speed-up"
 for r in $(seq 1 "$ROUNDS"); do
   cl=$(( (r + 1) % 2 )); ch=$(( r % 2 ))
   deck "$LSTEPS" "$tmp/sbs"
   (cd "$tmp/sbs" && taskset -c $cl liggghts -in in.bench > lig.log 2>&1) & pl=$!
-  taskset -c $ch "$HYDEM" bench --hydrates 0 --steps "$STEPS" --threads 1 > "$tmp/hyd_sbs.txt" & ph=$!
+  taskset -c $ch "$HYDEM" bench --scene "$SCENE" --hydrates 0 --steps "$STEPS" --threads 1 > "$tmp/hyd_sbs.txt" & ph=$!
   wait $pl $ph
   l1=$(lig_rate "$tmp/sbs/lig.log"); h1=$(hyd_rate "$tmp/hyd_sbs.txt" 1)
+  lc=$(lig_contacts "$tmp/sbs/lig.log"); hc=$(hyd_contacts "$tmp/hyd_sbs.txt" 1)
   LSTEPS=$(awk -v s="$STEPS" -v l="$l1" -v h="$h1" 'BEGIN { printf "%d\n", s * l / h }')
   (cd "$tmp/seq" && liggghts -in in.bench > lig1.log 2>&1)
   (cd "$tmp/seq" && mpirun --allow-run-as-root -np 2 --bind-to core liggghts -in in.bench > lig2.log 2>&1)
-  "$HYDEM" bench --hydrates 0 --steps "$STEPS" --threads 1,2 > "$tmp/hyd_seq.txt"
+  "$HYDEM" bench --scene "$SCENE" --hydrates 0 --steps "$STEPS" --threads 1,2 > "$tmp/hyd_seq.txt"
   s1=$(lig_rate "$tmp/seq/lig1.log"); s2=$(lig_rate "$tmp/seq/lig2.log")
   t1=$(hyd_rate "$tmp/hyd_seq.txt" 1); t2=$(hyd_rate "$tmp/hyd_seq.txt" 2)
-  echo "$r $cl/$ch $l1 $h1 $s1 $s2 $t1 $t2 $(handoff "$tmp/hyd_seq.txt")" >> "$tmp/rows"
+  [ -n "$lc" ] && [ -n "$hc" ] || { echo "liggghts_side_by_side: no contact count in the logs" >&2; exit 1; }
+  echo "$r $cl/$ch $l1 $h1 $s1 $s2 $t1 $t2 $(handoff "$tmp/hyd_seq.txt") $lc $hc" >> "$tmp/rows"
   awk -v r="$r" -v c="L$cl/h$ch" -v l1="$l1" -v h1="$h1" -v s1="$s1" -v s2="$s2" -v t1="$t1" -v t2="$t2" \
-    -v ho="$(handoff "$tmp/hyd_seq.txt")" 'BEGIN {
-    printf "%5d  %5s  %14.4g  %11.4g  %14.3f | %12s  %7.4g  %8.4g  %10.2f  %6.4g  %6.4g  %10.2f\n",
-      r, c, l1, h1, h1 / l1, ho, s1, s2, s2 / s1, t1, t2, t2 / t1 }'
+    -v lc="$lc" -v hc="$hc" -v ho="$(handoff "$tmp/hyd_seq.txt")" 'BEGIN {
+    printf "%5d  %5s  %7.4g [%4d]  %6.4g [%4d]  %14.3f  %11.3f | %12s  %7.4g  %8.4g  %10.2f  %6.4g  %6.4g  %10.2f\n",
+      r, c, l1, lc, h1, hc, h1 / l1, (h1 * hc) / (l1 * lc), ho, s1, s2, s2 / s1, t1, t2, t2 / t1 }'
 done
 /usr/bin/python3 - "$tmp/rows" "$STEPS" <<'PY'
 import statistics as st, sys
 rows = [l.split() for l in open(sys.argv[1])]
 col = lambda k: [float(r[k]) for r in rows]
 l1, h1, s1, s2, t1, t2 = (col(k) for k in range(2, 8))
+lc, hc = col(9), col(10)
 gm = st.geometric_mean([h / l for h, l in zip(h1, l1)])
+per_contact = [(h * b) / (l * a) for h, l, a, b in zip(h1, l1, lc, hc)]
 print(f"\nscene (a), 1,300 particles, {sys.argv[2]} timed steps per hydem run; medians over {len(rows)} rounds [M particle-steps/s]")
 print(f"one core each, side by side: LIGGGHTS {st.median(l1)/1e6:.2f}, hydem {st.median(h1)/1e6:.2f}; "
       f"hydem / LIGGGHTS geometric mean {gm:.3f} (rounds {min(h/l for h, l in zip(h1, l1)):.3f}-{max(h/l for h, l in zip(h1, l1)):.3f})")
+print(f"mean contacts behind those rates: LIGGGHTS {st.median(lc):.0f}, hydem {st.median(hc):.0f} (medians); "
+      f"per contact-step hydem / LIGGGHTS geometric mean {st.geometric_mean(per_contact):.3f} "
+      f"(rounds {min(per_contact):.3f}-{max(per_contact):.3f})")
 print(f"back to back: LIGGGHTS 1 rank {st.median(s1)/1e6:.2f}, 2 ranks {st.median(s2)/1e6:.2f} "
       f"(speed-up median {st.median([b/a for a, b in zip(s1, s2)]):.2f}); "
       f"hydem 1 thread {st.median(t1)/1e6:.2f}, 2 threads {st.median(t2)/1e6:.2f} "

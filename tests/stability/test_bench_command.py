@@ -73,11 +73,26 @@ def test_bench_rejects_a_bad_override_by_key():
     assert "effects.coulomb_friction.spring_frame" in r.stderr and "rotate, project" in r.stderr, r.stderr
 
 
+STRAIN_PATH = SCENES / "bench_strain_path.yaml"
+
+
+def write_deck(out, scene, dt, skin):
+    return subprocess.run([sys.executable, str(ROOT / "bench" / "liggghts_deck.py"), "--packing", str(PACKING),
+                           "--scene", str(scene), "--dt", repr(dt), "--skin", repr(skin), "--steps", "100",
+                           "--out", str(out)], capture_output=True, text=True)
+
+
+def test_liggghts_deck_refuses_a_servo_scene(tmp_path):
+    # LIGGGHTS 3.8 has no stress servo: a deck that left it out timed an unjamming packing.
+    r = write_deck(tmp_path, SCENE, 2e-8, 3e-5)
+    assert r.returncode != 0
+    assert "effects.servo_control" in r.stderr and str(SCENE) in r.stderr, r.stderr
+    assert not (tmp_path / "in.bench").exists()
+
+
 def test_liggghts_deck_carries_the_bench_scene(tmp_path):
     dt, skin = printed_step_and_skin(short_bench())
-    subprocess.run([sys.executable, str(ROOT / "bench" / "liggghts_deck.py"), "--packing", str(PACKING),
-                    "--scene", str(SCENE), "--dt", repr(dt), "--skin", repr(skin), "--steps", "100",
-                    "--out", str(tmp_path)], check=True)
+    assert write_deck(tmp_path, STRAIN_PATH, dt, skin).returncode == 0
     deck = (tmp_path / "in.bench").read_text()
     data = (tmp_path / "sand.data").read_text()
     mat, _ = sand_material()
@@ -92,3 +107,10 @@ def test_liggghts_deck_carries_the_bench_scene(tmp_path):
     assert float(re.search(r"^timestep (\S+)$", deck, re.M).group(1)) == approx(dt)
     assert float(re.search(r"^neighbor (\S+) bin$", deck, re.M).group(1)) == approx(skin)
     assert "pair_style gran model hertz tangential history" in deck
+    # The scene's strain path, as true strain rates with affine remapping, and the contact
+    # count the side-by-side script reads.
+    grad = yaml.safe_load(STRAIN_PATH.read_text())["effects"]["cell_deformation"]["velocity_gradient"]
+    m = re.search(r"^fix def all deform 1 x trate (\S+) y trate (\S+) z trate (\S+) remap x$", deck, re.M)
+    assert m, deck
+    assert [float(v) for v in m.groups()] == [float(grad[a][a]) for a in range(3)]
+    assert "thermo_style custom step atoms c_contact_sum" in deck

@@ -71,6 +71,11 @@ struct World {
 
   // The stress sum the contact kernel formed this step, for the stress servo.
   KernelStress kernel_stress;
+
+  // Per unit of parallel::particle_unit particles: 1 when more than an eighth of the
+  // unit's incident entries touched at the last gather, which then sums them without
+  // branches (gather_pair_forces). Chooses a loop, never a result.
+  std::vector<std::uint8_t> gather_dense;
 };
 
 // Fills mass from radius and material density, and inverse inertial mass with the

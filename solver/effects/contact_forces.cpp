@@ -1,6 +1,7 @@
 #include "effects/contact_forces.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "core/clumps.hpp"
@@ -47,17 +48,25 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
       PairStressSum* const stress = Stress ? &ks.blocks[blk] : nullptr;
       if constexpr (Stress) *stress = PairStressSum{};
       const std::size_t q_end = std::min(n_pairs, (blk + 1) * block);
+      // Pass 1 sorts the block's pairs into touching and apart: a branch on that in the
+      // contact law's loop mispredicts about every other pair in a dense packing. The
+      // touching ones keep their ascending order (so the stress sums add in the same
+      // order) and their branch vector, formed once.
+      std::array<Index, block> touching_q;
+      std::array<Vec3, block> touching_d;
+      std::size_t n_touching = 0;
       for (std::size_t q = blk * block; q < q_end; ++q) {
         const Index i = c.i[q], j = c.j[q];
         const Vec3 d = p.x[j] + H * c.shift[q].cast<double>() - p.x[i];
-        const double ri = p.radius[i], rj = p.radius[j];
-        const double sum_r = ri + rj;
-        const double dist2 = d.squaredNorm();
-        if (dist2 >= sum_r * sum_r) {
-          // Slots of separated pairs are already zero unless they touched last step:
-          // skipping the writes keeps the kernel's memory traffic for listed-but-apart
-          // pairs (most pairs in hydrate scenes) to reads only.
-          if (c.fn[q] == 0) continue;
+        const double sum_r = p.radius[i] + p.radius[j];
+        const bool apart = d.squaredNorm() >= sum_r * sum_r;  // NaN counts as touching, for the guards
+        touching_q[n_touching] = Index(q);
+        touching_d[n_touching] = d;
+        n_touching += !apart;
+        // Slots of separated pairs are already zero unless they touched last step:
+        // skipping the writes keeps the kernel's memory traffic for listed-but-apart
+        // pairs (most pairs in hydrate scenes) to reads only. Rare, so predicted.
+        if (apart & (c.fn[q] != 0)) {
           if constexpr (Friction)
             if (spring && c.kn[q] > 0)  // the opening contact drops its spring energy
               spring[q] = -0.5 * c.ft[q].squaredNorm() * table[p.material[i] * n_mat + p.material[j]].e_star /
@@ -74,8 +83,15 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
             c.torque_i[q].setZero();
             c.torque_j[q].setZero();
           }
-          continue;
         }
+      }
+      for (std::size_t k = 0; k < n_touching; ++k) {
+        const std::size_t q = touching_q[k];
+        const Index i = c.i[q], j = c.j[q];
+        const Vec3 d = touching_d[k];
+        const double ri = p.radius[i], rj = p.radius[j];
+        const double sum_r = ri + rj;
+        const double dist2 = d.squaredNorm();
         // Branch vectors are read only where fn > 0 (stress, fabric, guards): writing them
         // for separated pairs would double the kernel's memory traffic in hydrate scenes.
         c.branch[q] = d;

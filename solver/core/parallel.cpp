@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <memory>
+#include <vector>
 
 namespace hydem::parallel {
 namespace {
@@ -46,6 +47,33 @@ void for_particles(std::size_t n, const RangeFn& fn) {
   for_range(units, particle_grain / particle_unit, [&](std::size_t u0, std::size_t u1) {
     fn(u0 * particle_unit, std::min(n, u1 * particle_unit));
   });
+}
+
+void for_weighted_range(std::size_t n, const WeightFn& weight, const RangeFn& fn) {
+  if (n == 0) return;
+  const std::size_t runs = std::min<std::size_t>(static_cast<std::size_t>(threads()), n);
+  if (runs <= 1) {
+    fn(0, n);
+    return;
+  }
+  std::vector<std::uint64_t> prefix(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + weight(i) + 1;  // +1: no empty tail
+  std::vector<std::size_t> cut(runs + 1, n);
+  cut[0] = 0;
+  for (std::size_t r = 1; r < runs; ++r) {
+    const std::uint64_t target = prefix[n] * r / runs;
+    // First index whose run-up weight reaches the target, kept after the previous cut.
+    const auto it = std::lower_bound(prefix.begin(), prefix.end(), target);
+    cut[r] = std::max(cut[r - 1], static_cast<std::size_t>(it - prefix.begin()));
+    cut[r] = std::min(cut[r], n);
+  }
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, runs, 1),
+      [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t k = r.begin(); k < r.end(); ++k)
+          if (cut[k] < cut[k + 1]) fn(cut[k], cut[k + 1]);
+      },
+      tbb::static_partitioner());
 }
 
 }  // namespace hydem::parallel

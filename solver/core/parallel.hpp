@@ -5,6 +5,7 @@
 //  * reductions sum fixed-size blocks, then add the block sums in block order.
 #pragma once
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <vector>
 
@@ -24,6 +25,12 @@ void for_range(std::size_t n, std::size_t grain, const RangeFn& fn);
 // (and, by the static partitioner, the same threads), and a chunk can be named by
 // begin / particle_unit.
 void for_particles(std::size_t n, const RangeFn& fn);
+
+// Runs fn over [0, n) as one contiguous run per thread, the runs cut so that their summed
+// weight(i) is about equal: for loops whose cost per index varies (pair blocks with more
+// or fewer touching pairs). Like every loop here, the result must not depend on the cut.
+using WeightFn = std::function<std::uint64_t(std::size_t i)>;
+void for_weighted_range(std::size_t n, const WeightFn& weight, const RangeFn& fn);
 inline constexpr std::size_t particle_unit = 64;
 
 // Chunk sizes of per-particle and per-pair loops. Chunks are handed to threads by a

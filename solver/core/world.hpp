@@ -76,6 +76,11 @@ struct World {
   // unit's incident entries touched at the last gather, which then sums them without
   // branches (gather_pair_forces). Chooses a loop, never a result.
   std::vector<std::uint8_t> gather_dense;
+
+  // Touching pairs per kernel block (parallel::reduction_block pairs) at the last step:
+  // the kernel splits its blocks among the threads by the cost they imply. Chooses a
+  // split, never a result.
+  std::vector<std::uint32_t> block_touching;
 };
 
 // Fills mass from radius and material density, and inverse inertial mass with the

@@ -41,7 +41,16 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
   const std::size_t n_blocks = (n_pairs + block - 1) / block;
   KernelStress& ks = w.kernel_stress;
   if constexpr (Stress) ks.blocks.resize(n_blocks);
-  parallel::for_range(n_blocks, parallel::pair_grain / block, [&](std::size_t b0, std::size_t b1) {
+  // Blocks go to the threads in runs of about equal cost, estimated from each block's
+  // listed pairs and its touching pairs at the last step (the contact law costs several
+  // times the separation test; an even split by pairs left one thread 16 % more touching
+  // pairs on scene (a)). Any split gives the same bits.
+  std::vector<std::uint32_t>& touching_count = w.block_touching;
+  touching_count.resize(n_blocks, 0);
+  const auto cost = [&](std::size_t b) {
+    return std::uint64_t(std::min(n_pairs, (b + 1) * block) - b * block) + 4 * std::uint64_t(touching_count[b]);
+  };
+  parallel::for_weighted_range(n_blocks, cost, [&](std::size_t b0, std::size_t b1) {
     for (std::size_t blk = b0; blk < b1; ++blk) {
       // Summed in place: a 12-double accumulator held in registers across the pair loop
       // would crowd out the kernel's own values (measured slower).
@@ -85,6 +94,7 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
           }
         }
       }
+      if (touching_count[blk] != n_touching) touching_count[blk] = std::uint32_t(n_touching);
       for (std::size_t k = 0; k < n_touching; ++k) {
         const std::size_t q = touching_q[k];
         const Index i = c.i[q], j = c.j[q];

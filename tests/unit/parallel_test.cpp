@@ -1,7 +1,8 @@
 // The per-particle loop and the order-independent reduction over its chunks: chunks
 // start at multiples of particle_unit, cover every particle once, are the same for
 // every loop over the same n, and the reduction equals the serial max / first index for
-// any thread count.
+// any thread count. The weighted loop: one contiguous run per thread, covering every
+// index once, cut where the weights split evenly.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -82,6 +83,49 @@ TEST(ParallelParticles, ExactReductionEqualsTheSerialResultForAnyThreadCount) {
       EXPECT_EQ(first, serial_first) << "n " << n << " threads " << threads;
     }
   }
+  parallel::set_threads(0);
+}
+
+TEST(ParallelWeighted, OneContiguousRunPerThreadCoveringAllWithEvenWeight) {
+  // Blocks 0-9 light, 10-19 four times as heavy: an even split by count would give the
+  // second thread 80 % of the weight.
+  const std::size_t n = 20;
+  const auto weight = [](std::size_t i) { return std::uint64_t(i < 10 ? 100 : 400); };
+  for (int threads : {1, 2, 4}) {
+    parallel::set_threads(threads);
+    std::mutex m;
+    std::vector<std::pair<std::size_t, std::size_t>> runs;
+    parallel::for_weighted_range(n, weight, [&](std::size_t b, std::size_t e) {
+      std::lock_guard<std::mutex> lock(m);
+      runs.emplace_back(b, e);
+    });
+    std::sort(runs.begin(), runs.end());
+    ASSERT_FALSE(runs.empty());
+    EXPECT_LE(runs.size(), std::size_t(threads));
+    EXPECT_EQ(runs.front().first, 0u);
+    EXPECT_EQ(runs.back().second, n);
+    std::uint64_t heaviest = 0, total = 0;
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+      EXPECT_LT(runs[r].first, runs[r].second);
+      if (r > 0) {
+        EXPECT_EQ(runs[r].first, runs[r - 1].second) << "threads " << threads;
+      }
+      std::uint64_t w = 0;
+      for (std::size_t i = runs[r].first; i < runs[r].second; ++i) w += weight(i);
+      heaviest = std::max(heaviest, w);
+      total += w;
+    }
+    // Within one block (the largest, 400) of an even share.
+    EXPECT_LE(heaviest, total / threads + 400) << "threads " << threads;
+  }
+  parallel::set_threads(0);
+  // Fewer indices than threads: no empty run, every index once.
+  parallel::set_threads(4);
+  std::vector<int> seen(2, 0);
+  parallel::for_weighted_range(2, [](std::size_t) { return std::uint64_t(1); }, [&](std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) ++seen[i];
+  });
+  EXPECT_EQ(seen, (std::vector<int>{1, 1}));
   parallel::set_threads(0);
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/parallel.hpp"
 #include "core/world.hpp"
 
 namespace hydem {
@@ -29,21 +30,68 @@ void Pipeline::setup(World& w) {
   for (auto& s : stages_) s->setup(w);
 }
 
+void run_per_particle(Stage& s, World& w) {
+  s.prepare(w);
+  parallel::for_particles(w.particles.size(), [&](std::size_t b, std::size_t e) { s.run_particles(w, b, e); });
+}
+
+namespace {
+// A guard runs after the last stage of the force and of the integrate phase.
+bool guard_after(const std::vector<std::unique_ptr<Stage>>& stages, std::size_t k) {
+  const bool phase_end = k + 1 == stages.size() || stages[k + 1]->phase() != stages[k]->phase();
+  return phase_end && (stages[k]->phase() == Phase::force || stages[k]->phase() == Phase::integrate);
+}
+}  // namespace
+
+std::size_t Pipeline::run_fused(World& w, std::size_t k) {
+  using clock = std::chrono::steady_clock;
+  // The run: stage k and the per-particle stages after it, up to a guard.
+  std::size_t end = k + 1;
+  while (end < stages_.size() && stages_[end]->per_particle() && !(guards.enabled && guard_after(stages_, end - 1)))
+    ++end;
+  const auto t0 = clock::now();
+  for (std::size_t m = k; m < end; ++m) stages_[m]->prepare(w);
+  // Each stage's share of the region's wall time, from the time its chunks took (summed
+  // over chunks, so over threads): per-chunk slots, no shared accumulator.
+  const std::size_t n = w.particles.size();
+  const std::size_t stages = end - k;
+  fused_chunk_seconds_.assign((n / parallel::particle_unit + 1) * stages, 0.0);
+  parallel::for_particles(n, [&](std::size_t b, std::size_t e) {
+    double* const slot = &fused_chunk_seconds_[b / parallel::particle_unit * stages];
+    for (std::size_t m = k; m < end; ++m) {
+      const auto s0 = clock::now();
+      stages_[m]->run_particles(w, b, e);
+      slot[m - k] += std::chrono::duration<double>(clock::now() - s0).count();
+    }
+  });
+  const double wall = std::chrono::duration<double>(clock::now() - t0).count();
+  std::vector<double> busy(stages, 0.0);
+  for (std::size_t c = 0; c < fused_chunk_seconds_.size(); ++c) busy[c % stages] += fused_chunk_seconds_[c];
+  double total = 0;
+  for (double s : busy) total += s;
+  for (std::size_t m = k; m < end; ++m) seconds_[m] += total > 0 ? wall * busy[m - k] / total : wall / double(stages);
+  return end;
+}
+
 void Pipeline::step(World& w) {
   using clock = std::chrono::steady_clock;
-  for (std::size_t k = 0; k < stages_.size(); ++k) {
-    const auto t0 = clock::now();
-    stages_[k]->run(w);
-    seconds_[k] += std::chrono::duration<double>(clock::now() - t0).count();
+  for (std::size_t k = 0; k < stages_.size();) {
+    std::size_t next = k + 1;
+    if (fuse_per_particle && stages_[k]->per_particle()) {
+      next = run_fused(w, k);
+    } else {
+      const auto t0 = clock::now();
+      stages_[k]->run(w);
+      seconds_[k] += std::chrono::duration<double>(clock::now() - t0).count();
+    }
+    k = next;
     // Guards at the end of the force and integrate phases (cheap: one pass over particles).
-    if (!guards.enabled) continue;
-    const bool phase_end = k + 1 == stages_.size() || stages_[k + 1]->phase() != stages_[k]->phase();
-    if (!phase_end) continue;
-    if (stages_[k]->phase() == Phase::force) {
-      check_forces_finite(w, stages_[k]->name());
+    if (!guards.enabled || !guard_after(stages_, k - 1)) continue;
+    if (stages_[k - 1]->phase() == Phase::force) {
+      check_forces_finite(w, stages_[k - 1]->name());
       if (guards.every > 0 && w.step % static_cast<std::uint64_t>(guards.every) == 0) check_overlaps(w, guards, deepest_seen);
-    } else if (stages_[k]->phase() == Phase::integrate) {
-      check_motion_finite(w, stages_[k]->name());
+    } else {
+      check_motion_finite(w, stages_[k - 1]->name());
     }
   }
   w.time += w.dt;

@@ -1,6 +1,7 @@
 // A stage is one piece of physics run once per step in a fixed phase order. The
 // registry creates only the stages a scene declares.
 #pragma once
+#include <cstddef>
 #include <string>
 
 namespace hydem {
@@ -19,6 +20,20 @@ class Stage {
   // Called once after the world is assembled (and again after a resume).
   virtual void setup(World&) {}
   virtual void run(World& w) = 0;
+
+  // A per-particle stage does, for each particle k, work that reads and writes only
+  // particle k's entries (plus state no stage of the step writes): then consecutive
+  // per-particle stages give the same bits whether each runs over all particles in turn
+  // or all of them run chunk by chunk, and the pipeline runs them in one parallel region
+  // (one fork-join instead of one each: measured +5 % at 2 threads on bench scene (a)).
+  // run() must equal prepare() followed by run_particles() over all particles.
+  virtual bool per_particle() const { return false; }
+  // The serial part before the particles (sizing arrays, reading settings).
+  virtual void prepare(World&) {}
+  virtual void run_particles(World&, std::size_t /*begin*/, std::size_t /*end*/) {}
 };
+
+// run() of a per-particle stage: prepare, then its particles in parallel chunks.
+void run_per_particle(Stage& s, World& w);
 
 }  // namespace hydem

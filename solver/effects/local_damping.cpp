@@ -16,37 +16,34 @@ inline void damp(Vec3& f, const Vec3& v, double c) {
 
 void LocalDamping::setup(World& w) { w.local_damping = c_; }
 
-void LocalDamping::run(World& w) {
+void LocalDamping::prepare(World& w) {
+  // The energy ledger books the damping force and torque of each particle. Zeroed once:
+  // clump members are never written, every other entry every step.
+  if (!w.ledger.active) return;
+  const Particles& p = w.particles;
+  if (w.ledger.damping_force.size() != p.size()) w.ledger.damping_force.assign(p.size(), Vec3::Zero());
+  if (w.rotation && w.ledger.damping_torque.size() != p.size()) w.ledger.damping_torque.assign(p.size(), Vec3::Zero());
+}
+
+void LocalDamping::run_particles(World& w, std::size_t b, std::size_t e) {
   Particles& p = w.particles;
   const bool rot = w.rotation;
   const double c = c_;
   // Clump members are damped as one rigid body by the clumps effect, after gathering.
   const std::int32_t* body = w.has_clumps() ? w.clump_of.data() : nullptr;
-  // The energy ledger books the damping force and torque of each particle.
-  Vec3* df = nullptr;
-  Vec3* dtq = nullptr;
-  // Zeroed once: clump members are never written, every other entry every step.
-  if (w.ledger.active) {
-    if (w.ledger.damping_force.size() != p.size()) w.ledger.damping_force.assign(p.size(), Vec3::Zero());
-    df = w.ledger.damping_force.data();
+  Vec3* const df = w.ledger.active ? w.ledger.damping_force.data() : nullptr;
+  Vec3* const dtq = w.ledger.active && rot ? w.ledger.damping_torque.data() : nullptr;
+  for (std::size_t k = b; k < e; ++k) {
+    if (body && body[k] >= 0) continue;
+    const Vec3 f0 = p.f[k];
+    damp(p.f[k], p.v[k], c);
+    if (df) df[k] = p.f[k] - f0;
     if (rot) {
-      if (w.ledger.damping_torque.size() != p.size()) w.ledger.damping_torque.assign(p.size(), Vec3::Zero());
-      dtq = w.ledger.damping_torque.data();
+      const Vec3 t0 = p.torque[k];
+      damp(p.torque[k], p.omega[k], c);
+      if (dtq) dtq[k] = p.torque[k] - t0;
     }
   }
-  parallel::for_particles(p.size(), [&](std::size_t b, std::size_t e) {
-    for (std::size_t k = b; k < e; ++k) {
-      if (body && body[k] >= 0) continue;
-      const Vec3 f0 = p.f[k];
-      damp(p.f[k], p.v[k], c);
-      if (df) df[k] = p.f[k] - f0;
-      if (rot) {
-        const Vec3 t0 = p.torque[k];
-        damp(p.torque[k], p.omega[k], c);
-        if (dtq) dtq[k] = p.torque[k] - t0;
-      }
-    }
-  });
 }
 
 }  // namespace hydem

@@ -5,14 +5,12 @@
 
 namespace hydem {
 
-void Rotation::run(World& w) {
+void Rotation::run_particles(World& w, std::size_t b, std::size_t e) {
   Particles& p = w.particles;
   const double dt = w.dt;
   const std::int32_t* body = w.has_clumps() ? w.clump_of.data() : nullptr;  // members spin with their clump
-  parallel::for_particles(p.size(), [&](std::size_t b, std::size_t e) {
-    for (std::size_t k = b; k < e; ++k)
-      if (!body || body[k] < 0) p.omega[k] += (dt * p.inv_inertia[k]) * p.torque[k];
-  });
+  for (std::size_t k = b; k < e; ++k)
+    if (!body || body[k] < 0) p.omega[k] += (dt * p.inv_inertia[k]) * p.torque[k];
 }
 
 }  // namespace hydem

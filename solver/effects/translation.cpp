@@ -5,17 +5,15 @@
 
 namespace hydem {
 
-void Translation::run(World& w) {
+void Translation::run_particles(World& w, std::size_t b, std::size_t e) {
   Particles& p = w.particles;
   const double dt = w.dt;
   const std::int32_t* body = w.has_clumps() ? w.clump_of.data() : nullptr;  // members move with their clump
-  parallel::for_particles(p.size(), [&](std::size_t b, std::size_t e) {
-    for (std::size_t k = b; k < e; ++k) {
-      if (body && body[k] >= 0) continue;
-      p.v[k] += (dt * p.inv_mass[k]) * p.f[k];
-      p.x[k] += dt * p.v[k];
-    }
-  });
+  for (std::size_t k = b; k < e; ++k) {
+    if (body && body[k] >= 0) continue;
+    p.v[k] += (dt * p.inv_mass[k]) * p.f[k];
+    p.x[k] += dt * p.v[k];
+  }
 }
 
 }  // namespace hydem

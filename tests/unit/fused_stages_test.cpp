@@ -1,0 +1,48 @@
+// Consecutive per-particle stages (local damping, translation, rotation) run chunk by
+// chunk in one parallel region: the state must be bit-identical to running each stage
+// over all particles in turn, at 1 and 2 threads, through rebuilds and wrapping, and the
+// fused stages keep their own timers.
+#include <gtest/gtest.h>
+
+#include "core/parallel.hpp"
+#include "support/random_gas.hpp"
+
+namespace hydem {
+namespace {
+
+TEST(FusedStages, SameBitsAsOneStageAtATime) {
+  for (int threads : {1, 2}) {
+    parallel::set_threads(threads);
+    Simulation fused = test::make_sim(test::random_gas(2000, 0.4, 21), test::gas_scene());
+    Simulation apart = test::make_sim(test::random_gas(2000, 0.4, 21), test::gas_scene());
+    apart.pipeline.fuse_per_particle = false;
+    ASSERT_TRUE(fused.pipeline.find("local_damping")->per_particle());
+    fused.run_steps(300);
+    apart.run_steps(300);
+    const Particles& a = fused.world.particles;
+    const Particles& b = apart.world.particles;
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t k = 0; k < a.size(); ++k)
+      for (int c = 0; c < 3; ++c) {
+        ASSERT_EQ(a.x[k][c], b.x[k][c]) << "particle " << k << " threads " << threads;
+        ASSERT_EQ(a.v[k][c], b.v[k][c]) << "particle " << k << " threads " << threads;
+        ASSERT_EQ(a.omega[k][c], b.omega[k][c]) << "particle " << k << " threads " << threads;
+        ASSERT_EQ(a.f[k][c], b.f[k][c]) << "particle " << k << " threads " << threads;
+      }
+    // Every fused stage is timed, and moved the gas (not a no-op).
+    const auto names = fused.pipeline.stage_names();
+    const auto& seconds = fused.pipeline.stage_seconds();
+    for (std::size_t s = 0; s < names.size(); ++s) {
+      if (names[s] == "local_damping" || names[s] == "translation" || names[s] == "rotation") {
+        EXPECT_GT(seconds[s], 0.0) << names[s];
+      }
+    }
+    double spin = 0;
+    for (std::size_t k = 0; k < a.size(); ++k) spin += a.omega[k].squaredNorm();
+    EXPECT_GT(spin, 0.0);
+  }
+  parallel::set_threads(0);
+}
+
+}  // namespace
+}  // namespace hydem

@@ -51,25 +51,32 @@ std::size_t Pipeline::run_fused(World& w, std::size_t k) {
     ++end;
   const auto t0 = clock::now();
   for (std::size_t m = k; m < end; ++m) stages_[m]->prepare(w);
-  // Each stage's share of the region's wall time, from the time its chunks took (summed
-  // over chunks, so over threads): per-chunk slots, no shared accumulator.
+  // Unit by unit (64 particles: a unit's arrays stay in L1 from one stage to the next;
+  // whole 512-particle chunks per stage made the 24,300-sphere bench scene 3 % slower).
+  // Each stage's share of the region's wall time is read off the first unit alone, so
+  // that timing costs a few clock reads per step, not a few per unit.
+  std::fill(fused_share_.begin(), fused_share_.end(), 0.0);
+  fused_share_.resize(end - k, 0.0);
   const std::size_t n = w.particles.size();
-  const std::size_t stages = end - k;
-  fused_chunk_seconds_.assign((n / parallel::particle_unit + 1) * stages, 0.0);
   parallel::for_particles(n, [&](std::size_t b, std::size_t e) {
-    double* const slot = &fused_chunk_seconds_[b / parallel::particle_unit * stages];
-    for (std::size_t m = k; m < end; ++m) {
-      const auto s0 = clock::now();
-      stages_[m]->run_particles(w, b, e);
-      slot[m - k] += std::chrono::duration<double>(clock::now() - s0).count();
+    for (std::size_t u0 = b; u0 < e; u0 += parallel::particle_unit) {
+      const std::size_t u1 = std::min(e, u0 + parallel::particle_unit);
+      for (std::size_t m = k; m < end; ++m) {
+        if (u0 != 0) {
+          stages_[m]->run_particles(w, u0, u1);
+          continue;
+        }
+        const auto s0 = clock::now();
+        stages_[m]->run_particles(w, u0, u1);
+        fused_share_[m - k] = std::chrono::duration<double>(clock::now() - s0).count();
+      }
     }
   });
   const double wall = std::chrono::duration<double>(clock::now() - t0).count();
-  std::vector<double> busy(stages, 0.0);
-  for (std::size_t c = 0; c < fused_chunk_seconds_.size(); ++c) busy[c % stages] += fused_chunk_seconds_[c];
   double total = 0;
-  for (double s : busy) total += s;
-  for (std::size_t m = k; m < end; ++m) seconds_[m] += total > 0 ? wall * busy[m - k] / total : wall / double(stages);
+  for (double s : fused_share_) total += s;
+  for (std::size_t m = k; m < end; ++m)
+    seconds_[m] += total > 0 ? wall * fused_share_[m - k] / total : wall / double(end - k);
   return end;
 }
 

@@ -43,7 +43,7 @@ class Pipeline {
 
   std::vector<std::unique_ptr<Stage>> stages_;
   std::vector<double> seconds_;
-  std::vector<double> fused_chunk_seconds_;  // per particle chunk and fused stage
+  std::vector<double> fused_share_;  // per fused stage: its time on the first unit
   std::vector<std::string> setup_effects_;
 };
 

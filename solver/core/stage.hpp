@@ -25,7 +25,8 @@ class Stage {
   // particle k's entries (plus state no stage of the step writes): then consecutive
   // per-particle stages give the same bits whether each runs over all particles in turn
   // or all of them run chunk by chunk, and the pipeline runs them in one parallel region
-  // (one fork-join instead of one each: measured +5 % at 2 threads on bench scene (a)).
+  // (one fork-join instead of one each, and a unit's arrays stay in cache from one stage to
+  // the next: bench (a) +2-9 % and (b) +6-7 % at 2 threads).
   // run() must equal prepare() followed by run_particles() over all particles.
   virtual bool per_particle() const { return false; }
   // The serial part before the particles (sizing arrays, reading settings).

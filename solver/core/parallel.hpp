@@ -26,11 +26,16 @@ void for_range(std::size_t n, std::size_t grain, const RangeFn& fn);
 // begin / particle_unit.
 void for_particles(std::size_t n, const RangeFn& fn);
 
+// Runs fn on each unit [u, min(n, u + particle_unit)) of the chunks of for_particles, a
+// chunk's units in ascending order on that chunk's thread.
+void for_particle_units(std::size_t n, const RangeFn& fn);
+
 // Runs fn over [0, n) as one contiguous run per thread, the runs cut so that their summed
 // weight(i) is about equal: for loops whose cost per index varies (pair blocks with more
 // or fewer touching pairs). Like every loop here, the result must not depend on the cut.
 using WeightFn = std::function<std::uint64_t(std::size_t i)>;
 void for_weighted_range(std::size_t n, const WeightFn& weight, const RangeFn& fn);
+
 inline constexpr std::size_t particle_unit = 64;
 
 // Chunk sizes of per-particle and per-pair loops. Chunks are handed to threads by a

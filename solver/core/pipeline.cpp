@@ -22,17 +22,13 @@ void Pipeline::add(std::unique_ptr<Stage> s) {
   // Stable insertion by phase: registry order is kept within a phase.
   auto pos = std::upper_bound(stages_.begin(), stages_.end(), s->phase(),
                               [](Phase ph, const std::unique_ptr<Stage>& st) { return ph < st->phase(); });
+  particle_stages_.insert(particle_stages_.begin() + (pos - stages_.begin()), dynamic_cast<ParticleStage*>(s.get()));
   stages_.insert(pos, std::move(s));
   seconds_.assign(stages_.size(), 0.0);
 }
 
 void Pipeline::setup(World& w) {
   for (auto& s : stages_) s->setup(w);
-}
-
-void run_per_particle(Stage& s, World& w) {
-  s.prepare(w);
-  parallel::for_particles(w.particles.size(), [&](std::size_t b, std::size_t e) { s.run_particles(w, b, e); });
 }
 
 namespace {
@@ -47,29 +43,24 @@ std::size_t Pipeline::run_fused(World& w, std::size_t k) {
   using clock = std::chrono::steady_clock;
   // The run: stage k and the per-particle stages after it, up to a guard.
   std::size_t end = k + 1;
-  while (end < stages_.size() && stages_[end]->per_particle() && !(guards.enabled && guard_after(stages_, end - 1)))
+  while (end < stages_.size() && particle_stages_[end] && !(guards.enabled && guard_after(stages_, end - 1)))
     ++end;
   const auto t0 = clock::now();
-  for (std::size_t m = k; m < end; ++m) stages_[m]->prepare(w);
+  for (std::size_t m = k; m < end; ++m) particle_stages_[m]->prepare(w);
   // Unit by unit (64 particles: a unit's arrays stay in L1 from one stage to the next;
   // whole 512-particle chunks per stage made the 24,300-sphere bench scene 3 % slower).
   // Each stage's share of the region's wall time is read off the first unit alone, so
   // that timing costs a few clock reads per step, not a few per unit.
-  std::fill(fused_share_.begin(), fused_share_.end(), 0.0);
-  fused_share_.resize(end - k, 0.0);
-  const std::size_t n = w.particles.size();
-  parallel::for_particles(n, [&](std::size_t b, std::size_t e) {
-    for (std::size_t u0 = b; u0 < e; u0 += parallel::particle_unit) {
-      const std::size_t u1 = std::min(e, u0 + parallel::particle_unit);
-      for (std::size_t m = k; m < end; ++m) {
-        if (u0 != 0) {
-          stages_[m]->run_particles(w, u0, u1);
-          continue;
-        }
-        const auto s0 = clock::now();
-        stages_[m]->run_particles(w, u0, u1);
-        fused_share_[m - k] = std::chrono::duration<double>(clock::now() - s0).count();
+  fused_share_.assign(end - k, 0.0);
+  parallel::for_particle_units(w.particles.size(), [&](std::size_t u0, std::size_t u1) {
+    for (std::size_t m = k; m < end; ++m) {
+      if (u0 != 0) {
+        particle_stages_[m]->run_particles(w, u0, u1);
+        continue;
       }
+      const auto s0 = clock::now();
+      particle_stages_[m]->run_particles(w, u0, u1);
+      fused_share_[m - k] = std::chrono::duration<double>(clock::now() - s0).count();
     }
   });
   const double wall = std::chrono::duration<double>(clock::now() - t0).count();
@@ -84,7 +75,7 @@ void Pipeline::step(World& w) {
   using clock = std::chrono::steady_clock;
   for (std::size_t k = 0; k < stages_.size();) {
     std::size_t next = k + 1;
-    if (fuse_per_particle && stages_[k]->per_particle()) {
+    if (fuse_per_particle && particle_stages_[k]) {
       next = run_fused(w, k);
     } else {
       const auto t0 = clock::now();

@@ -30,18 +30,19 @@ class Pipeline {
   void reset_timers();
 
   GuardSettings guards;
-  // Run consecutive per-particle stages in one parallel region (Stage::per_particle).
+  // Run consecutive particle stages in one parallel region (ParticleStage).
   // Off only to compare against (tests, timing): the bits are the same either way.
   bool fuse_per_particle = true;
   // Deepest overlap met by the watchdog's checks since this pipeline was built.
   DeepestOverlap deepest_seen;
 
  private:
-  // Runs stage k and the per-particle stages that follow it without a guard between
-  // them in one parallel region (Stage::per_particle); returns the index after them.
+  // Runs particle stage k and the particle stages that follow it without a guard between
+  // them in one parallel region; returns the index after them.
   std::size_t run_fused(World& w, std::size_t k);
 
   std::vector<std::unique_ptr<Stage>> stages_;
+  std::vector<ParticleStage*> particle_stages_;  // per stage: itself if a ParticleStage
   std::vector<double> seconds_;
   std::vector<double> fused_share_;  // per fused stage: its time on the first unit
   std::vector<std::string> setup_effects_;

@@ -20,21 +20,20 @@ class Stage {
   // Called once after the world is assembled (and again after a resume).
   virtual void setup(World&) {}
   virtual void run(World& w) = 0;
-
-  // A per-particle stage does, for each particle k, work that reads and writes only
-  // particle k's entries (plus state no stage of the step writes): then consecutive
-  // per-particle stages give the same bits whether each runs over all particles in turn
-  // or all of them run chunk by chunk, and the pipeline runs them in one parallel region
-  // (one fork-join instead of one each, and a unit's arrays stay in cache from one stage to
-  // the next: bench (a) +2-9 % and (b) +6-7 % at 2 threads).
-  // run() must equal prepare() followed by run_particles() over all particles.
-  virtual bool per_particle() const { return false; }
-  // The serial part before the particles (sizing arrays, reading settings).
-  virtual void prepare(World&) {}
-  virtual void run_particles(World&, std::size_t /*begin*/, std::size_t /*end*/) {}
 };
 
-// run() of a per-particle stage: prepare, then its particles in parallel chunks.
-void run_per_particle(Stage& s, World& w);
+// A stage whose work for particle k reads and writes only particle k's entries (plus state
+// no stage of the step writes). Consecutive particle stages then give the same bits
+// whether each runs over all particles in turn or all of them run unit by unit, and the
+// pipeline runs them in one parallel region (one fork-join instead of one each, and a
+// unit's arrays stay in cache from one stage to the next: bench (a) +2-9 % and (b)
+// +6-7 % at 2 threads). Alone, run() is prepare() then run_particles() in parallel chunks.
+class ParticleStage : public Stage {
+ public:
+  void run(World& w) final;
+  // The serial part before the particles (sizing arrays).
+  virtual void prepare(World&) {}
+  virtual void run_particles(World& w, std::size_t begin, std::size_t end) = 0;
+};
 
 }  // namespace hydem

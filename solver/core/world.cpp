@@ -1,6 +1,5 @@
 #include "core/world.hpp"
 
-#include <algorithm>
 #include <numbers>
 
 #include "core/parallel.hpp"
@@ -85,23 +84,19 @@ IncidentSum sum_without_branches(const Pairs& c, Index s0, Index s1) {
 }
 
 template <bool Torques>
-void gather_units(Particles& p, const Pairs& c, std::vector<std::uint8_t>& dense, bool one_thread, std::size_t b,
-                  std::size_t e) {
-  for (std::size_t u0 = b; u0 < e; u0 += parallel::particle_unit) {
-    const std::size_t u1 = std::min(e, u0 + parallel::particle_unit);
-    std::uint8_t& unit_dense = dense[u0 / parallel::particle_unit];
-    std::size_t touching = 0;
-    for (std::size_t k = u0; k < u1; ++k) {
-      const IncidentSum r = unit_dense ? sum_without_branches<Torques>(c, c.offset[k], c.offset[k + 1])
-                                       : sum_with_branches<Torques>(c, c.offset[k], c.offset[k + 1]);
-      touching += r.touching;
-      p.f[k] = r.f;
-      if constexpr (Torques) p.torque[k] = r.t;
-    }
-    // Written only on a change: the flags of both threads' units share cache lines.
-    const std::uint8_t now_dense = one_thread && 8 * touching > std::size_t(c.offset[u1] - c.offset[u0]);
-    if (unit_dense != now_dense) unit_dense = now_dense;
+void gather_unit(Particles& p, const Pairs& c, std::uint8_t& unit_dense, bool one_thread, std::size_t u0,
+                 std::size_t u1) {
+  std::size_t touching = 0;
+  for (std::size_t k = u0; k < u1; ++k) {
+    const IncidentSum r = unit_dense ? sum_without_branches<Torques>(c, c.offset[k], c.offset[k + 1])
+                                     : sum_with_branches<Torques>(c, c.offset[k], c.offset[k + 1]);
+    touching += r.touching;
+    p.f[k] = r.f;
+    if constexpr (Torques) p.torque[k] = r.t;
   }
+  // Written only on a change: the flags of both threads' units share cache lines.
+  const std::uint8_t now_dense = one_thread && 8 * touching > std::size_t(c.offset[u1] - c.offset[u0]);
+  if (unit_dense != now_dense) unit_dense = now_dense;
 }
 
 }  // namespace
@@ -111,14 +106,15 @@ void gather_pair_forces(World& w) {
   const Pairs& c = w.pairs;
   const bool torques = w.rotation && !c.torque_i.empty();
   w.gather_dense.resize(p.size() / parallel::particle_unit + 1, 0);
-  // Units are whole chunks of for_particles, so each unit's flag has one writer. The
+  // Each unit runs on one thread, so each unit's flag has one writer. The
   // threshold (an eighth of the entries touching) was chosen, not tuned.
   const bool one_thread = parallel::threads() == 1;
-  parallel::for_particles(p.size(), [&](std::size_t b, std::size_t e) {
+  parallel::for_particle_units(p.size(), [&](std::size_t u0, std::size_t u1) {
+    std::uint8_t& unit_dense = w.gather_dense[u0 / parallel::particle_unit];
     if (torques)
-      gather_units<true>(p, c, w.gather_dense, one_thread, b, e);
+      gather_unit<true>(p, c, unit_dense, one_thread, u0, u1);
     else
-      gather_units<false>(p, c, w.gather_dense, one_thread, b, e);
+      gather_unit<false>(p, c, unit_dense, one_thread, u0, u1);
   });
 }
 

@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "core/parallel.hpp"
 #include "core/world.hpp"
 
 namespace hydem {

@@ -6,14 +6,12 @@
 
 namespace hydem {
 
-class LocalDamping final : public Stage {
+class LocalDamping final : public ParticleStage {
  public:
   explicit LocalDamping(double coefficient) : c_(coefficient) {}
   std::string name() const override { return "local_damping"; }
   Phase phase() const override { return Phase::post_force; }
   void setup(World& w) override;
-  void run(World& w) override { run_per_particle(*this, w); }
-  bool per_particle() const override { return true; }
   void prepare(World& w) override;
   void run_particles(World& w, std::size_t begin, std::size_t end) override;
   double coefficient() const { return c_; }

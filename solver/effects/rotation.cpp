@@ -1,6 +1,5 @@
 #include "effects/rotation.hpp"
 
-#include "core/parallel.hpp"
 #include "core/world.hpp"
 
 namespace hydem {

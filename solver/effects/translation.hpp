@@ -4,12 +4,10 @@
 
 namespace hydem {
 
-class Translation final : public Stage {
+class Translation final : public ParticleStage {
  public:
   std::string name() const override { return "translation"; }
   Phase phase() const override { return Phase::integrate; }
-  void run(World& w) override { run_per_particle(*this, w); }
-  bool per_particle() const override { return true; }
   void run_particles(World& w, std::size_t begin, std::size_t end) override;
 };
 

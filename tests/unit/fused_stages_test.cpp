@@ -16,7 +16,7 @@ TEST(FusedStages, SameBitsAsOneStageAtATime) {
     Simulation fused = test::make_sim(test::random_gas(2000, 0.4, 21), test::gas_scene());
     Simulation apart = test::make_sim(test::random_gas(2000, 0.4, 21), test::gas_scene());
     apart.pipeline.fuse_per_particle = false;
-    ASSERT_TRUE(fused.pipeline.find("local_damping")->per_particle());
+    ASSERT_NE(dynamic_cast<ParticleStage*>(fused.pipeline.find("local_damping")), nullptr);
     fused.run_steps(300);
     apart.run_steps(300);
     const Particles& a = fused.world.particles;

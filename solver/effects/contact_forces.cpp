@@ -42,9 +42,10 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
   KernelStress& ks = w.kernel_stress;
   if constexpr (Stress) ks.blocks.resize(n_blocks);
   // Blocks go to the threads in runs of about equal cost, estimated from each block's
-  // listed pairs and its touching pairs at the last step (the contact law costs several
-  // times the separation test; an even split by pairs left one thread 16 % more touching
-  // pairs on scene (a)). Any split gives the same bits.
+  // listed pairs and its touching pairs at the last step (an even split by pairs left one
+  // thread 16 % more touching pairs on scene (a)). The weight 4 was chosen; 8 and 16
+  // measured no better, and finer cuts than whole blocks were slower (bench/README.md).
+  // Any split gives the same bits.
   std::vector<std::uint32_t>& touching_count = w.block_touching;
   touching_count.resize(n_blocks, 0);
   const auto cost = [&](std::size_t b) {

@@ -25,8 +25,8 @@ def short_bench(*extra):
                  "--hydrates", 300, "--threads", "1,2", *extra).stdout
 
 
-def sand_material():
-    scene = yaml.safe_load(SCENE.read_text())
+def sand_material(path=SCENE):
+    scene = yaml.safe_load(path.read_text())
     mat = scene["materials"][scene["groups"]["sand"]["material"]]
     # float(): PyYAML reads YAML 1.1, where 3.0e10 (no sign in the exponent) is a string.
     return {k: float(v) for k, v in mat.items()}, scene
@@ -95,7 +95,7 @@ def test_liggghts_deck_carries_the_bench_scene(tmp_path):
     assert write_deck(tmp_path, STRAIN_PATH, dt, skin).returncode == 0
     deck = (tmp_path / "in.bench").read_text()
     data = (tmp_path / "sand.data").read_text()
-    mat, _ = sand_material()
+    mat, _ = sand_material(STRAIN_PATH)
     assert "1300 atoms" in data
     atoms = data.split("Atoms\n\n", 1)[1].splitlines()
     assert len(atoms) == 1300

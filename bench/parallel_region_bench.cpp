@@ -78,6 +78,13 @@ void Region(benchmark::State& st) {
   hydem::parallel::set_threads(0);
 }
 
+// An empty region of 1,300 particles: the fork-join alone.
+void EmptyRegion(benchmark::State& st) {
+  hydem::parallel::set_threads(static_cast<int>(st.range(0)));
+  for (auto _ : st) hydem::parallel::for_particles(1300, [](std::size_t b, std::size_t e) { benchmark::DoNotOptimize(b + e); });
+  hydem::parallel::set_threads(0);
+}
+
 void OwnerWriteRemoteRead(benchmark::State& st) {
   hydem::parallel::set_threads(static_cast<int>(st.range(1)));
   Data d(static_cast<std::size_t>(st.range(0)));
@@ -88,7 +95,8 @@ void OwnerWriteRemoteRead(benchmark::State& st) {
   hydem::parallel::set_threads(0);
 }
 
-BENCHMARK(Region)->ArgsProduct({{1300, 24300}, {1, 2}})->UseRealTime();
+BENCHMARK(Region)->ArgsProduct({{1300, 2600, 5200, 24300}, {1, 2}})->UseRealTime();
+BENCHMARK(EmptyRegion)->Arg(1)->Arg(2)->UseRealTime();
 BENCHMARK(OwnerWriteRemoteRead)->ArgsProduct({{1300, 24300}, {1, 2}})->UseRealTime();
 
 }  // namespace

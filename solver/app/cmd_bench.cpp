@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <iomanip>
 #include <sstream>
 
 #include "app/commands.hpp"
@@ -28,6 +29,7 @@ struct BenchResult {
   double contacts_per_s = 0;
   double mean_contacts = 0;
   std::vector<std::pair<std::string, double>> per_step_us;
+  std::vector<std::vector<double>> busy_us;  // per stage, per thread (with --thread-busy)
   std::uint64_t hash = 0;
   std::size_t particles = 0, pairs = 0;
   double dt = 0, skin = 0;  // the scene's resolved time step and neighbor skin [s, m]
@@ -51,8 +53,10 @@ long peak_rss_kib() {
   return u.ru_maxrss;
 }
 
-BenchResult measure(const World& start, const Scene& scene, int threads, std::uint64_t warmup, std::uint64_t steps) {
+BenchResult measure(const World& start, const Scene& scene, int threads, std::uint64_t warmup, std::uint64_t steps,
+                    bool thread_busy) {
   parallel::set_threads(threads);
+  parallel::set_part_timing(thread_busy);
   Simulation sim = Simulation::from_world(start, scene);
   sim.run_steps(warmup);
   sim.pipeline.reset_timers();
@@ -71,8 +75,13 @@ BenchResult measure(const World& start, const Scene& scene, int threads, std::ui
   r.particle_steps_per_s = double(r.particles) * double(steps) / secs;
   r.contacts_per_s = r.mean_contacts * double(steps) / secs;
   const auto names = sim.pipeline.stage_names();
-  for (std::size_t k = 0; k < names.size(); ++k)
+  for (std::size_t k = 0; k < names.size(); ++k) {
     r.per_step_us.emplace_back(names[k], 1e6 * sim.pipeline.stage_seconds()[k] / double(steps));
+    r.busy_us.push_back(sim.pipeline.stage_thread_busy_seconds()[k]);
+    for (double& b : r.busy_us.back()) b *= 1e6 / double(steps);
+  }
+  r.per_step_us.emplace_back("guards", 1e6 * sim.pipeline.guard_seconds() / double(steps));
+  parallel::set_part_timing(false);
   r.hash = state_hash(sim.world);
   r.dt = sim.world.dt;
   r.skin = sim.world.neighbors.skin;
@@ -102,6 +111,7 @@ std::function<int()> register_bench(CLI::App& app) {
   static double hydrate_radius = 2.0e-5;
   static std::vector<int> thread_list = {1, 2};
   static std::vector<std::string> overrides;
+  static bool thread_busy = false;
   cmd->add_option("--packing", packing, "text packing (x y z r)");
   cmd->add_option("--scene", scene_path, "scene with groups 'sand' and 'hydrate'");
   cmd->add_option("--steps", steps, "timed steps per measurement")->check(CLI::Range(1, 100000000));
@@ -110,6 +120,9 @@ std::function<int()> register_bench(CLI::App& app) {
   cmd->add_option("--hydrate-radius", hydrate_radius, "their radius [m]")->check(CLI::PositiveNumber);
   cmd->add_option("--threads", thread_list, "thread counts to measure")->delimiter(',');
   cmd->add_option("--seed", seed, "seed for the small spheres' positions");
+  cmd->add_flag("--thread-busy", thread_busy,
+                "also print each thread's busy time inside each stage's parallel regions (costs two clock reads per "
+                "thread and region)");
   cmd->add_option("--set", overrides, "scene override key.path=value (repeatable), e.g. to time an option");
   return [] {
     const Scene scene = load_scene(scene_path, overrides);
@@ -146,7 +159,7 @@ std::function<int()> register_bench(CLI::App& app) {
       std::uint64_t hash0 = 0;
       bool identical = true;
       for (int t : thread_list) {
-        const BenchResult r = measure(world, scene, t, warmup, steps);
+        const BenchResult r = measure(world, scene, t, warmup, steps, thread_busy);
         if (base == 0) {
           base = r.seconds;
           hash0 = r.hash;
@@ -158,6 +171,17 @@ std::function<int()> register_bench(CLI::App& app) {
         for (const auto& [n, us] : r.per_step_us) st << n << " " << static_cast<int>(us + 0.5) << "  ";
         std::printf("%8d %14.4g %14.4g %10.0f %12.3f %10.2f %s\n", t, r.particle_steps_per_s, r.contacts_per_s,
                     r.mean_contacts, r.seconds, base / r.seconds, st.str().c_str());
+        if (thread_busy && t > 1) {
+          // Wall time per stage against each thread's time inside its regions: the gap is
+          // waiting (imbalance, hand-offs) and the stage's serial part.
+          std::ostringstream bt;
+          for (std::size_t k = 0; k < r.busy_us.size(); ++k) {  // stages (guards: not split)
+            bt << r.per_step_us[k].first << " " << std::fixed << std::setprecision(1) << r.per_step_us[k].second << " [";
+            for (std::size_t m = 0; m < r.busy_us[k].size(); ++m) bt << (m ? " " : "") << r.busy_us[k][m];
+            bt << "]  ";
+          }
+          std::printf("%8s thread busy [us/step]: %s\n", "", bt.str().c_str());
+        }
         if (t == thread_list.front()) per_thread_ps.push_back(r.particle_steps_per_s / t);
       }
       // Printed so that another code can run the same scene with the same step (bench/liggghts_side_by_side.sh).

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
+#include <vector>
 
 #include "core/error.hpp"
 #include "core/parallel.hpp"
@@ -14,11 +16,34 @@ namespace {
 
 constexpr std::size_t none = std::numeric_limits<std::size_t>::max();
 
-template <class Bad>
-std::size_t first_bad(std::size_t n, Bad bad) {
+// True when every double of [d, d + m) is finite: x - x is +0 (all bits clear) for a
+// finite x and NaN for an infinite or NaN one, so the OR of those bit patterns is zero
+// exactly when all are finite. Without branches, and vectorised by the compiler (a loop of
+// per-element isfinite tests took 2.6 us for the 3,900 force components of scene (a)).
+bool all_finite(const double* d, std::size_t m) {
+  std::uint64_t bits = 0;
+  for (std::size_t k = 0; k < m; ++k) {
+    const double z = d[k] - d[k];
+    std::uint64_t u;
+    std::memcpy(&u, &z, sizeof u);
+    bits |= u;
+  }
+  return bits == 0;
+}
+
+bool all_finite(const std::vector<Vec3>& v, std::size_t b, std::size_t e) {
+  return all_finite(v.empty() ? nullptr : v[b].data(), 3 * (e - b));
+}
+
+// The lowest particle index in [0, n) for which bad(k) holds, or none. A chunk whose
+// arrays are all finite (every chunk of a healthy run) is cleared by one branch-free
+// sweep; only a chunk that fails it is searched particle by particle.
+template <class Clear, class Bad>
+std::size_t first_bad(std::size_t n, Clear clear, Bad bad) {
   return parallel::reduce_exact_over_particles(
       n, none,
       [&](std::size_t b, std::size_t e) {
+        if (clear(b, e)) return none;
         for (std::size_t k = b; k < e; ++k)
           if (bad(k)) return k;
         return none;
@@ -39,40 +64,47 @@ bool finite(const Vec3& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) &
 
 void check_forces_finite(const World& w, const std::string& stage) {
   const Particles& p = w.particles;
-  const std::size_t k = first_bad(p.size(), [&](std::size_t i) { return !finite(p.f[i]); });
+  const std::size_t k = first_bad(
+      p.size(), [&](std::size_t b, std::size_t e) { return all_finite(p.f, b, e); },
+      [&](std::size_t i) { return !finite(p.f[i]); });
   if (k != none) fail(w, stage, "particle " + std::to_string(k) + " has a non-finite force");
 }
 
 void check_motion_finite(const World& w, const std::string& stage) {
   const Particles& p = w.particles;
-  const std::size_t k = first_bad(p.size(), [&](std::size_t i) { return !finite(p.x[i]) || !finite(p.v[i]); });
+  const std::size_t k = first_bad(
+      p.size(), [&](std::size_t b, std::size_t e) { return all_finite(p.x, b, e) && all_finite(p.v, b, e); },
+      [&](std::size_t i) { return !finite(p.x[i]) || !finite(p.v[i]); });
   if (k != none) fail(w, stage, "particle " + std::to_string(k) + " has a non-finite position or velocity");
 }
 
 DeepestOverlap deepest_overlap(const World& w) {
   const Pairs& c = w.pairs;
   const Particles& p = w.particles;
-  struct Best {
-    double ratio;
-    std::size_t pair;
-  };
+  using Best = KernelOverlap::Block;
   // Larger ratio wins; on a tie the lower pair index, so the result is thread-invariant.
   const auto better = [](const Best& a, const Best& b) {
     return (b.ratio > a.ratio || (b.ratio == a.ratio && b.pair < a.pair)) ? b : a;
   };
-  const Best best = parallel::reduce(
-      c.size(), Best{0.0, none},
-      [&](std::size_t b, std::size_t e) {
-        Best acc{0.0, none};
-        for (std::size_t k = b; k < e; ++k) {
-          if (c.fn[k] <= 0) continue;
-          const double ri = p.radius[c.i[k]], rj = p.radius[c.j[k]];
-          const double ratio = (ri + rj - c.branch[k].norm()) / std::min(ri, rj);
-          if (ratio > acc.ratio) acc = Best{ratio, k};
-        }
-        return acc;
-      },
-      better);
+  const KernelOverlap& ko = w.kernel_overlap;
+  Best best;
+  if (ko.filled && ko.step == w.step && ko.pairs == c.size()) {
+    for (const Best& b : ko.blocks) best = better(best, b);
+  } else {
+    best = parallel::reduce(
+        c.size(), Best{},
+        [&](std::size_t b, std::size_t e) {
+          Best acc;
+          for (std::size_t k = b; k < e; ++k) {
+            if (c.fn[k] <= 0) continue;
+            const double ri = p.radius[c.i[k]], rj = p.radius[c.j[k]];
+            const double ratio = (ri + rj - c.branch[k].norm()) / std::min(ri, rj);
+            if (ratio > acc.ratio) acc = Best{ratio, k};
+          }
+          return acc;
+        },
+        better);
+  }
   DeepestOverlap d;
   if (best.pair == none) return d;
   d.ratio = best.ratio;

@@ -6,8 +6,11 @@
 // The first offending particle (lowest id), or the deepest pair (lowest pair index on a
 // tie), is reported, so the message is the same for any thread count.
 #pragma once
+#include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <string>
+#include <vector>
 
 namespace hydem {
 
@@ -26,6 +29,25 @@ struct DeepestOverlap {
   std::uint32_t i = 0, j = 0;
 };
 
+// The deepest overlap per kernel block (parallel::reduction_block pairs), formed by the
+// contact kernel on the step the pipeline asks for (an overlap check is due), so that the
+// check needs no pass of its own over the pairs: that pass ran on one thread and read
+// every pair slot, half of them the other core's (~4 us per step on scene (a) at either
+// thread count). Same pairs, ratios and tie rule as the pass, so the same answer.
+struct KernelOverlap {
+  static constexpr std::size_t none = std::numeric_limits<std::size_t>::max();
+  struct Block {
+    double ratio = 0;
+    std::size_t pair = none;
+  };
+  std::uint64_t wanted_step = std::numeric_limits<std::uint64_t>::max();
+  bool filled = false;
+  std::uint64_t step = 0;
+  std::size_t pairs = 0;
+  std::vector<Block> blocks;
+};
+
+// From the kernel's blocks when they are this step's, else by a pass over the pairs.
 DeepestOverlap deepest_overlap(const World& w);
 
 void check_forces_finite(const World& w, const std::string& stage);

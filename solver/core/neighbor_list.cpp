@@ -50,18 +50,25 @@ int size_class(double r, double r_max) {
 bool NeighborList::needs_rebuild(const Particles& p, const PeriodicCell& cell) const {
   if (!built || s_ref.size() != p.size()) return true;
   const Mat3 strain = cell.H * H_ref.inverse() - Mat3::Identity();
-  const double r_max = p.size() ? *std::max_element(p.radius.begin(), p.radius.end()) : 0.0;
-  const double affine = (2.0 * r_max + skin) * strain.norm();
   const Mat3 H = cell.H;
-  const double max_disp = parallel::reduce_exact_over_particles(
-      p.size(), 0.0,
+  // The largest radius comes from the same pass (each thread's own particles), not from a
+  // serial one over all radii on the calling thread.
+  struct Max {
+    double disp2 = 0, radius = 0;
+  };
+  const Max m = parallel::reduce_exact_over_particles(
+      p.size(), Max{},
       [&](std::size_t b, std::size_t e) {
-        double m = 0;
-        for (std::size_t k = b; k < e; ++k) m = std::max(m, (p.x[k] - H * s_ref[k]).squaredNorm());
-        return m;
+        Max acc;
+        for (std::size_t k = b; k < e; ++k) {
+          acc.disp2 = std::max(acc.disp2, (p.x[k] - H * s_ref[k]).squaredNorm());
+          acc.radius = std::max(acc.radius, p.radius[k]);
+        }
+        return acc;
       },
-      [](double a, double b) { return std::max(a, b); });
-  return 2.0 * std::sqrt(max_disp) + affine >= skin;
+      [](const Max& a, const Max& b) { return Max{std::max(a.disp2, b.disp2), std::max(a.radius, b.radius)}; });
+  const double affine = (2.0 * m.radius + skin) * strain.norm();
+  return 2.0 * std::sqrt(m.disp2) + affine >= skin;
 }
 
 void NeighborList::rebuild(Particles& p, const PeriodicCell& cell, Pairs& pairs, bool with_torques,

@@ -1,26 +1,71 @@
 #include "core/parallel.hpp"
 
-#include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/global_control.h>
 #include <oneapi/tbb/info.h>
-#include <oneapi/tbb/parallel_for.h>
-#include <oneapi/tbb/partitioner.h>
+#include <oneapi/tbb/task_arena.h>
 
 #include <algorithm>
+#include <map>
 #include <memory>
 #include <vector>
+
+#include "core/thread_team.hpp"
 
 namespace hydem::parallel {
 namespace {
 std::unique_ptr<tbb::global_control> g_control;
 int g_threads = 0;
+std::unique_ptr<ThreadTeam> g_team;
+bool g_part_timing = false;
+
+// TBB runs the team's helper loops on its workers, in an arena of n slots. The arenas are
+// never destroyed: a helper that is leaving may still be inside one when the team is
+// replaced or the process ends.
+tbb::task_arena& arena_for(int n) {
+  static std::map<int, tbb::task_arena*> arenas;
+  tbb::task_arena*& a = arenas[n];
+  if (!a) a = new tbb::task_arena(n);
+  return *a;
+}
+
+ThreadTeam& team() {
+  if (!g_team || g_team->members() != threads()) {
+    tbb::task_arena& arena = arena_for(threads());
+    g_team = std::make_unique<ThreadTeam>(threads(), [&arena](std::function<void()> loop) { arena.enqueue(std::move(loop)); });
+    g_team->set_timing(g_part_timing);
+  }
+  return *g_team;
+}
+
+// Runs fn on the pieces [cut[p], cut[p+1]) of a region, piece p on team member p.
+template <class Cut>
+void run_cut(std::size_t pieces, const Cut& cut, const RangeFn& fn) {
+  auto piece = [&](std::size_t p) {
+    const std::size_t b = cut(p), e = cut(p + 1);
+    if (b < e) fn(b, e);
+  };
+  team().run(pieces, piece);
+}
 }  // namespace
 
 void set_threads(int n) {
   if (n <= 0) n = tbb::info::default_concurrency();
+  g_team.reset();  // its helpers leave; the next region starts the new team's
   g_control = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                     static_cast<std::size_t>(n));
   g_threads = n;
+}
+
+void set_part_timing(bool on) {
+  g_part_timing = on;
+  team().set_timing(on);
+}
+
+bool part_timing() { return g_part_timing; }
+
+void part_busy_seconds(std::vector<double>& busy) {
+  busy.assign(static_cast<std::size_t>(threads()), 0.0);
+  team().add_busy_seconds(busy);
 }
 
 int threads() {
@@ -34,10 +79,10 @@ void for_range(std::size_t n, std::size_t grain, const RangeFn& fn) {
     fn(0, n);
     return;
   }
-  tbb::parallel_for(
-      tbb::blocked_range<std::size_t>(0, n, grain),
-      [&](const tbb::blocked_range<std::size_t>& r) { fn(r.begin(), r.end()); },
-      tbb::static_partitioner());
+  // One contiguous piece per thread, none much below a grain: each thread gets the same
+  // part of every loop over the same n, step after step.
+  const std::size_t pieces = std::min<std::size_t>(static_cast<std::size_t>(threads()), (n + grain - 1) / grain);
+  run_cut(pieces, [&](std::size_t p) { return n * p / pieces; }, fn);
 }
 
 void for_particles(std::size_t n, const RangeFn& fn) {
@@ -73,13 +118,7 @@ void for_weighted_range(std::size_t n, const WeightFn& weight, const RangeFn& fn
     cut[r] = std::max(cut[r - 1], static_cast<std::size_t>(it - prefix.begin()));
     cut[r] = std::min(cut[r], n);
   }
-  tbb::parallel_for(
-      tbb::blocked_range<std::size_t>(0, runs, 1),
-      [&](const tbb::blocked_range<std::size_t>& r) {
-        for (std::size_t k = r.begin(); k < r.end(); ++k)
-          if (cut[k] < cut[k + 1]) fn(cut[k], cut[k + 1]);
-      },
-      tbb::static_partitioner());
+  run_cut(runs, [&](std::size_t p) { return cut[p]; }, fn);
 }
 
 }  // namespace hydem::parallel

@@ -15,6 +15,13 @@ namespace hydem::parallel {
 void set_threads(int n);
 int threads();
 
+// Times each thread's part of every parallel region from now on (off by default: it costs
+// two clock reads per part). busy[t] is then thread t's time inside regions, summed since
+// the thread count was last set; part_busy_seconds overwrites busy with it.
+void set_part_timing(bool on);
+bool part_timing();
+void part_busy_seconds(std::vector<double>& busy);
+
 using RangeFn = std::function<void(std::size_t begin, std::size_t end)>;
 
 // Runs fn over [0, n) in chunks of about `grain` indices or more.

@@ -25,6 +25,7 @@ void Pipeline::add(std::unique_ptr<Stage> s) {
   particle_stages_.insert(particle_stages_.begin() + (pos - stages_.begin()), dynamic_cast<ParticleStage*>(s.get()));
   stages_.insert(pos, std::move(s));
   seconds_.assign(stages_.size(), 0.0);
+  busy_.assign(stages_.size(), {});
 }
 
 void Pipeline::setup(World& w) {
@@ -66,34 +67,55 @@ std::size_t Pipeline::run_fused(World& w, std::size_t k) {
   const double wall = std::chrono::duration<double>(clock::now() - t0).count();
   double total = 0;
   for (double s : fused_share_) total += s;
-  for (std::size_t m = k; m < end; ++m)
-    seconds_[m] += total > 0 ? wall * fused_share_[m - k] / total : wall / double(end - k);
+  for (std::size_t m = k; m < end; ++m) {
+    const double share = total > 0 ? fused_share_[m - k] / total : 1.0 / double(end - k);
+    seconds_[m] += wall * share;
+    fused_share_[m - k] = share;
+  }
   return end;
 }
 
 void Pipeline::step(World& w) {
   using clock = std::chrono::steady_clock;
+  const bool part_timing = parallel::part_timing();
+  // The contact kernel forms the overlap check's answer on the steps it is due.
+  if (guards.enabled && guards.every > 0 && w.step % static_cast<std::uint64_t>(guards.every) == 0)
+    w.kernel_overlap.wanted_step = w.step;
   for (std::size_t k = 0; k < stages_.size();) {
     std::size_t next = k + 1;
-    if (fuse_per_particle && particle_stages_[k]) {
+    if (part_timing) parallel::part_busy_seconds(busy_before_);
+    const bool fused = fuse_per_particle && particle_stages_[k];
+    if (fused) {
       next = run_fused(w, k);
     } else {
       const auto t0 = clock::now();
       stages_[k]->run(w);
       seconds_[k] += std::chrono::duration<double>(clock::now() - t0).count();
     }
+    if (part_timing) add_busy(k, next, fused);
     k = next;
     // Guards at the end of the force and integrate phases (cheap: one pass over particles).
     if (!guards.enabled || !guard_after(stages_, k - 1)) continue;
+    const auto t0 = clock::now();
     if (stages_[k - 1]->phase() == Phase::force) {
       check_forces_finite(w, stages_[k - 1]->name());
       if (guards.every > 0 && w.step % static_cast<std::uint64_t>(guards.every) == 0) check_overlaps(w, guards, deepest_seen);
     } else {
       check_motion_finite(w, stages_[k - 1]->name());
     }
+    guard_seconds_ += std::chrono::duration<double>(clock::now() - t0).count();
   }
   w.time += w.dt;
   ++w.step;
+}
+
+void Pipeline::add_busy(std::size_t k, std::size_t end, bool fused) {
+  parallel::part_busy_seconds(busy_after_);
+  for (std::size_t m = k; m < end; ++m) {
+    const double share = fused ? fused_share_[m - k] : 1.0;
+    busy_[m].resize(busy_after_.size(), 0.0);
+    for (std::size_t t = 0; t < busy_after_.size(); ++t) busy_[m][t] += share * (busy_after_[t] - busy_before_[t]);
+  }
 }
 
 std::string Pipeline::describe() const {
@@ -123,6 +145,10 @@ Stage* Pipeline::find(const std::string& name) const {
   return nullptr;
 }
 
-void Pipeline::reset_timers() { std::fill(seconds_.begin(), seconds_.end(), 0.0); }
+void Pipeline::reset_timers() {
+  std::fill(seconds_.begin(), seconds_.end(), 0.0);
+  guard_seconds_ = 0;
+  busy_.assign(stages_.size(), {});
+}
 
 }  // namespace hydem

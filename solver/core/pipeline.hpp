@@ -27,6 +27,11 @@ class Pipeline {
 
   // Accumulated wall time per stage [s], same order as stage_names().
   const std::vector<double>& stage_seconds() const { return seconds_; }
+  // Accumulated wall time of the guards' checks between stages [s].
+  double guard_seconds() const { return guard_seconds_; }
+  // With parallel::set_part_timing on: per stage, each thread's busy time inside the
+  // stage's parallel regions [s] (a fused region's split by the stages' shares).
+  const std::vector<std::vector<double>>& stage_thread_busy_seconds() const { return busy_; }
   void reset_timers();
 
   GuardSettings guards;
@@ -40,11 +45,16 @@ class Pipeline {
   // Runs particle stage k and the particle stages that follow it without a guard between
   // them in one parallel region; returns the index after them.
   std::size_t run_fused(World& w, std::size_t k);
+  // Adds the busy time of stages [k, end) since busy_before_ (fused: by their shares).
+  void add_busy(std::size_t k, std::size_t end, bool fused);
 
   std::vector<std::unique_ptr<Stage>> stages_;
   std::vector<ParticleStage*> particle_stages_;  // per stage: itself if a ParticleStage
   std::vector<double> seconds_;
+  double guard_seconds_ = 0;
   std::vector<double> fused_share_;  // per fused stage: its time on the first unit
+  std::vector<std::vector<double>> busy_;
+  std::vector<double> busy_before_, busy_after_;  // snapshots around a stage
   std::vector<std::string> setup_effects_;
 };
 

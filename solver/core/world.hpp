@@ -7,6 +7,7 @@
 #include "core/clumps.hpp"
 #include "core/contacts.hpp"
 #include "core/energy_ledger.hpp"
+#include "core/guards.hpp"
 #include "core/materials.hpp"
 #include "core/neighbor_list.hpp"
 #include "core/pair_stress.hpp"
@@ -71,6 +72,8 @@ struct World {
 
   // The stress sum the contact kernel formed this step, for the stress servo.
   KernelStress kernel_stress;
+  // The deepest overlap per block the kernel formed, for the guards' overlap check.
+  KernelOverlap kernel_overlap;
 
   // Per unit of parallel::particle_unit particles: 1 when more than an eighth of the
   // unit's incident entries touched at the last gather, which then sums them without

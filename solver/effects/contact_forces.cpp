@@ -41,6 +41,9 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
   const std::size_t n_blocks = (n_pairs + block - 1) / block;
   KernelStress& ks = w.kernel_stress;
   if constexpr (Stress) ks.blocks.resize(n_blocks);
+  KernelOverlap& ko = w.kernel_overlap;
+  const bool track_overlap = ko.wanted_step == w.step;  // an overlap check is due
+  if (track_overlap) ko.blocks.assign(n_blocks, KernelOverlap::Block{});
   // Blocks go to the threads in runs of about equal cost, estimated from each block's
   // listed pairs and its touching pairs at the last step (an even split by pairs left one
   // thread 16 % more touching pairs on scene (a)). The weight 4 was chosen; 8 and 16
@@ -180,8 +183,26 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
         if constexpr (Stress)
           if (!(fn <= 0)) add_pair_stress(*stress, force, d, d, kn);
       }
+      // On a step with an overlap check: the guard's ratio, (ri + rj - |d|) / min(ri, rj),
+      // over the block's touching pairs in ascending q (the first of equal ratios stays,
+      // as in the guard's own pass), while they are in L1. Kept out of the loop above,
+      // whose code it slowed by 5-10 % even on the steps without a check.
+      if (track_overlap) {
+        KernelOverlap::Block deepest;
+        for (std::size_t k = 0; k < n_touching; ++k) {
+          const std::size_t q = touching_q[k];
+          if (c.fn[q] <= 0) continue;
+          const double ri = p.radius[c.i[q]], rj = p.radius[c.j[q]];
+          const double ratio = (ri + rj - touching_d[k].norm()) / std::min(ri, rj);
+          if (ratio > deepest.ratio) deepest = KernelOverlap::Block{ratio, q};
+        }
+        ko.blocks[blk] = deepest;
+      }
     }
   });
+  ko.filled = track_overlap;
+  ko.step = w.step;
+  ko.pairs = n_pairs;
   if constexpr (Stress) {
     ks.filled = true;
     ks.step = w.step;

@@ -1,0 +1,88 @@
+// The guards' fast paths give the guards' answers: the overlap check's deepest pair as
+// the contact kernel forms it equals the guard's own pass over the pairs bit for bit (at
+// 1 and 2 threads, over steps of a dense gas with rebuilds and wrapping); the finite
+// checks' branch-free sweep still names the lowest bad particle, for inf and NaN in any
+// component, and passes huge finite values.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <limits>
+#include <string>
+
+#include "core/error.hpp"
+#include "core/guards.hpp"
+#include "core/parallel.hpp"
+#include "support/random_gas.hpp"
+
+namespace hydem {
+namespace {
+
+TEST(Guards, KernelsDeepestOverlapEqualsTheGuardsPass) {
+  for (int threads : {1, 2}) {
+    parallel::set_threads(threads);
+    Simulation sim = test::make_sim(test::random_gas(2000, 0.45, 5), test::gas_scene());
+    Stage* contacts = sim.pipeline.find("contact_forces");
+    ASSERT_NE(contacts, nullptr);
+    int compared = 0;
+    for (int s = 0; s < 40; ++s) {
+      sim.run_steps(5);
+      World& w = sim.world;
+      w.kernel_overlap.wanted_step = w.step;
+      contacts->run(w);
+      ASSERT_TRUE(w.kernel_overlap.filled);
+      const DeepestOverlap from_kernel = deepest_overlap(w);
+      w.kernel_overlap.filled = false;  // the guard's own pass
+      const DeepestOverlap from_pass = deepest_overlap(w);
+      ASSERT_GT(from_pass.ratio, 0.0) << "no touching pair: the test would prove nothing";
+      std::uint64_t a, b;
+      std::memcpy(&a, &from_kernel.ratio, 8);
+      std::memcpy(&b, &from_pass.ratio, 8);
+      EXPECT_EQ(a, b) << "step " << w.step << " threads " << threads;
+      EXPECT_EQ(from_kernel.i, from_pass.i);
+      EXPECT_EQ(from_kernel.j, from_pass.j);
+      ++compared;
+    }
+    EXPECT_EQ(compared, 40);
+  }
+  parallel::set_threads(0);
+}
+
+std::string failure_of(const World& w, bool forces) {
+  try {
+    if (forces)
+      check_forces_finite(w, "stage");
+    else
+      check_motion_finite(w, "stage");
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Guards, FiniteChecksNameTheLowestBadParticle) {
+  for (int threads : {1, 2}) {
+    parallel::set_threads(threads);
+    World w = test::random_gas(1300, 0.3, 9);
+    for (auto& f : w.particles.f) f = Vec3(1e308, -1e308, -0.0);  // huge but finite
+    EXPECT_EQ(failure_of(w, true), "");
+    EXPECT_EQ(failure_of(w, false), "");
+    const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
+    for (int c = 0; c < 3; ++c) {
+      World bad = w;
+      bad.particles.f[1100][c] = nan;
+      bad.particles.f[700][c] = -inf;
+      EXPECT_NE(failure_of(bad, true).find("particle 700 has a non-finite force"), std::string::npos)
+          << failure_of(bad, true);
+      World moving = w;
+      moving.particles.v[1299][c] = inf;
+      moving.particles.x[1299 - 64 * c][(c + 1) % 3] = nan;
+      EXPECT_NE(failure_of(moving, false).find("particle " + std::to_string(1299 - 64 * c) + " has a non-finite"),
+                std::string::npos)
+          << failure_of(moving, false);
+    }
+  }
+  parallel::set_threads(0);
+}
+
+}  // namespace
+}  // namespace hydem

@@ -56,10 +56,13 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
   };
   parallel::for_weighted_range(n_blocks, cost, [&](std::size_t b0, std::size_t b1) {
     for (std::size_t blk = b0; blk < b1; ++blk) {
-      // Summed in place: a 12-double accumulator held in registers across the pair loop
-      // would crowd out the kernel's own values (measured slower).
-      PairStressSum* const stress = Stress ? &ks.blocks[blk] : nullptr;
-      if constexpr (Stress) *stress = PairStressSum{};
+      // Summed in memory, not registers: a 12-double accumulator held in registers across
+      // the pair loop would crowd out the kernel's own values (measured slower). In this
+      // thread's stack, not in ks.blocks: two 96-byte block sums share a cache line, so
+      // the threads' neighbouring blocks would pull that line back and forth on every
+      // touching pair.
+      PairStressSum block_sum;
+      PairStressSum* const stress = Stress ? &block_sum : nullptr;
       const std::size_t q_end = std::min(n_pairs, (blk + 1) * block);
       // Pass 1 sorts the block's pairs into touching and apart: a branch on that in the
       // contact law's loop mispredicts about every other pair in a dense packing. The
@@ -183,6 +186,7 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
         if constexpr (Stress)
           if (!(fn <= 0)) add_pair_stress(*stress, force, d, d, kn);
       }
+      if constexpr (Stress) ks.blocks[blk] = block_sum;
       // On a step with an overlap check: the guard's ratio, (ri + rj - |d|) / min(ri, rj),
       // over the block's touching pairs in ascending q (the first of equal ratios stays,
       // as in the guard's own pass), while they are in L1. Kept out of the loop above,

@@ -35,23 +35,25 @@ bool all_finite(const std::vector<Vec3>& v, std::size_t b, std::size_t e) {
   return all_finite(v.empty() ? nullptr : v[b].data(), 3 * (e - b));
 }
 
-// The lowest particle index in [0, n) for which bad(k) holds, or none. A chunk whose
-// arrays are all finite (every chunk of a healthy run) is cleared by one branch-free
-// sweep; only a chunk that fails it is searched particle by particle.
+bool finite(const Vec3& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
+
+// The lowest particle in [b, e) for which bad(k) holds, or none. A range whose arrays are
+// all finite (every range of a healthy run) is cleared by one branch-free sweep; only a
+// range that fails it is searched particle by particle.
 template <class Clear, class Bad>
-std::size_t first_bad(std::size_t n, Clear clear, Bad bad) {
-  return parallel::reduce_exact_over_particles(
-      n, none,
-      [&](std::size_t b, std::size_t e) {
-        if (clear(b, e)) return none;
-        for (std::size_t k = b; k < e; ++k)
-          if (bad(k)) return k;
-        return none;
-      },
-      [](std::size_t a, std::size_t b) { return std::min(a, b); });
+std::size_t first_bad_in(std::size_t b, std::size_t e, Clear clear, Bad bad) {
+  if (clear(b, e)) return none;
+  for (std::size_t k = b; k < e; ++k)
+    if (bad(k)) return k;
+  return none;
 }
 
-bool finite(const Vec3& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
+std::size_t first_bad_over_particles(std::size_t n, std::size_t (*first)(const Particles&, std::size_t, std::size_t),
+                                     const Particles& p) {
+  return parallel::reduce_exact_over_particles(
+      n, none, [&](std::size_t b, std::size_t e) { return first(p, b, e); },
+      [](std::size_t a, std::size_t b) { return std::min(a, b); });
+}
 
 [[noreturn]] void fail(const World& w, const std::string& stage, const std::string& what) {
   char buf[160];
@@ -62,20 +64,32 @@ bool finite(const Vec3& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) &
 
 }  // namespace
 
-void check_forces_finite(const World& w, const std::string& stage) {
-  const Particles& p = w.particles;
-  const std::size_t k = first_bad(
-      p.size(), [&](std::size_t b, std::size_t e) { return all_finite(p.f, b, e); },
+std::size_t first_nonfinite_force(const Particles& p, std::size_t b, std::size_t e) {
+  return first_bad_in(
+      b, e, [&](std::size_t b0, std::size_t e0) { return all_finite(p.f, b0, e0); },
       [&](std::size_t i) { return !finite(p.f[i]); });
+}
+
+std::size_t first_nonfinite_motion(const Particles& p, std::size_t b, std::size_t e) {
+  return first_bad_in(
+      b, e, [&](std::size_t b0, std::size_t e0) { return all_finite(p.x, b0, e0) && all_finite(p.v, b0, e0); },
+      [&](std::size_t i) { return !finite(p.x[i]) || !finite(p.v[i]); });
+}
+
+void report_nonfinite_force(const World& w, const std::string& stage, std::size_t k) {
   if (k != none) fail(w, stage, "particle " + std::to_string(k) + " has a non-finite force");
 }
 
-void check_motion_finite(const World& w, const std::string& stage) {
-  const Particles& p = w.particles;
-  const std::size_t k = first_bad(
-      p.size(), [&](std::size_t b, std::size_t e) { return all_finite(p.x, b, e) && all_finite(p.v, b, e); },
-      [&](std::size_t i) { return !finite(p.x[i]) || !finite(p.v[i]); });
+void report_nonfinite_motion(const World& w, const std::string& stage, std::size_t k) {
   if (k != none) fail(w, stage, "particle " + std::to_string(k) + " has a non-finite position or velocity");
+}
+
+void check_forces_finite(const World& w, const std::string& stage) {
+  report_nonfinite_force(w, stage, first_bad_over_particles(w.particles.size(), first_nonfinite_force, w.particles));
+}
+
+void check_motion_finite(const World& w, const std::string& stage) {
+  report_nonfinite_motion(w, stage, first_bad_over_particles(w.particles.size(), first_nonfinite_motion, w.particles));
 }
 
 DeepestOverlap deepest_overlap(const World& w) {

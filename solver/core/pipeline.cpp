@@ -1,6 +1,7 @@
 #include "core/pipeline.hpp"
 
 #include <algorithm>
+#include <limits>
 
 #include "core/parallel.hpp"
 #include "core/world.hpp"
@@ -40,12 +41,19 @@ bool guard_after(const std::vector<std::unique_ptr<Stage>>& stages, std::size_t 
 }
 }  // namespace
 
-std::size_t Pipeline::run_fused(World& w, std::size_t k) {
+std::size_t Pipeline::run_fused(World& w, std::size_t k, bool check_forces) {
   using clock = std::chrono::steady_clock;
   // The run: stage k and the per-particle stages after it, up to a guard.
   std::size_t end = k + 1;
   while (end < stages_.size() && particle_stages_[end] && !(guards.enabled && guard_after(stages_, end - 1)))
     ++end;
+  // The guards on either side of the run (the force phase's before it, the integrate
+  // phase's after it) check each unit's particles in the same pass; step() reports them.
+  const bool check_motion =
+      guards.enabled && guard_after(stages_, end - 1) && stages_[end - 1]->phase() == Phase::integrate;
+  const std::size_t units = w.particles.size() / parallel::particle_unit + 1;
+  unit_bad_force_.assign(check_forces ? units : 0, guard_none);
+  unit_bad_motion_.assign(check_motion ? units : 0, guard_none);
   const auto t0 = clock::now();
   for (std::size_t m = k; m < end; ++m) particle_stages_[m]->prepare(w);
   // Unit by unit (64 particles: a unit's arrays stay in L1 from one stage to the next;
@@ -53,7 +61,9 @@ std::size_t Pipeline::run_fused(World& w, std::size_t k) {
   // Each stage's share of the region's wall time is read off the first unit alone, so
   // that timing costs a few clock reads per step, not a few per unit.
   fused_share_.assign(end - k, 0.0);
+  const Particles& p = w.particles;
   parallel::for_particle_units(w.particles.size(), [&](std::size_t u0, std::size_t u1) {
+    if (check_forces) unit_bad_force_[u0 / parallel::particle_unit] = first_nonfinite_force(p, u0, u1);
     for (std::size_t m = k; m < end; ++m) {
       if (u0 != 0) {
         particle_stages_[m]->run_particles(w, u0, u1);
@@ -63,6 +73,7 @@ std::size_t Pipeline::run_fused(World& w, std::size_t k) {
       particle_stages_[m]->run_particles(w, u0, u1);
       fused_share_[m - k] = std::chrono::duration<double>(clock::now() - s0).count();
     }
+    if (check_motion) unit_bad_motion_[u0 / parallel::particle_unit] = first_nonfinite_motion(p, u0, u1);
   });
   const double wall = std::chrono::duration<double>(clock::now() - t0).count();
   double total = 0;
@@ -81,12 +92,16 @@ void Pipeline::step(World& w) {
   // The contact kernel forms the overlap check's answer on the steps it is due.
   if (guards.enabled && guards.every > 0 && w.step % static_cast<std::uint64_t>(guards.every) == 0)
     w.kernel_overlap.wanted_step = w.step;
+  const bool overlap_due = guards.every > 0 && w.step % static_cast<std::uint64_t>(guards.every) == 0;
+  constexpr std::size_t no_stage = std::numeric_limits<std::size_t>::max();
+  // The force phase's last stage, when its guard is left to the fused run after it.
+  std::size_t force_guard_of = no_stage;
   for (std::size_t k = 0; k < stages_.size();) {
     std::size_t next = k + 1;
     if (part_timing) parallel::part_busy_seconds(busy_before_);
     const bool fused = fuse_per_particle && particle_stages_[k];
     if (fused) {
-      next = run_fused(w, k);
+      next = run_fused(w, k, force_guard_of != no_stage);
     } else {
       const auto t0 = clock::now();
       stages_[k]->run(w);
@@ -94,19 +109,39 @@ void Pipeline::step(World& w) {
     }
     if (part_timing) add_busy(k, next, fused);
     k = next;
-    // Guards at the end of the force and integrate phases (cheap: one pass over particles).
-    if (!guards.enabled || !guard_after(stages_, k - 1)) continue;
+    // Guards at the end of the force and integrate phases, in this order: finite forces,
+    // overlaps, finite motion. Those next to a fused run were checked inside it.
+    if (!guards.enabled) continue;
     const auto t0 = clock::now();
-    if (stages_[k - 1]->phase() == Phase::force) {
-      check_forces_finite(w, stages_[k - 1]->name());
-      if (guards.every > 0 && w.step % static_cast<std::uint64_t>(guards.every) == 0) check_overlaps(w, guards, deepest_seen);
-    } else {
-      check_motion_finite(w, stages_[k - 1]->name());
+    if (fused && force_guard_of != no_stage) {
+      report_nonfinite_force(w, stages_[force_guard_of]->name(), first_bad_unit(unit_bad_force_));
+      if (overlap_due) check_overlaps(w, guards, deepest_seen);
+      force_guard_of = no_stage;
+    }
+    if (guard_after(stages_, k - 1)) {
+      if (stages_[k - 1]->phase() == Phase::force) {
+        if (fuse_per_particle && k < stages_.size() && particle_stages_[k]) {
+          force_guard_of = k - 1;
+        } else {
+          check_forces_finite(w, stages_[k - 1]->name());
+          if (overlap_due) check_overlaps(w, guards, deepest_seen);
+        }
+      } else if (fused) {
+        report_nonfinite_motion(w, stages_[k - 1]->name(), first_bad_unit(unit_bad_motion_));
+      } else {
+        check_motion_finite(w, stages_[k - 1]->name());
+      }
     }
     guard_seconds_ += std::chrono::duration<double>(clock::now() - t0).count();
   }
   w.time += w.dt;
   ++w.step;
+}
+
+std::size_t Pipeline::first_bad_unit(const std::vector<std::size_t>& unit_bad) {
+  std::size_t k = guard_none;
+  for (std::size_t u : unit_bad) k = std::min(k, u);
+  return k;
 }
 
 void Pipeline::add_busy(std::size_t k, std::size_t end, bool fused) {

@@ -44,7 +44,10 @@ class Pipeline {
  private:
   // Runs particle stage k and the particle stages that follow it without a guard between
   // them in one parallel region; returns the index after them.
-  std::size_t run_fused(World& w, std::size_t k);
+  // With check_forces, the force phase's finite-force guard is checked in its units, and
+  // the integrate phase's guard too when the run ends that phase (unit_bad_*).
+  std::size_t run_fused(World& w, std::size_t k, bool check_forces);
+  static std::size_t first_bad_unit(const std::vector<std::size_t>& unit_bad);
   // Adds the busy time of stages [k, end) since busy_before_ (fused: by their shares).
   void add_busy(std::size_t k, std::size_t end, bool fused);
 
@@ -53,6 +56,7 @@ class Pipeline {
   std::vector<double> seconds_;
   double guard_seconds_ = 0;
   std::vector<double> fused_share_;  // per fused stage: its time on the first unit
+  std::vector<std::size_t> unit_bad_force_, unit_bad_motion_;  // per unit: first bad particle
   std::vector<std::vector<double>> busy_;
   std::vector<double> busy_before_, busy_after_;  // snapshots around a stage
   std::vector<std::string> setup_effects_;

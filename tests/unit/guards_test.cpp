@@ -2,7 +2,8 @@
 // the contact kernel forms it equals the guard's own pass over the pairs bit for bit (at
 // 1 and 2 threads, over steps of a dense gas with rebuilds and wrapping); the finite
 // checks' branch-free sweep still names the lowest bad particle, for inf and NaN in any
-// component, and passes huge finite values.
+// component, and passes huge finite values; folded into the fused region, they stop a
+// run with the same message at the same step.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -80,6 +81,53 @@ TEST(Guards, FiniteChecksNameTheLowestBadParticle) {
                 std::string::npos)
           << failure_of(moving, false);
     }
+  }
+  parallel::set_threads(0);
+}
+
+}  // namespace
+}  // namespace hydem
+
+namespace hydem {
+namespace {
+
+// The finite guards folded into the fused per-particle region stop the run at the same
+// step with the same message as the guards run as passes of their own.
+std::string first_stop(bool fuse, int threads, bool bad_position) {
+  parallel::set_threads(threads);
+  Simulation sim = test::make_sim(test::random_gas(2000, 0.4, 3), test::gas_scene());
+  sim.pipeline.fuse_per_particle = fuse;
+  sim.run_steps(20);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::size_t n = sim.world.particles.size();
+  EXPECT_GT(n, 1000u);
+  if (bad_position) {
+    // A particle in contact, past the middle: its pairs' forces turn NaN in the force phase.
+    const Pairs& c = sim.world.pairs;
+    std::size_t q = c.size() / 2;
+    while (q < c.size() && !(c.fn[q] > 0)) ++q;
+    EXPECT_LT(q, c.size());
+    sim.world.particles.x[c.j[q]][1] = nan;
+  } else
+    sim.world.particles.v[n - 40][2] = nan;  // the position turns NaN in translation
+  try {
+    sim.run_steps(5);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Guards, FoldedIntoTheFusedRegionTheyStopAsBefore) {
+  for (bool bad_position : {true, false}) {
+    const std::string apart = first_stop(false, 1, bad_position);
+    ASSERT_NE(apart, "");
+    EXPECT_NE(apart.find(bad_position ? "has a non-finite force" : "has a non-finite position or velocity"),
+              std::string::npos)
+        << apart;
+    EXPECT_NE(apart.find(bad_position ? "after stage 'contact_forces'" : "after stage 'rotation'"), std::string::npos)
+        << apart;
+    for (int threads : {1, 2}) EXPECT_EQ(first_stop(true, threads, bad_position), apart) << threads << " threads";
   }
   parallel::set_threads(0);
 }

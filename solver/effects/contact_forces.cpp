@@ -21,11 +21,12 @@ inline Vec3 rotate_between(const Vec3& v, const Vec3& a, const Vec3& b) {
   return v + cv + c.cross(cv) / (1.0 + cosang);
 }
 
-// Stress: also form this step's Love–Weber block sums (core/pair_stress.hpp) for the
-// stress servo, so that it needs no second pass over the pairs. The pairs are walked in
-// reduction blocks for that reason (any chunking gives the same forces).
+// The blocks [b0, b1) of pair_kernel, on the thread that runs them. Every constant the
+// loop reads is this thread's own copy: read through references into the caller's stack
+// frame, they would sit on lines the caller writes while both threads run.
 template <bool Friction, bool Rotation, bool Stress, bool SpringRotates>
-void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& table) {
+void kernel_blocks(World& w, const std::vector<hertz_mindlin::PairConstants>& table, std::size_t b0, std::size_t b1,
+                   bool track_overlap) {
   Particles& p = w.particles;
   Pairs& c = w.pairs;
   const Mat3 H = w.cell.H;
@@ -36,6 +37,166 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
   double* const spring = w.ledger.active && Friction ? w.ledger.pair_spring_change.data() : nullptr;
   const World::Carriers carriers = w.carriers();
   const std::size_t n_pairs = c.size();
+  constexpr std::size_t block = parallel::reduction_block;
+  KernelStress& ks = w.kernel_stress;
+  KernelOverlap& ko = w.kernel_overlap;
+  std::vector<std::uint32_t>& touching_count = w.block_touching;
+  for (std::size_t blk = b0; blk < b1; ++blk) {
+    // Summed in memory, not registers: a 12-double accumulator held in registers across
+    // the pair loop would crowd out the kernel's own values (measured slower). In this
+    // thread's stack, not in ks.blocks: two 96-byte block sums share a cache line, so
+    // the threads' neighbouring blocks would pull that line back and forth on every
+    // touching pair.
+    PairStressSum block_sum;
+    PairStressSum* const stress = Stress ? &block_sum : nullptr;
+    const std::size_t q_end = std::min(n_pairs, (blk + 1) * block);
+    // Pass 1 sorts the block's pairs into touching and apart: a branch on that in the
+    // contact law's loop mispredicts about every other pair in a dense packing. The
+    // touching ones keep their ascending order (so the stress sums add in the same
+    // order) and their branch vector, formed once.
+    std::array<Index, block> touching_q;
+    std::array<Vec3, block> touching_d;
+    std::size_t n_touching = 0;
+    for (std::size_t q = blk * block; q < q_end; ++q) {
+      const Index i = c.i[q], j = c.j[q];
+      const Vec3 d = p.x[j] + H * c.shift[q].cast<double>() - p.x[i];
+      const double sum_r = p.radius[i] + p.radius[j];
+      const bool apart = d.squaredNorm() >= sum_r * sum_r;  // NaN counts as touching, for the guards
+      touching_q[n_touching] = Index(q);
+      touching_d[n_touching] = d;
+      n_touching += !apart;
+      // Slots of separated pairs are already zero unless they touched last step:
+      // skipping the writes keeps the kernel's memory traffic for listed-but-apart
+      // pairs (most pairs in hydrate scenes) to reads only. Rare, so predicted.
+      if (apart & (c.fn[q] != 0)) {
+        if constexpr (Friction)
+          if (spring && c.kn[q] > 0)  // the opening contact drops its spring energy
+            spring[q] = -0.5 * c.ft[q].squaredNorm() * table[p.material[i] * n_mat + p.material[j]].e_star /
+                        (4.0 * table[p.material[i] * n_mat + p.material[j]].g_star * c.kn[q]);
+        c.force[q].setZero();
+        c.fn[q] = 0;
+        c.kn[q] = 0;
+        c.sliding[q] = 0;
+        if constexpr (Friction) {
+          c.ft[q].setZero();
+          c.normal[q].setZero();
+        }
+        if constexpr (Rotation) {
+          c.torque_i[q].setZero();
+          c.torque_j[q].setZero();
+        }
+      }
+    }
+    if (touching_count[blk] != n_touching) touching_count[blk] = std::uint32_t(n_touching);
+    for (std::size_t k = 0; k < n_touching; ++k) {
+      const std::size_t q = touching_q[k];
+      const Index i = c.i[q], j = c.j[q];
+      const Vec3 d = touching_d[k];
+      const double ri = p.radius[i], rj = p.radius[j];
+      const double sum_r = ri + rj;
+      const double dist2 = d.squaredNorm();
+      // Branch vectors are read only where fn > 0 (stress, fabric, guards): writing them
+      // for separated pairs would double the kernel's memory traffic in hydrate scenes.
+      c.branch[q] = d;
+      const double dist = std::sqrt(dist2);
+      const Vec3 nrm = d / dist;
+      const double overlap = sum_r - dist;
+      const double r_star = ri * rj / sum_r;
+      const auto& pc = table[p.material[i] * n_mat + p.material[j]];
+      const double a = std::sqrt(r_star * overlap);
+      const double fn = 4.0 / 3.0 * pc.e_star * a * overlap;
+      const double kn_old = c.kn[q];
+      const double kn = 2.0 * pc.e_star * a;
+      c.fn[q] = fn;
+      c.kn[q] = kn;
+      Vec3 force = -fn * nrm;
+      if constexpr (Friction) {
+        Vec3 ft = c.ft[q];
+        const Vec3& n_old = c.normal[q];
+        const double li = ri - 0.5 * overlap, lj = rj - 0.5 * overlap;
+        if (n_old.squaredNorm() > 0) {
+          if constexpr (SpringRotates) {
+            ft = rotate_between(ft, n_old, nrm);
+            if constexpr (Rotation) {
+              // Twist of the contact plane about the normal with the pair's mean spin.
+              const double s = 0.5 * dt * (p.omega[i] + p.omega[j]).dot(nrm);
+              const Vec3 cv = s * nrm.cross(ft);
+              ft = ft + cv + s * nrm.cross(cv) / (1.0 + std::sqrt(std::max(0.0, 1.0 - s * s)));
+            }
+            ft -= ft.dot(nrm) * nrm;
+          } else {
+            // spring_frame: project. Drop the part along the new normal, keep the length.
+            const double before2 = ft.squaredNorm();
+            ft -= ft.dot(nrm) * nrm;
+            const double after2 = ft.squaredNorm();
+            if (after2 > 0) ft *= std::sqrt(before2 / after2);
+          }
+        }
+        // Velocity of j relative to i at the contact point, affine part of the image
+        // pair included (of the clump centres for clump members).
+        Vec3 vrel = p.v[j] - p.v[i] + L * carried_branch(d, i, j, carriers.clump_of, carriers.arm);
+        if constexpr (Rotation) vrel -= (li * p.omega[i] + lj * p.omega[j]).cross(nrm);
+        const Vec3 vt = vrel - vrel.dot(nrm) * nrm;
+        const double kt = 8.0 * pc.g_star * a;
+        if (spring) {  // spring energy before this step's increment minus last step's
+          const double e_old = kn_old > 0 ? 0.5 * c.ft[q].squaredNorm() * pc.e_star / (4.0 * pc.g_star * kn_old) : 0.0;
+          spring[q] = 0.5 * ft.squaredNorm() / kt - e_old;
+        }
+        ft += (kt * dt) * vt;
+        const double cap = pc.friction * fn;
+        const double ft2 = ft.squaredNorm();
+        std::uint8_t slide = 0;
+        if (ft2 > cap * cap) {
+          if (loss) loss[q] = (std::sqrt(ft2) - cap) * cap / kt;  // energy ledger: work lost to sliding
+          ft *= ft2 > 0 ? cap / std::sqrt(ft2) : 0.0;
+          slide = 1;
+        }
+        c.sliding[q] = slide;
+        c.ft[q] = ft;
+        c.normal[q] = nrm;
+        force += ft;
+        if constexpr (Rotation) {
+          const Vec3 nxft = nrm.cross(ft);
+          c.torque_i[q] = li * nxft;
+          c.torque_j[q] = lj * nxft;
+        }
+      } else {
+        c.sliding[q] = 0;
+        if constexpr (Rotation) {
+          c.torque_i[q].setZero();
+          c.torque_j[q].setZero();
+        }
+      }
+      c.force[q] = force;
+      // The full pass skips fn <= 0 (a touching pair whose force rounds to zero).
+      if constexpr (Stress)
+        if (!(fn <= 0)) add_pair_stress(*stress, force, d, d, kn);
+    }
+    if constexpr (Stress) ks.blocks[blk] = block_sum;
+    // On a step with an overlap check: the guard's ratio, (ri + rj - |d|) / min(ri, rj),
+    // over the block's touching pairs in ascending q (the first of equal ratios stays,
+    // as in the guard's own pass), while they are in L1. Kept out of the loop above,
+    // whose code it slowed by 5-10 % even on the steps without a check.
+    if (track_overlap) {
+      KernelOverlap::Block deepest;
+      for (std::size_t k = 0; k < n_touching; ++k) {
+        const std::size_t q = touching_q[k];
+        if (c.fn[q] <= 0) continue;
+        const double ri = p.radius[c.i[q]], rj = p.radius[c.j[q]];
+        const double ratio = (ri + rj - touching_d[k].norm()) / std::min(ri, rj);
+        if (ratio > deepest.ratio) deepest = KernelOverlap::Block{ratio, q};
+      }
+      ko.blocks[blk] = deepest;
+    }
+  }
+}
+
+// Stress: also form this step's Love–Weber block sums (core/pair_stress.hpp) for the
+// stress servo, so that it needs no second pass over the pairs. The pairs are walked in
+// reduction blocks for that reason (any chunking gives the same forces).
+template <bool Friction, bool Rotation, bool Stress, bool SpringRotates>
+void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& table) {
+  const std::size_t n_pairs = w.pairs.size();
   constexpr std::size_t block = parallel::reduction_block;
   static_assert(parallel::pair_grain % block == 0, "kernel chunks are whole reduction blocks");
   const std::size_t n_blocks = (n_pairs + block - 1) / block;
@@ -55,154 +216,7 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
     return std::uint64_t(std::min(n_pairs, (b + 1) * block) - b * block) + 4 * std::uint64_t(touching_count[b]);
   };
   parallel::for_weighted_range(n_blocks, cost, [&](std::size_t b0, std::size_t b1) {
-    for (std::size_t blk = b0; blk < b1; ++blk) {
-      // Summed in memory, not registers: a 12-double accumulator held in registers across
-      // the pair loop would crowd out the kernel's own values (measured slower). In this
-      // thread's stack, not in ks.blocks: two 96-byte block sums share a cache line, so
-      // the threads' neighbouring blocks would pull that line back and forth on every
-      // touching pair.
-      PairStressSum block_sum;
-      PairStressSum* const stress = Stress ? &block_sum : nullptr;
-      const std::size_t q_end = std::min(n_pairs, (blk + 1) * block);
-      // Pass 1 sorts the block's pairs into touching and apart: a branch on that in the
-      // contact law's loop mispredicts about every other pair in a dense packing. The
-      // touching ones keep their ascending order (so the stress sums add in the same
-      // order) and their branch vector, formed once.
-      std::array<Index, block> touching_q;
-      std::array<Vec3, block> touching_d;
-      std::size_t n_touching = 0;
-      for (std::size_t q = blk * block; q < q_end; ++q) {
-        const Index i = c.i[q], j = c.j[q];
-        const Vec3 d = p.x[j] + H * c.shift[q].cast<double>() - p.x[i];
-        const double sum_r = p.radius[i] + p.radius[j];
-        const bool apart = d.squaredNorm() >= sum_r * sum_r;  // NaN counts as touching, for the guards
-        touching_q[n_touching] = Index(q);
-        touching_d[n_touching] = d;
-        n_touching += !apart;
-        // Slots of separated pairs are already zero unless they touched last step:
-        // skipping the writes keeps the kernel's memory traffic for listed-but-apart
-        // pairs (most pairs in hydrate scenes) to reads only. Rare, so predicted.
-        if (apart & (c.fn[q] != 0)) {
-          if constexpr (Friction)
-            if (spring && c.kn[q] > 0)  // the opening contact drops its spring energy
-              spring[q] = -0.5 * c.ft[q].squaredNorm() * table[p.material[i] * n_mat + p.material[j]].e_star /
-                          (4.0 * table[p.material[i] * n_mat + p.material[j]].g_star * c.kn[q]);
-          c.force[q].setZero();
-          c.fn[q] = 0;
-          c.kn[q] = 0;
-          c.sliding[q] = 0;
-          if constexpr (Friction) {
-            c.ft[q].setZero();
-            c.normal[q].setZero();
-          }
-          if constexpr (Rotation) {
-            c.torque_i[q].setZero();
-            c.torque_j[q].setZero();
-          }
-        }
-      }
-      if (touching_count[blk] != n_touching) touching_count[blk] = std::uint32_t(n_touching);
-      for (std::size_t k = 0; k < n_touching; ++k) {
-        const std::size_t q = touching_q[k];
-        const Index i = c.i[q], j = c.j[q];
-        const Vec3 d = touching_d[k];
-        const double ri = p.radius[i], rj = p.radius[j];
-        const double sum_r = ri + rj;
-        const double dist2 = d.squaredNorm();
-        // Branch vectors are read only where fn > 0 (stress, fabric, guards): writing them
-        // for separated pairs would double the kernel's memory traffic in hydrate scenes.
-        c.branch[q] = d;
-        const double dist = std::sqrt(dist2);
-        const Vec3 nrm = d / dist;
-        const double overlap = sum_r - dist;
-        const double r_star = ri * rj / sum_r;
-        const auto& pc = table[p.material[i] * n_mat + p.material[j]];
-        const double a = std::sqrt(r_star * overlap);
-        const double fn = 4.0 / 3.0 * pc.e_star * a * overlap;
-        const double kn_old = c.kn[q];
-        const double kn = 2.0 * pc.e_star * a;
-        c.fn[q] = fn;
-        c.kn[q] = kn;
-        Vec3 force = -fn * nrm;
-        if constexpr (Friction) {
-          Vec3 ft = c.ft[q];
-          const Vec3& n_old = c.normal[q];
-          const double li = ri - 0.5 * overlap, lj = rj - 0.5 * overlap;
-          if (n_old.squaredNorm() > 0) {
-            if constexpr (SpringRotates) {
-              ft = rotate_between(ft, n_old, nrm);
-              if constexpr (Rotation) {
-                // Twist of the contact plane about the normal with the pair's mean spin.
-                const double s = 0.5 * dt * (p.omega[i] + p.omega[j]).dot(nrm);
-                const Vec3 cv = s * nrm.cross(ft);
-                ft = ft + cv + s * nrm.cross(cv) / (1.0 + std::sqrt(std::max(0.0, 1.0 - s * s)));
-              }
-              ft -= ft.dot(nrm) * nrm;
-            } else {
-              // spring_frame: project. Drop the part along the new normal, keep the length.
-              const double before2 = ft.squaredNorm();
-              ft -= ft.dot(nrm) * nrm;
-              const double after2 = ft.squaredNorm();
-              if (after2 > 0) ft *= std::sqrt(before2 / after2);
-            }
-          }
-          // Velocity of j relative to i at the contact point, affine part of the image
-          // pair included (of the clump centres for clump members).
-          Vec3 vrel = p.v[j] - p.v[i] + L * carried_branch(d, i, j, carriers.clump_of, carriers.arm);
-          if constexpr (Rotation) vrel -= (li * p.omega[i] + lj * p.omega[j]).cross(nrm);
-          const Vec3 vt = vrel - vrel.dot(nrm) * nrm;
-          const double kt = 8.0 * pc.g_star * a;
-          if (spring) {  // spring energy before this step's increment minus last step's
-            const double e_old = kn_old > 0 ? 0.5 * c.ft[q].squaredNorm() * pc.e_star / (4.0 * pc.g_star * kn_old) : 0.0;
-            spring[q] = 0.5 * ft.squaredNorm() / kt - e_old;
-          }
-          ft += (kt * dt) * vt;
-          const double cap = pc.friction * fn;
-          const double ft2 = ft.squaredNorm();
-          std::uint8_t slide = 0;
-          if (ft2 > cap * cap) {
-            if (loss) loss[q] = (std::sqrt(ft2) - cap) * cap / kt;  // energy ledger: work lost to sliding
-            ft *= ft2 > 0 ? cap / std::sqrt(ft2) : 0.0;
-            slide = 1;
-          }
-          c.sliding[q] = slide;
-          c.ft[q] = ft;
-          c.normal[q] = nrm;
-          force += ft;
-          if constexpr (Rotation) {
-            const Vec3 nxft = nrm.cross(ft);
-            c.torque_i[q] = li * nxft;
-            c.torque_j[q] = lj * nxft;
-          }
-        } else {
-          c.sliding[q] = 0;
-          if constexpr (Rotation) {
-            c.torque_i[q].setZero();
-            c.torque_j[q].setZero();
-          }
-        }
-        c.force[q] = force;
-        // The full pass skips fn <= 0 (a touching pair whose force rounds to zero).
-        if constexpr (Stress)
-          if (!(fn <= 0)) add_pair_stress(*stress, force, d, d, kn);
-      }
-      if constexpr (Stress) ks.blocks[blk] = block_sum;
-      // On a step with an overlap check: the guard's ratio, (ri + rj - |d|) / min(ri, rj),
-      // over the block's touching pairs in ascending q (the first of equal ratios stays,
-      // as in the guard's own pass), while they are in L1. Kept out of the loop above,
-      // whose code it slowed by 5-10 % even on the steps without a check.
-      if (track_overlap) {
-        KernelOverlap::Block deepest;
-        for (std::size_t k = 0; k < n_touching; ++k) {
-          const std::size_t q = touching_q[k];
-          if (c.fn[q] <= 0) continue;
-          const double ri = p.radius[c.i[q]], rj = p.radius[c.j[q]];
-          const double ratio = (ri + rj - touching_d[k].norm()) / std::min(ri, rj);
-          if (ratio > deepest.ratio) deepest = KernelOverlap::Block{ratio, q};
-        }
-        ko.blocks[blk] = deepest;
-      }
-    }
+    kernel_blocks<Friction, Rotation, Stress, SpringRotates>(w, table, b0, b1, track_overlap);
   });
   ko.filled = track_overlap;
   ko.step = w.step;

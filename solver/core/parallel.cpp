@@ -1,7 +1,10 @@
 #include "core/parallel.hpp"
 
+#include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/global_control.h>
 #include <oneapi/tbb/info.h>
+#include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/partitioner.h>
 #include <oneapi/tbb/task_arena.h>
 
 #include <algorithm>
@@ -37,6 +40,12 @@ ThreadTeam& team() {
   return *g_team;
 }
 
+// More threads than CPUs this process may use (TBB reads the affinity mask): the team's
+// spinning helpers would hold the CPUs the others need (4 threads on this 2-CPU machine:
+// scene (a) at 7.7 M particle-steps/s spinning, 8.8 M yielding, 10.8 M with TBB's
+// scheduler), so such regions go to TBB's parallel_for instead. Same pieces, same bits.
+bool oversubscribed() { return threads() > static_cast<int>(tbb::info::default_concurrency()); }
+
 // Runs fn on the pieces [cut[p], cut[p+1]) of a region, piece p on team member p.
 template <class Cut>
 void run_cut(std::size_t pieces, const Cut& cut, const RangeFn& fn) {
@@ -44,6 +53,15 @@ void run_cut(std::size_t pieces, const Cut& cut, const RangeFn& fn) {
     const std::size_t b = cut(p), e = cut(p + 1);
     if (b < e) fn(b, e);
   };
+  if (oversubscribed()) {
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, pieces, 1),
+        [&](const tbb::blocked_range<std::size_t>& r) {
+          for (std::size_t p = r.begin(); p < r.end(); ++p) piece(p);
+        },
+        tbb::static_partitioner());
+    return;
+  }
   team().run(pieces, piece);
 }
 }  // namespace

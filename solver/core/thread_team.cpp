@@ -150,7 +150,11 @@ void ThreadTeam::add_busy_seconds(std::vector<double>& busy) const {
 
 void ThreadTeam::run_pieces(std::size_t pieces, PieceFn fn, void* ctx) {
   State& st = *state_;
-  if (pieces > static_cast<std::size_t>(st.members)) pieces = static_cast<std::size_t>(st.members);
+  if (pieces > static_cast<std::size_t>(st.members)) {  // the extra pieces run here, after the others
+    run_pieces(static_cast<std::size_t>(st.members), fn, ctx);
+    for (std::size_t p = static_cast<std::size_t>(st.members); p < pieces; ++p) fn(ctx, p);
+    return;
+  }
   if (pieces <= 1 || t_in_piece || st.busy.exchange(true, std::memory_order_acquire)) {
     for (std::size_t p = 0; p < pieces; ++p) fn(ctx, p);
     return;

@@ -32,8 +32,9 @@ class ThreadTeam {
 
   int members() const;
 
-  // Runs piece(p) for every p in [0, pieces), pieces <= members(): piece 0 on the calling
-  // thread, piece p on helper p if it takes it in time, else on the caller. Returns when
+  // Runs piece(p) for every p in [0, pieces): piece 0 on the calling thread, piece p on
+  // helper p if it takes it in time, else on the caller (pieces beyond members(): on the
+  // caller, after the others). Returns when
   // all have run; if pieces threw, rethrows the exception of the lowest such piece.
   // Called from inside a piece, runs every piece on the calling thread.
   template <class Piece>

@@ -139,3 +139,18 @@ TEST(ThreadTeam, IdleHelpersLeaveAndAreStartedAgain) {
 
 }  // namespace
 }  // namespace hydem::parallel
+
+namespace hydem::parallel {
+namespace {
+
+TEST(ThreadTeam, MorePiecesThanMembersAllRun) {
+  std::vector<std::function<void()>> never_run;
+  ThreadTeam team(2, [&](std::function<void()> loop) { never_run.push_back(std::move(loop)); });
+  std::vector<int> runs(5, 0);
+  auto piece = [&](std::size_t p) { ++runs[p]; };
+  team.run(5, piece);
+  EXPECT_EQ(runs, std::vector<int>(5, 1));
+}
+
+}  // namespace
+}  // namespace hydem::parallel

@@ -44,7 +44,10 @@ ThreadTeam& team() {
 // spinning helpers would hold the CPUs the others need (4 threads on this 2-CPU machine:
 // scene (a) at 7.7 M particle-steps/s spinning, 8.8 M yielding, 10.8 M with TBB's
 // scheduler), so such regions go to TBB's parallel_for instead. Same pieces, same bits.
-bool oversubscribed() { return threads() > static_cast<int>(tbb::info::default_concurrency()); }
+bool oversubscribed() {
+  static const int cpus = static_cast<int>(tbb::info::default_concurrency());
+  return threads() > cpus;
+}
 
 // Runs fn on the pieces [cut[p], cut[p+1]) of a region, piece p on team member p.
 template <class Cut>

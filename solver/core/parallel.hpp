@@ -17,7 +17,8 @@ int threads();
 
 // Times each thread's part of every parallel region from now on (off by default: it costs
 // two clock reads per part). busy[t] is then thread t's time inside regions, summed since
-// the thread count was last set; part_busy_seconds overwrites busy with it.
+// the thread count was last set; part_busy_seconds overwrites busy with it. (With more
+// threads than CPUs the regions run on TBB's scheduler and are not timed: zeros.)
 void set_part_timing(bool on);
 bool part_timing();
 void part_busy_seconds(std::vector<double>& busy);

@@ -5,6 +5,7 @@
 
 #include "app/commands.hpp"
 #include "core/error.hpp"
+#include "core/guards.hpp"
 #include "core/spatial_order.hpp"
 #include "io/atomic_output.hpp"
 #include "io/state_file.hpp"
@@ -24,7 +25,7 @@ void check_overlaps(World& w, const std::string& file, double tolerance) {
   for (std::size_t q = 0; q < w.pairs.size(); ++q) {
     const Index i = w.pairs.i[q], j = w.pairs.j[q];
     const Vec3 d = p.x[j] + w.cell.H * w.pairs.shift[q].cast<double>() - p.x[i];
-    const double ov = (p.radius[i] + p.radius[j] - d.norm()) / std::min(p.radius[i], p.radius[j]);
+    const double ov = overlap_ratio(p.radius[i], p.radius[j], d);
     if (ov > worst) {
       worst = ov;
       wi = i;

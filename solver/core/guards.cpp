@@ -14,7 +14,7 @@
 namespace hydem {
 namespace {
 
-constexpr std::size_t none = std::numeric_limits<std::size_t>::max();
+constexpr std::size_t none = guard_none;
 
 // True when every double of [d, d + m) is finite: x - x is +0 (all bits clear) for a
 // finite x and NaN for an infinite or NaN one, so the OR of those bit patterns is zero
@@ -112,7 +112,7 @@ DeepestOverlap deepest_overlap(const World& w) {
           for (std::size_t k = b; k < e; ++k) {
             if (c.fn[k] <= 0) continue;
             const double ri = p.radius[c.i[k]], rj = p.radius[c.j[k]];
-            const double ratio = (ri + rj - c.branch[k].norm()) / std::min(ri, rj);
+            const double ratio = overlap_ratio(ri, rj, c.branch[k]);
             if (ratio > acc.ratio) acc = Best{ratio, k};
           }
           return acc;

@@ -6,15 +6,27 @@
 // The first offending particle (lowest id), or the deepest pair (lowest pair index on a
 // tie), is reported, so the message is the same for any thread count.
 #pragma once
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <string>
 #include <vector>
 
+#include "core/types.hpp"
+
 namespace hydem {
 
 struct World;
+struct Particles;
+
+// "No particle" / "no pair" in the guards' answers.
+inline constexpr std::size_t guard_none = std::numeric_limits<std::size_t>::max();
+
+// A pair's overlap relative to the smaller radius, (ri + rj - |d|) / min(ri, rj), for the
+// branch vector d between the centres: the one formula of the watchdog, the kernel's
+// per-block answer for it and the import check, so that they agree bit for bit.
+inline double overlap_ratio(double ri, double rj, const Vec3& d) { return (ri + rj - d.norm()) / std::min(ri, rj); }
 
 struct GuardSettings {
   bool enabled = true;
@@ -35,10 +47,9 @@ struct DeepestOverlap {
 // every pair slot, half of them the other core's (~4 us per step on scene (a) at either
 // thread count). Same pairs, ratios and tie rule as the pass, so the same answer.
 struct KernelOverlap {
-  static constexpr std::size_t none = std::numeric_limits<std::size_t>::max();
   struct Block {
     double ratio = 0;
-    std::size_t pair = none;
+    std::size_t pair = guard_none;
   };
   std::uint64_t wanted_step = std::numeric_limits<std::uint64_t>::max();
   bool filled = false;
@@ -57,8 +68,6 @@ void check_motion_finite(const World& w, const std::string& stage);
 // and the stop they make for a bad one (nothing for guard_none). The pipeline runs them
 // inside the units of a fused per-particle region, where the arrays are in L1, instead of
 // as two regions of their own.
-inline constexpr std::size_t guard_none = std::numeric_limits<std::size_t>::max();
-struct Particles;
 std::size_t first_nonfinite_force(const Particles& p, std::size_t b, std::size_t e);
 std::size_t first_nonfinite_motion(const Particles& p, std::size_t b, std::size_t e);
 void report_nonfinite_force(const World& w, const std::string& stage, std::size_t k);

@@ -39,6 +39,13 @@ bool guard_after(const std::vector<std::unique_ptr<Stage>>& stages, std::size_t 
   const bool phase_end = k + 1 == stages.size() || stages[k + 1]->phase() != stages[k]->phase();
   return phase_end && (stages[k]->phase() == Phase::force || stages[k]->phase() == Phase::integrate);
 }
+
+// The lowest bad particle over the units' answers, or guard_none.
+std::size_t first_bad_unit(const std::vector<std::size_t>& unit_bad) {
+  std::size_t k = guard_none;
+  for (std::size_t u : unit_bad) k = std::min(k, u);
+  return k;
+}
 }  // namespace
 
 std::size_t Pipeline::run_fused(World& w, std::size_t k, bool check_forces) {
@@ -89,10 +96,9 @@ std::size_t Pipeline::run_fused(World& w, std::size_t k, bool check_forces) {
 void Pipeline::step(World& w) {
   using clock = std::chrono::steady_clock;
   const bool part_timing = parallel::part_timing();
-  // The contact kernel forms the overlap check's answer on the steps it is due.
-  if (guards.enabled && guards.every > 0 && w.step % static_cast<std::uint64_t>(guards.every) == 0)
-    w.kernel_overlap.wanted_step = w.step;
   const bool overlap_due = guards.every > 0 && w.step % static_cast<std::uint64_t>(guards.every) == 0;
+  // The contact kernel forms the overlap check's answer on the steps it is due.
+  if (guards.enabled && overlap_due) w.kernel_overlap.wanted_step = w.step;
   constexpr std::size_t no_stage = std::numeric_limits<std::size_t>::max();
   // The force phase's last stage, when its guard is left to the fused run after it.
   std::size_t force_guard_of = no_stage;
@@ -136,12 +142,6 @@ void Pipeline::step(World& w) {
   }
   w.time += w.dt;
   ++w.step;
-}
-
-std::size_t Pipeline::first_bad_unit(const std::vector<std::size_t>& unit_bad) {
-  std::size_t k = guard_none;
-  for (std::size_t u : unit_bad) k = std::min(k, u);
-  return k;
 }
 
 void Pipeline::add_busy(std::size_t k, std::size_t end, bool fused) {

@@ -47,7 +47,6 @@ class Pipeline {
   // With check_forces, the force phase's finite-force guard is checked in its units, and
   // the integrate phase's guard too when the run ends that phase (unit_bad_*).
   std::size_t run_fused(World& w, std::size_t k, bool check_forces);
-  static std::size_t first_bad_unit(const std::vector<std::size_t>& unit_bad);
   // Adds the busy time of stages [k, end) since busy_before_ (fused: by their shares).
   void add_busy(std::size_t k, std::size_t end, bool fused);
 

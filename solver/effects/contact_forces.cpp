@@ -173,7 +173,7 @@ void kernel_blocks(World& w, const std::vector<hertz_mindlin::PairConstants>& ta
         if (!(fn <= 0)) add_pair_stress(*stress, force, d, d, kn);
     }
     if constexpr (Stress) ks.blocks[blk] = block_sum;
-    // On a step with an overlap check: the guard's ratio, (ri + rj - |d|) / min(ri, rj),
+    // On a step with an overlap check: the guard's ratio (overlap_ratio, core/guards.hpp)
     // over the block's touching pairs in ascending q (the first of equal ratios stays,
     // as in the guard's own pass), while they are in L1. Kept out of the loop above,
     // whose code it slowed by 5-10 % even on the steps without a check.
@@ -183,7 +183,7 @@ void kernel_blocks(World& w, const std::vector<hertz_mindlin::PairConstants>& ta
         const std::size_t q = touching_q[k];
         if (c.fn[q] <= 0) continue;
         const double ri = p.radius[c.i[q]], rj = p.radius[c.j[q]];
-        const double ratio = (ri + rj - touching_d[k].norm()) / std::min(ri, rj);
+        const double ratio = overlap_ratio(ri, rj, touching_d[k]);
         if (ratio > deepest.ratio) deepest = KernelOverlap::Block{ratio, q};
       }
       ko.blocks[blk] = deepest;

@@ -22,8 +22,9 @@ inline Vec3 rotate_between(const Vec3& v, const Vec3& a, const Vec3& b) {
 }
 
 // The blocks [b0, b1) of pair_kernel, on the thread that runs them. Every constant the
-// loop reads is this thread's own copy: read through references into the caller's stack
-// frame, they would sit on lines the caller writes while both threads run.
+// loop reads is this thread's own copy, taken from the world, not read through references
+// into the calling thread's stack frame, whose lines that thread keeps writing (measured
+// 1.02 at 1 thread, 1.01 at 2: bench/README.md, 2026-12-18).
 template <bool Friction, bool Rotation, bool Stress, bool SpringRotates>
 void kernel_blocks(World& w, const std::vector<hertz_mindlin::PairConstants>& table, std::size_t b0, std::size_t b1,
                    bool track_overlap) {

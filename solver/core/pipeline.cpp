@@ -1,7 +1,6 @@
 #include "core/pipeline.hpp"
 
 #include <algorithm>
-#include <limits>
 
 #include "core/parallel.hpp"
 #include "core/world.hpp"
@@ -48,21 +47,41 @@ std::size_t first_bad_unit(const std::vector<std::size_t>& unit_bad) {
 }
 }  // namespace
 
-std::size_t Pipeline::run_fused(World& w, std::size_t k, bool check_forces) {
+std::size_t Pipeline::run_fused(World& w, std::size_t k, bool check_forces_first) {
   using clock = std::chrono::steady_clock;
-  // The run: stage k and the per-particle stages after it, up to a guard.
+  const bool part_timing = parallel::part_timing();
+  // The run: stage k and the particle stages after it. It may pass the force phase's
+  // guard, which its units then check right after that phase's last stage, and it ends at
+  // the integrate phase's guard, which its units check at their end. With
+  // check_forces_first, the force guard of the (unfused) stage before the run is checked
+  // at the start of each unit. step() reports what the units found.
+  std::size_t check_forces_before = check_forces_first ? k : guard_none;
+  fused_force_stage_ = guard_none;
   std::size_t end = k + 1;
-  while (end < stages_.size() && particle_stages_[end] && !(guards.enabled && guard_after(stages_, end - 1)))
+  while (end < stages_.size() && particle_stages_[end]) {
+    if (guards.enabled && guard_after(stages_, end - 1)) {
+      if (stages_[end - 1]->phase() != Phase::force || check_forces_before != guard_none) break;
+      check_forces_before = end;
+      fused_force_stage_ = end - 1;
+    }
     ++end;
-  // The guards on either side of the run (the force phase's before it, the integrate
-  // phase's after it) check each unit's particles in the same pass; step() reports them.
+  }
   const bool check_motion =
       guards.enabled && guard_after(stages_, end - 1) && stages_[end - 1]->phase() == Phase::integrate;
   const std::size_t units = w.particles.size() / parallel::particle_unit + 1;
-  unit_bad_force_.assign(check_forces ? units : 0, guard_none);
+  unit_bad_force_.assign(check_forces_before != guard_none ? units : 0, guard_none);
   unit_bad_motion_.assign(check_motion ? units : 0, guard_none);
+  // Each prepare is timed as its own stage's (the contact stage's is its pair loop, a
+  // parallel region of its own).
+  for (std::size_t m = k; m < end; ++m) {
+    if (part_timing) parallel::part_busy_seconds(busy_before_);
+    const auto t0 = clock::now();
+    particle_stages_[m]->prepare(w);
+    seconds_[m] += std::chrono::duration<double>(clock::now() - t0).count();
+    if (part_timing) add_busy(m, 1.0);
+  }
+  if (part_timing) parallel::part_busy_seconds(busy_before_);
   const auto t0 = clock::now();
-  for (std::size_t m = k; m < end; ++m) particle_stages_[m]->prepare(w);
   // Unit by unit (64 particles: a unit's arrays stay in L1 from one stage to the next;
   // whole 512-particle chunks per stage made the 24,300-sphere bench scene 3 % slower).
   // Each stage's share of the region's wall time is read off the first unit alone, so
@@ -70,8 +89,8 @@ std::size_t Pipeline::run_fused(World& w, std::size_t k, bool check_forces) {
   fused_share_.assign(end - k, 0.0);
   const Particles& p = w.particles;
   parallel::for_particle_units(w.particles.size(), [&](std::size_t u0, std::size_t u1) {
-    if (check_forces) unit_bad_force_[u0 / parallel::particle_unit] = first_nonfinite_force(p, u0, u1);
     for (std::size_t m = k; m < end; ++m) {
+      if (m == check_forces_before) unit_bad_force_[u0 / parallel::particle_unit] = first_nonfinite_force(p, u0, u1);
       if (u0 != 0) {
         particle_stages_[m]->run_particles(w, u0, u1);
         continue;
@@ -88,7 +107,7 @@ std::size_t Pipeline::run_fused(World& w, std::size_t k, bool check_forces) {
   for (std::size_t m = k; m < end; ++m) {
     const double share = total > 0 ? fused_share_[m - k] / total : 1.0 / double(end - k);
     seconds_[m] += wall * share;
-    fused_share_[m - k] = share;
+    if (part_timing) add_busy(m, share);
   }
   return end;
 }
@@ -99,30 +118,30 @@ void Pipeline::step(World& w) {
   const bool overlap_due = guards.every > 0 && w.step % static_cast<std::uint64_t>(guards.every) == 0;
   // The contact kernel forms the overlap check's answer on the steps it is due.
   if (guards.enabled && overlap_due) w.kernel_overlap.wanted_step = w.step;
-  constexpr std::size_t no_stage = std::numeric_limits<std::size_t>::max();
   // The force phase's last stage, when its guard is left to the fused run after it.
-  std::size_t force_guard_of = no_stage;
+  std::size_t force_guard_of = guard_none;
   for (std::size_t k = 0; k < stages_.size();) {
     std::size_t next = k + 1;
-    if (part_timing) parallel::part_busy_seconds(busy_before_);
     const bool fused = fuse_per_particle && particle_stages_[k];
     if (fused) {
-      next = run_fused(w, k, force_guard_of != no_stage);
+      next = run_fused(w, k, force_guard_of != guard_none);
+      if (fused_force_stage_ != guard_none) force_guard_of = fused_force_stage_;
     } else {
+      if (part_timing) parallel::part_busy_seconds(busy_before_);
       const auto t0 = clock::now();
       stages_[k]->run(w);
       seconds_[k] += std::chrono::duration<double>(clock::now() - t0).count();
+      if (part_timing) add_busy(k, 1.0);
     }
-    if (part_timing) add_busy(k, next, fused);
     k = next;
     // Guards at the end of the force and integrate phases, in this order: finite forces,
-    // overlaps, finite motion. Those next to a fused run were checked inside it.
+    // overlaps, finite motion. Those next to or inside a fused run were checked in it.
     if (!guards.enabled) continue;
     const auto t0 = clock::now();
-    if (fused && force_guard_of != no_stage) {
+    if (fused && force_guard_of != guard_none) {
       report_nonfinite_force(w, stages_[force_guard_of]->name(), first_bad_unit(unit_bad_force_));
       if (overlap_due) check_overlaps(w, guards, deepest_seen);
-      force_guard_of = no_stage;
+      force_guard_of = guard_none;
     }
     if (guard_after(stages_, k - 1)) {
       if (stages_[k - 1]->phase() == Phase::force) {
@@ -144,13 +163,10 @@ void Pipeline::step(World& w) {
   ++w.step;
 }
 
-void Pipeline::add_busy(std::size_t k, std::size_t end, bool fused) {
+void Pipeline::add_busy(std::size_t m, double share) {
   parallel::part_busy_seconds(busy_after_);
-  for (std::size_t m = k; m < end; ++m) {
-    const double share = fused ? fused_share_[m - k] : 1.0;
-    busy_[m].resize(busy_after_.size(), 0.0);
-    for (std::size_t t = 0; t < busy_after_.size(); ++t) busy_[m][t] += share * (busy_after_[t] - busy_before_[t]);
-  }
+  busy_[m].resize(busy_after_.size(), 0.0);
+  for (std::size_t t = 0; t < busy_after_.size(); ++t) busy_[m][t] += share * (busy_after_[t] - busy_before_[t]);
 }
 
 std::string Pipeline::describe() const {

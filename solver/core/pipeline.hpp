@@ -42,13 +42,14 @@ class Pipeline {
   DeepestOverlap deepest_seen;
 
  private:
-  // Runs particle stage k and the particle stages that follow it without a guard between
-  // them in one parallel region; returns the index after them.
-  // With check_forces, the force phase's finite-force guard is checked in its units, and
-  // the integrate phase's guard too when the run ends that phase (unit_bad_*).
-  std::size_t run_fused(World& w, std::size_t k, bool check_forces);
-  // Adds the busy time of stages [k, end) since busy_before_ (fused: by their shares).
-  void add_busy(std::size_t k, std::size_t end, bool fused);
+  // Runs particle stage k and the particle stages that follow it in one parallel region,
+  // up to the integrate phase's guard; returns the index after them. Their units check
+  // the guards the run passes or ends at (unit_bad_*): the force phase's finite-force
+  // guard (of the stage before the run with check_forces_first, else of the run's own
+  // force stage, fused_force_stage_) and the integrate phase's.
+  std::size_t run_fused(World& w, std::size_t k, bool check_forces_first);
+  // Adds share of each thread's busy time since busy_before_ to stage m.
+  void add_busy(std::size_t m, double share);
 
   std::vector<std::unique_ptr<Stage>> stages_;
   std::vector<ParticleStage*> particle_stages_;  // per stage: itself if a ParticleStage
@@ -56,6 +57,7 @@ class Pipeline {
   double guard_seconds_ = 0;
   std::vector<double> fused_share_;  // per fused stage: its time on the first unit
   std::vector<std::size_t> unit_bad_force_, unit_bad_motion_;  // per unit: first bad particle
+  std::size_t fused_force_stage_ = guard_none;  // the last run's force stage whose guard it checked
   std::vector<std::vector<double>> busy_;
   std::vector<double> busy_before_, busy_after_;  // snapshots around a stage
   std::vector<std::string> setup_effects_;

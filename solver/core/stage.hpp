@@ -31,7 +31,8 @@ class Stage {
 class ParticleStage : public Stage {
  public:
   void run(World& w) final;
-  // The serial part before the particles (sizing arrays).
+  // The part before the particles: serial (sizing arrays), or a parallel region of its
+  // own over other items (the contact stage's pair loop, whose slots its gather reads).
   virtual void prepare(World&) {}
   virtual void run_particles(World& w, std::size_t begin, std::size_t end) = 0;
 };

@@ -1,5 +1,6 @@
 #include "core/world.hpp"
 
+#include <algorithm>
 #include <numbers>
 
 #include "core/parallel.hpp"
@@ -101,21 +102,28 @@ void gather_unit(Particles& p, const Pairs& c, std::uint8_t& unit_dense, bool on
 
 }  // namespace
 
-void gather_pair_forces(World& w) {
+void prepare_gather(World& w) { w.gather_dense.resize(w.particles.size() / parallel::particle_unit + 1, 0); }
+
+void gather_pair_forces_of(World& w, std::size_t b, std::size_t e) {
   Particles& p = w.particles;
   const Pairs& c = w.pairs;
   const bool torques = w.rotation && !c.torque_i.empty();
-  w.gather_dense.resize(p.size() / parallel::particle_unit + 1, 0);
   // Each unit runs on one thread, so each unit's flag has one writer. The
   // threshold (an eighth of the entries touching) was chosen, not tuned.
   const bool one_thread = parallel::threads() == 1;
-  parallel::for_particle_units(p.size(), [&](std::size_t u0, std::size_t u1) {
+  for (std::size_t u0 = b; u0 < e; u0 += parallel::particle_unit) {
+    const std::size_t u1 = std::min(e, u0 + parallel::particle_unit);
     std::uint8_t& unit_dense = w.gather_dense[u0 / parallel::particle_unit];
     if (torques)
       gather_unit<true>(p, c, unit_dense, one_thread, u0, u1);
     else
       gather_unit<false>(p, c, unit_dense, one_thread, u0, u1);
-  });
+  }
+}
+
+void gather_pair_forces(World& w) {
+  prepare_gather(w);
+  parallel::for_particles(w.particles.size(), [&](std::size_t b, std::size_t e) { gather_pair_forces_of(w, b, e); });
 }
 
 }  // namespace hydem

@@ -252,7 +252,7 @@ std::vector<hertz_mindlin::PairConstants> ContactForces::pair_table(const World&
 
 void ContactForces::setup(World& w) { table_ = pair_table(w); }
 
-void ContactForces::evaluate(World& w, const std::vector<hertz_mindlin::PairConstants>& table) {
+void ContactForces::evaluate_pairs(World& w, const std::vector<hertz_mindlin::PairConstants>& table) {
   if (w.ledger.active && w.friction) {
     w.ledger.friction_loss.resize(w.pairs.size(), 0.0);
     w.ledger.pair_spring_change.resize(w.pairs.size(), 0.0);
@@ -270,9 +270,18 @@ void ContactForces::evaluate(World& w, const std::vector<hertz_mindlin::PairCons
     pair_kernel_for<false, true, true>(w, table);
   else
     pair_kernel_for<false, false, true>(w, table);
+}
+
+void ContactForces::evaluate(World& w, const std::vector<hertz_mindlin::PairConstants>& table) {
+  evaluate_pairs(w, table);
   gather_pair_forces(w);
 }
 
-void ContactForces::run(World& w) { evaluate(w, table_); }
+void ContactForces::prepare(World& w) {
+  evaluate_pairs(w, table_);
+  prepare_gather(w);
+}
+
+void ContactForces::run_particles(World& w, std::size_t b, std::size_t e) { gather_pair_forces_of(w, b, e); }
 
 }  // namespace hydem

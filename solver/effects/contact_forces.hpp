@@ -1,7 +1,10 @@
 // The one contact loop: geometry with periodic image shift -> Hertz normal force ->
 // Mindlin tangential spring with Coulomb cap (when friction is declared) -> torques
 // (when rotation is declared). Each pair writes only its own slot; particles then
-// gather their slots in ascending order.
+// gather their slots in ascending order. As a particle stage, the pair loop is its
+// prepare() (a parallel region of its own, over pairs) and the gather its per-particle
+// part, so the pipeline runs the gather unit by unit in one region with the damping and
+// integration that read the forces next.
 #pragma once
 #include <vector>
 
@@ -12,15 +15,18 @@ namespace hydem {
 
 struct World;
 
-class ContactForces final : public Stage {
+class ContactForces final : public ParticleStage {
  public:
   std::string name() const override { return "contact_forces"; }
   Phase phase() const override { return Phase::force; }
   void setup(World& w) override;
-  void run(World& w) override;
+  void prepare(World& w) override;
+  void run_particles(World& w, std::size_t begin, std::size_t end) override;
 
   // Exposed for tests: evaluate all pairs and gather, using the world's flags.
   static void evaluate(World& w, const std::vector<hertz_mindlin::PairConstants>& table);
+  // The pair loop alone: every pair's slot, no gather.
+  static void evaluate_pairs(World& w, const std::vector<hertz_mindlin::PairConstants>& table);
   static std::vector<hertz_mindlin::PairConstants> pair_table(const World& w);
 
  private:

@@ -1,5 +1,5 @@
-// Consecutive per-particle stages (local damping, translation, rotation) run chunk by
-// chunk in one parallel region: the state must be bit-identical to running each stage
+// Consecutive per-particle stages (the contact stage's gather, local damping, translation,
+// rotation) run unit by unit in one parallel region, past the force phase's guard: the state must be bit-identical to running each stage
 // over all particles in turn, at 1 and 2 threads, through rebuilds and wrapping, and the
 // fused stages keep their own timers.
 #include <gtest/gtest.h>
@@ -17,6 +17,7 @@ TEST(FusedStages, SameBitsAsOneStageAtATime) {
     Simulation apart = test::make_sim(test::random_gas(2000, 0.4, 21), test::gas_scene());
     apart.pipeline.fuse_per_particle = false;
     ASSERT_NE(dynamic_cast<ParticleStage*>(fused.pipeline.find("local_damping")), nullptr);
+    ASSERT_NE(dynamic_cast<ParticleStage*>(fused.pipeline.find("contact_forces")), nullptr);
     fused.run_steps(300);
     apart.run_steps(300);
     const Particles& a = fused.world.particles;
@@ -33,7 +34,8 @@ TEST(FusedStages, SameBitsAsOneStageAtATime) {
     const auto names = fused.pipeline.stage_names();
     const auto& seconds = fused.pipeline.stage_seconds();
     for (std::size_t s = 0; s < names.size(); ++s) {
-      if (names[s] == "local_damping" || names[s] == "translation" || names[s] == "rotation") {
+      if (names[s] == "contact_forces" || names[s] == "local_damping" || names[s] == "translation" ||
+          names[s] == "rotation") {
         EXPECT_GT(seconds[s], 0.0) << names[s];
       }
     }

@@ -23,6 +23,11 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
 endif()
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
   add_compile_options(-O3)
+  # Every function starts on a cache line, so a hot loop's placement depends only on its
+  # own function's code: with GCC's 16-byte default, a change elsewhere moved the contact
+  # kernel by 32 bytes and scene (a) ran 5-6 % slower at 1 thread (bench/README.md,
+  # 2026-12-18b). Measures changes, not layout luck; alters no result.
+  add_compile_options(-falign-functions=64)
 endif()
 if(HYDEM_SANITIZE)
   if(HYDEM_SANITIZE STREQUAL "ON")

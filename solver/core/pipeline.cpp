@@ -1,6 +1,7 @@
 #include "core/pipeline.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "core/parallel.hpp"
 #include "core/world.hpp"
@@ -50,29 +51,32 @@ std::size_t first_bad_unit(const std::vector<std::size_t>& unit_bad) {
 std::size_t Pipeline::run_fused(World& w, std::size_t k, bool check_forces_first) {
   using clock = std::chrono::steady_clock;
   const bool part_timing = parallel::part_timing();
-  // The run: stage k and the particle stages after it. It may pass the force phase's
-  // guard, which its units then check right after that phase's last stage, and it ends at
-  // the integrate phase's guard, which its units check at their end. With
+  // The run: stage k and the particle stages after it. The guards it passes or ends at
+  // (the force phase's finite forces, the integrate phase's finite motion; at most one
+  // of each in a step) are checked in each unit right after the phase's last stage; with
   // check_forces_first, the force guard of the (unfused) stage before the run is checked
-  // at the start of each unit. step() reports what the units found.
-  std::size_t check_forces_before = check_forces_first ? k : guard_none;
+  // at the start of each unit. step() reports what the units found, in the guards' order.
+  std::size_t force_check_at = check_forces_first ? k : guard_none;  // before this stage
+  std::size_t motion_check_at = guard_none;
   fused_force_stage_ = guard_none;
+  fused_motion_stage_ = guard_none;
   std::size_t end = k + 1;
-  while (end < stages_.size() && particle_stages_[end]) {
+  for (;; ++end) {
     if (guards.enabled && guard_after(stages_, end - 1)) {
-      if (stages_[end - 1]->phase() != Phase::force || check_forces_before != guard_none) break;
-      check_forces_before = end;
-      fused_force_stage_ = end - 1;
+      const bool force = stages_[end - 1]->phase() == Phase::force;
+      std::size_t& at = force ? force_check_at : motion_check_at;
+      if (at != guard_none) throw std::logic_error("pipeline: two " + std::string(force ? "force" : "motion") +
+                                                   " guards in one fused run");
+      at = end;
+      (force ? fused_force_stage_ : fused_motion_stage_) = end - 1;
     }
-    ++end;
+    if (end == stages_.size() || !particle_stages_[end]) break;
   }
-  const bool check_motion =
-      guards.enabled && guard_after(stages_, end - 1) && stages_[end - 1]->phase() == Phase::integrate;
   const std::size_t units = w.particles.size() / parallel::particle_unit + 1;
-  unit_bad_force_.assign(check_forces_before != guard_none ? units : 0, guard_none);
-  unit_bad_motion_.assign(check_motion ? units : 0, guard_none);
+  unit_bad_force_.assign(force_check_at != guard_none ? units : 0, guard_none);
+  unit_bad_motion_.assign(motion_check_at != guard_none ? units : 0, guard_none);
   // Each prepare is timed as its own stage's (the contact stage's is its pair loop, a
-  // parallel region of its own).
+  // parallel region of its own; the servo's is all its work).
   for (std::size_t m = k; m < end; ++m) {
     if (part_timing) parallel::part_busy_seconds(busy_before_);
     const auto t0 = clock::now();
@@ -88,18 +92,24 @@ std::size_t Pipeline::run_fused(World& w, std::size_t k, bool check_forces_first
   // that timing costs a few clock reads per step, not a few per unit.
   fused_share_.assign(end - k, 0.0);
   const Particles& p = w.particles;
+  const auto check = [&](std::size_t m, std::size_t u0, std::size_t u1) {
+    if (m == force_check_at) unit_bad_force_[u0 / parallel::particle_unit] = first_nonfinite_force(p, u0, u1);
+    if (m == motion_check_at) unit_bad_motion_[u0 / parallel::particle_unit] = first_nonfinite_motion(p, u0, u1);
+  };
   parallel::for_particle_units(w.particles.size(), [&](std::size_t u0, std::size_t u1) {
     for (std::size_t m = k; m < end; ++m) {
-      if (m == check_forces_before) unit_bad_force_[u0 / parallel::particle_unit] = first_nonfinite_force(p, u0, u1);
+      check(m, u0, u1);
+      ParticleStage& stage = *particle_stages_[m];
+      if (!stage.per_particle()) continue;
       if (u0 != 0) {
-        particle_stages_[m]->run_particles(w, u0, u1);
+        stage.run_particles(w, u0, u1);
         continue;
       }
       const auto s0 = clock::now();
-      particle_stages_[m]->run_particles(w, u0, u1);
+      stage.run_particles(w, u0, u1);
       fused_share_[m - k] = std::chrono::duration<double>(clock::now() - s0).count();
     }
-    if (check_motion) unit_bad_motion_[u0 / parallel::particle_unit] = first_nonfinite_motion(p, u0, u1);
+    check(end, u0, u1);
   });
   const double wall = std::chrono::duration<double>(clock::now() - t0).count();
   double total = 0;
@@ -121,10 +131,9 @@ void Pipeline::step(World& w) {
   // The force phase's last stage, when its guard is left to the fused run after it.
   std::size_t force_guard_of = guard_none;
   for (std::size_t k = 0; k < stages_.size();) {
-    std::size_t next = k + 1;
     const bool fused = fuse_per_particle && particle_stages_[k];
     if (fused) {
-      next = run_fused(w, k, force_guard_of != guard_none);
+      k = run_fused(w, k, force_guard_of != guard_none);
       if (fused_force_stage_ != guard_none) force_guard_of = fused_force_stage_;
     } else {
       if (part_timing) parallel::part_busy_seconds(busy_before_);
@@ -132,18 +141,21 @@ void Pipeline::step(World& w) {
       stages_[k]->run(w);
       seconds_[k] += std::chrono::duration<double>(clock::now() - t0).count();
       if (part_timing) add_busy(k, 1.0);
+      ++k;
     }
-    k = next;
     // Guards at the end of the force and integrate phases, in this order: finite forces,
-    // overlaps, finite motion. Those next to or inside a fused run were checked in it.
+    // overlaps, finite motion. A fused run checked those it passed in its units.
     if (!guards.enabled) continue;
     const auto t0 = clock::now();
-    if (fused && force_guard_of != guard_none) {
-      report_nonfinite_force(w, stages_[force_guard_of]->name(), first_bad_unit(unit_bad_force_));
-      if (overlap_due) check_overlaps(w, guards, deepest_seen);
-      force_guard_of = guard_none;
-    }
-    if (guard_after(stages_, k - 1)) {
+    if (fused) {
+      if (force_guard_of != guard_none) {
+        report_nonfinite_force(w, stages_[force_guard_of]->name(), first_bad_unit(unit_bad_force_));
+        if (overlap_due) check_overlaps(w, guards, deepest_seen);
+        force_guard_of = guard_none;
+      }
+      if (fused_motion_stage_ != guard_none)
+        report_nonfinite_motion(w, stages_[fused_motion_stage_]->name(), first_bad_unit(unit_bad_motion_));
+    } else if (guard_after(stages_, k - 1)) {
       if (stages_[k - 1]->phase() == Phase::force) {
         if (fuse_per_particle && k < stages_.size() && particle_stages_[k]) {
           force_guard_of = k - 1;
@@ -151,8 +163,6 @@ void Pipeline::step(World& w) {
           check_forces_finite(w, stages_[k - 1]->name());
           if (overlap_due) check_overlaps(w, guards, deepest_seen);
         }
-      } else if (fused) {
-        report_nonfinite_motion(w, stages_[k - 1]->name(), first_bad_unit(unit_bad_motion_));
       } else {
         check_motion_finite(w, stages_[k - 1]->name());
       }

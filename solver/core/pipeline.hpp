@@ -42,11 +42,11 @@ class Pipeline {
   DeepestOverlap deepest_seen;
 
  private:
-  // Runs particle stage k and the particle stages that follow it in one parallel region,
-  // up to the integrate phase's guard; returns the index after them. Their units check
-  // the guards the run passes or ends at (unit_bad_*): the force phase's finite-force
-  // guard (of the stage before the run with check_forces_first, else of the run's own
-  // force stage, fused_force_stage_) and the integrate phase's.
+  // Runs particle stage k and the particle stages that follow it in one parallel region;
+  // returns the index after them. Their units check the guards the run passes or ends at
+  // (unit_bad_*): the force phase's finite-force guard (of the stage before the run with
+  // check_forces_first, else of the run's own force stage, fused_force_stage_) and the
+  // integrate phase's finite-motion guard (fused_motion_stage_).
   std::size_t run_fused(World& w, std::size_t k, bool check_forces_first);
   // Adds share of each thread's busy time since busy_before_ to stage m.
   void add_busy(std::size_t m, double share);
@@ -57,7 +57,8 @@ class Pipeline {
   double guard_seconds_ = 0;
   std::vector<double> fused_share_;  // per fused stage: its time on the first unit
   std::vector<std::size_t> unit_bad_force_, unit_bad_motion_;  // per unit: first bad particle
-  std::size_t fused_force_stage_ = guard_none;  // the last run's force stage whose guard it checked
+  // The last run's stages whose guards it checked in its units, or guard_none.
+  std::size_t fused_force_stage_ = guard_none, fused_motion_stage_ = guard_none;
   std::vector<std::vector<double>> busy_;
   std::vector<double> busy_before_, busy_after_;  // snapshots around a stage
   std::vector<std::string> setup_effects_;

@@ -28,6 +28,8 @@ class Stage {
 // pipeline runs them in one parallel region (one fork-join instead of one each, and a
 // unit's arrays stay in cache from one stage to the next: bench (a) +2-9 % and (b)
 // +6-7 % at 2 threads). Alone, run() is prepare() then run_particles() in parallel chunks.
+// In a fused region every stage's prepare() runs, in stage order, before the units of any
+// of them: a prepare() must not read what the run_particles() of an earlier stage writes.
 class ParticleStage : public Stage {
  public:
   void run(World& w) final;
@@ -35,6 +37,9 @@ class ParticleStage : public Stage {
   // own over other items (the contact stage's pair loop, whose slots its gather reads).
   virtual void prepare(World&) {}
   virtual void run_particles(World& w, std::size_t begin, std::size_t end) = 0;
+  // False for a stage whose work is all in prepare() (the stress servo): no region runs
+  // for it, alone or fused.
+  virtual bool per_particle() const { return true; }
 };
 
 }  // namespace hydem

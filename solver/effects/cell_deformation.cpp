@@ -1,6 +1,5 @@
 #include "effects/cell_deformation.hpp"
 
-#include "core/parallel.hpp"
 #include "core/world.hpp"
 
 namespace hydem {
@@ -9,13 +8,15 @@ void CellDeformation::setup(World& w) {
   if (set_L_ && !w.resumed) w.cell.L = L0_;
 }
 
-void CellDeformation::run(World& w) {
-  const Mat3 F = w.cell.advance(w.dt);
+void CellDeformation::prepare(World& w) {
+  F_ = w.cell.advance(w.dt);
+  for (auto& X : w.clumps.X) X = F_ * X;  // clump centres move with space too
+}
+
+void CellDeformation::run_particles(World& w, std::size_t b, std::size_t e) {
   Particles& p = w.particles;
-  parallel::for_particles(p.size(), [&](std::size_t b, std::size_t e) {
-    for (std::size_t k = b; k < e; ++k) p.x[k] = F * p.x[k];
-  });
-  for (auto& X : w.clumps.X) X = F * X;  // clump centres move with space too
+  const Mat3 F = F_;
+  for (std::size_t k = b; k < e; ++k) p.x[k] = F * p.x[k];
 }
 
 }  // namespace hydem

@@ -8,16 +8,20 @@
 
 namespace hydem {
 
-class CellDeformation final : public Stage {
+// A particle stage: prepare() advances the cell (and clump centres) and forms F; each
+// particle's x <- F x is its per-particle part, run in the fused region.
+class CellDeformation final : public ParticleStage {
  public:
   explicit CellDeformation(const Mat3& initial_L, bool set_L) : L0_(initial_L), set_L_(set_L) {}
   std::string name() const override { return "cell_deformation"; }
   Phase phase() const override { return Phase::cell; }
   void setup(World& w) override;
-  void run(World& w) override;
+  void prepare(World& w) override;
+  void run_particles(World& w, std::size_t begin, std::size_t end) override;
 
  private:
   Mat3 L0_;
+  Mat3 F_ = Mat3::Identity();  // this step's exp(L dt), formed in prepare()
   bool set_L_;
 };
 

@@ -18,14 +18,21 @@ struct ServoSettings {
   double max_strain_rate = 10; // [1/s]
 };
 
-class ServoControl final : public Stage {
+// A particle stage without per-particle work (core/stage.hpp): its prepare() is the whole
+// servo, so the pipeline can fuse the cell deformation after it into the per-particle
+// region. It reads only the contact kernel's stress sums of this step (or, for clumped
+// scenes, the pair slots and clump arms of this step), which the particle stages before it
+// do not change, and it writes only L, which only the cell deformation reads.
+class ServoControl final : public ParticleStage {
  public:
   explicit ServoControl(const ServoSettings& s) : s_(s) {}
   std::string name() const override { return "servo_control"; }
   Phase phase() const override { return Phase::cell; }
   // Asks the contact kernel for this step's stress sums (saves a pass over all pairs).
   void setup(World& w) override;
-  void run(World& w) override;
+  void prepare(World& w) override;
+  bool per_particle() const override { return false; }
+  void run_particles(World&, std::size_t, std::size_t) override {}
 
   ServoSettings& settings() { return s_; }
   const StressState& last_stress() const { return last_; }

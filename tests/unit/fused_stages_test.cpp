@@ -1,5 +1,6 @@
 // Consecutive per-particle stages (the contact stage's gather, local damping, translation,
-// rotation) run unit by unit in one parallel region, past the force phase's guard: the state must be bit-identical to running each stage
+// rotation, the servo's prepare-only stage, the cell deformation) run unit by unit in one
+// parallel region, past the force and the integrate phases' guards: the state must be bit-identical to running each stage
 // over all particles in turn, at 1 and 2 threads, through rebuilds and wrapping, and the
 // fused stages keep their own timers.
 #include <gtest/gtest.h>
@@ -18,8 +19,16 @@ TEST(FusedStages, SameBitsAsOneStageAtATime) {
     apart.pipeline.fuse_per_particle = false;
     ASSERT_NE(dynamic_cast<ParticleStage*>(fused.pipeline.find("local_damping")), nullptr);
     ASSERT_NE(dynamic_cast<ParticleStage*>(fused.pipeline.find("contact_forces")), nullptr);
+    ASSERT_NE(dynamic_cast<ParticleStage*>(fused.pipeline.find("cell_deformation")), nullptr);
     fused.run_steps(300);
     apart.run_steps(300);
+    // The servo moved the cell (not a no-op), the same way in both.
+    EXPECT_NE(fused.world.cell.H(0, 0), test::make_sim(test::random_gas(2000, 0.4, 21), test::gas_scene()).world.cell.H(0, 0));
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) {
+        ASSERT_EQ(fused.world.cell.H(r, c), apart.world.cell.H(r, c)) << "threads " << threads;
+        ASSERT_EQ(fused.world.cell.L(r, c), apart.world.cell.L(r, c)) << "threads " << threads;
+      }
     const Particles& a = fused.world.particles;
     const Particles& b = apart.world.particles;
     ASSERT_EQ(a.size(), b.size());
@@ -35,7 +44,7 @@ TEST(FusedStages, SameBitsAsOneStageAtATime) {
     const auto& seconds = fused.pipeline.stage_seconds();
     for (std::size_t s = 0; s < names.size(); ++s) {
       if (names[s] == "contact_forces" || names[s] == "local_damping" || names[s] == "translation" ||
-          names[s] == "rotation") {
+          names[s] == "rotation" || names[s] == "servo_control" || names[s] == "cell_deformation") {
         EXPECT_GT(seconds[s], 0.0) << names[s];
       }
     }

@@ -33,6 +33,7 @@ struct BenchResult {
   std::uint64_t hash = 0;
   std::size_t particles = 0, pairs = 0;
   double dt = 0, skin = 0;  // the scene's resolved time step and neighbor skin [s, m]
+  std::size_t rebuilds = 0;  // neighbor-list rebuilds in the timed steps
 };
 
 std::uint64_t state_hash(const World& w) {
@@ -61,6 +62,7 @@ BenchResult measure(const World& start, const Scene& scene, int threads, std::ui
   sim.run_steps(warmup);
   sim.pipeline.reset_timers();
   std::size_t contact_sum = 0;
+  const std::size_t builds0 = sim.world.neighbors.stats.builds;
   const auto t0 = std::chrono::steady_clock::now();
   for (std::uint64_t k = 0; k < steps; ++k) {
     sim.pipeline.step(sim.world);
@@ -85,6 +87,7 @@ BenchResult measure(const World& start, const Scene& scene, int threads, std::ui
   r.hash = state_hash(sim.world);
   r.dt = sim.world.dt;
   r.skin = sim.world.neighbors.skin;
+  r.rebuilds = sim.world.neighbors.stats.builds - builds0;
   return r;
 }
 
@@ -156,6 +159,7 @@ std::function<int()> register_bench(CLI::App& app) {
       std::printf("%8s %14s %14s %10s %12s %10s %s\n", "threads", "particle-st/s", "contacts/s", "contacts",
                   "wall [s]", "speed-up", "stages [us/step]");
       double base = 0, dt = 0, skin = 0;
+      std::size_t rebuilds = 0;
       std::uint64_t hash0 = 0;
       bool identical = true;
       for (int t : thread_list) {
@@ -165,6 +169,7 @@ std::function<int()> register_bench(CLI::App& app) {
           hash0 = r.hash;
           dt = r.dt;
           skin = r.skin;
+          rebuilds = r.rebuilds;
         }
         identical = identical && r.hash == hash0;
         std::ostringstream st;
@@ -186,6 +191,7 @@ std::function<int()> register_bench(CLI::App& app) {
       }
       // Printed so that another code can run the same scene with the same step (bench/liggghts_side_by_side.sh).
       std::printf("time step %.6e s, neighbor skin %.6e m\n", dt, skin);
+      std::printf("neighbor-list rebuilds in the timed steps (first thread count): %zu\n", rebuilds);
       std::printf("final states bit-identical across thread counts: %s\n", identical ? "yes" : "NO");
       std::printf("peak memory so far: %.1f MiB\n", peak_rss_kib() / 1024.0);
       if (!identical) return static_cast<int>(ExitCode::runtime);

@@ -8,6 +8,7 @@
 #include <oneapi/tbb/task_arena.h>
 
 #include <algorithm>
+#include <array>
 #include <map>
 #include <memory>
 #include <vector>
@@ -129,18 +130,24 @@ void for_weighted_range(std::size_t n, const WeightFn& weight, const RangeFn& fn
     fn(0, n);
     return;
   }
-  std::vector<std::uint64_t> prefix(n + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + weight(i) + 1;  // +1: no empty tail
-  std::vector<std::size_t> cut(runs + 1, n);
+  // cut[r] is the first index whose run-up weight P_i = sum over k < i of (weight(k) + 1)
+  // reaches r/runs of the total (+1: no empty tail), found in one walk with P_i, without a
+  // prefix array. Up to 64 runs the cuts live on the stack: no allocation per region.
+  std::uint64_t total = 0;
+  for (std::size_t i = 0; i < n; ++i) total += weight(i) + 1;
+  std::array<std::size_t, 65> cut_small{};
+  std::vector<std::size_t> cut_large(runs < cut_small.size() ? 0 : runs + 1);
+  std::size_t* const cut = runs < cut_small.size() ? cut_small.data() : cut_large.data();
   cut[0] = 0;
+  cut[runs] = n;
+  std::size_t i = 0;
+  std::uint64_t run_up = 0;  // P_i
   for (std::size_t r = 1; r < runs; ++r) {
-    const std::uint64_t target = prefix[n] * r / runs;
-    // First index whose run-up weight reaches the target, kept after the previous cut.
-    const auto it = std::lower_bound(prefix.begin(), prefix.end(), target);
-    cut[r] = std::max(cut[r - 1], static_cast<std::size_t>(it - prefix.begin()));
-    cut[r] = std::min(cut[r], n);
+    const std::uint64_t target = total * r / runs;
+    while (run_up < target) run_up += weight(i++) + 1;
+    cut[r] = std::min(std::max(cut[r - 1], i), n);
   }
-  run_cut(runs, [&](std::size_t p) { return cut[p]; }, fn);
+  run_cut(runs, [cut](std::size_t p) { return cut[p]; }, fn);
 }
 
 }  // namespace hydem::parallel

@@ -21,17 +21,17 @@ void cpu_relax() {
 
 using clock = std::chrono::steady_clock;
 
-// After this long without news a waiting thread yields between looks, so that more
-// threads than cores (a 4-thread test on 2 cores) still make progress.
-constexpr std::chrono::microseconds spin_before_yield(50);
+// After this many pauses without news (tens of us on any x86) a waiting thread, caller
+// or helper, yields between looks, so that more threads than cores (a 4-thread test on 2
+// cores) still make progress.
+constexpr std::uint64_t pauses_before_yield = 4096;
 
-// Spins until done() holds; after 4,096 pauses (tens of us on any x86) it yields between
-// looks, for the same reason.
+// Spins until done() holds.
 template <class Done>
 void wait_until(Done done) {
-  for (int k = 0; !done(); ++k) {
+  for (std::uint64_t k = 0; !done(); ++k) {
     cpu_relax();
-    if (k >= 4096) std::this_thread::yield();
+    if (k >= pauses_before_yield) std::this_thread::yield();
   }
 }
 
@@ -111,11 +111,10 @@ void helper_loop(const std::shared_ptr<ThreadTeam::State>& st, std::size_t p) {
       continue;
     }
     cpu_relax();
+    if (k >= pauses_before_yield) std::this_thread::yield();
     if ((k & 255) != 255) continue;
     if (st->stop.load(std::memory_order_relaxed)) break;
-    const auto idle = clock::now() - last_work;
-    if (idle > spin_before_yield) std::this_thread::yield();
-    if (idle < st->idle_limit) continue;
+    if (clock::now() - last_work < st->idle_limit) continue;
     // Leave, unless an offer came in while leaving (the caller, seeing live, would not
     // have launched another helper).
     s.live.store(false, std::memory_order_seq_cst);

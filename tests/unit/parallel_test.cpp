@@ -119,6 +119,37 @@ TEST(ParallelWeighted, OneContiguousRunPerThreadCoveringAllWithEvenWeight) {
     EXPECT_LE(heaviest, total / threads + 400) << "threads " << threads;
   }
   parallel::set_threads(0);
+  // The cut is the first index whose run-up weight (weight + 1 each) reaches half the
+  // total: 5,020 in all, 2,614 at index 14 (2,213 at 13).
+  parallel::set_threads(2);
+  {
+    std::mutex m;
+    std::vector<std::pair<std::size_t, std::size_t>> runs;
+    parallel::for_weighted_range(n, weight, [&](std::size_t b, std::size_t e) {
+      std::lock_guard<std::mutex> lock(m);
+      runs.emplace_back(b, e);
+    });
+    std::sort(runs.begin(), runs.end());
+    EXPECT_EQ(runs, (std::vector<std::pair<std::size_t, std::size_t>>{{0, 14}, {14, 20}}));
+    // Weight 0 everywhere: run-up i at index i, so the cut falls exactly at 5 of 10.
+    runs.clear();
+    parallel::for_weighted_range(10, [](std::size_t) { return std::uint64_t(0); }, [&](std::size_t b, std::size_t e) {
+      std::lock_guard<std::mutex> lock(m);
+      runs.emplace_back(b, e);
+    });
+    std::sort(runs.begin(), runs.end());
+    EXPECT_EQ(runs, (std::vector<std::pair<std::size_t, std::size_t>>{{0, 5}, {5, 10}}));
+  }
+  // More runs than the cuts kept on the stack (64): every index once.
+  parallel::set_threads(70);
+  {
+    std::vector<int> seen(100, 0);
+    parallel::for_weighted_range(100, weight, [&](std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i) ++seen[i];
+    });
+    EXPECT_EQ(seen, std::vector<int>(100, 1));
+  }
+  parallel::set_threads(0);
   // Fewer indices than threads: no empty run, every index once.
   parallel::set_threads(4);
   std::vector<int> seen(2, 0);

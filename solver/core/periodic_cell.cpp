@@ -14,9 +14,7 @@ Mat3 PeriodicCell::step_gradient(const Mat3& L, double dt) {
   // |L dt| is ~1e-8 in practice; a Taylor series to 6th order is exact to round-off
   // far beyond that. Diagonal L (the study's case) is done exactly per entry.
   const Mat3 A = L * dt;
-  const bool diagonal = A(0, 1) == 0 && A(0, 2) == 0 && A(1, 0) == 0 && A(1, 2) == 0 &&
-                        A(2, 0) == 0 && A(2, 1) == 0;
-  if (diagonal) {
+  if (is_diagonal(A)) {
     Mat3 F = Mat3::Zero();
     for (int k = 0; k < 3; ++k) F(k, k) = std::exp(A(k, k));
     return F;

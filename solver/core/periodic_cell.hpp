@@ -6,6 +6,14 @@
 
 namespace hydem {
 
+// True when every off-diagonal entry is exactly zero (the study's cells and gradients).
+// Then A * v for finite v has the bits of A.diagonal().cwiseProduct(v): the skipped terms
+// are exact zeros, and adding a zero to a product changes it at most in the sign of a
+// zero result, which from +0-started positions never arises.
+inline bool is_diagonal(const Mat3& A) {
+  return A(0, 1) == 0 && A(0, 2) == 0 && A(1, 0) == 0 && A(1, 2) == 0 && A(2, 0) == 0 && A(2, 1) == 0;
+}
+
 struct PeriodicCell {
   Mat3 H = Mat3::Identity();
   Mat3 H0 = Mat3::Identity();  // reference cell for strains (start of the protocol)

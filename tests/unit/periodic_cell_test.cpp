@@ -1,6 +1,9 @@
 // Periodic images, cell kinematics, affine motion.
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <cstdint>
+
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "effects/contact_forces.hpp"
@@ -70,6 +73,31 @@ TEST(PeriodicCell, ConstantVelocityGradientGivesExponentialCell) {
   for (int k = 0; k < n; ++k) cell.advance(dt);
   const Mat3 expected = (L * (dt * n)).exp() * H0;
   EXPECT_LT((cell.H - expected).norm() / expected.norm(), 1e-12);
+}
+
+// The fast path of the cell deformation and the rebuild test for diagonal matrices
+// (is_diagonal) must give the full product's bits, signs of zero included.
+TEST(PeriodicCell, DiagonalProductHasTheFullProductsBits) {
+  Mat3 A = Vec3(1.0000000123, 0.99999991, 1.3e-3).asDiagonal();
+  ASSERT_TRUE(is_diagonal(A));
+  std::uint64_t seed = 12345;
+  const auto next = [&] {
+    seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+    return double(seed >> 11) / double(1ull << 53);
+  };
+  const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+  for (int k = 0; k < 20000; ++k) {
+    Vec3 v(next() - 0.5, (next() - 0.5) * 1e-300, (next() - 0.5) * 1e300);
+    if (k % 7 == 0) v[k % 3] = 0.0;  // +0 entries (positions from H s with s = 0)
+    const Vec3 full = A * v, fast = A.diagonal().cwiseProduct(v);
+    const Vec3 x(next(), -next(), 0.0);
+    for (int c = 0; c < 3; ++c) {
+      ASSERT_EQ(bits(full[c]), bits(fast[c])) << k << " " << c;
+      ASSERT_EQ(bits((x - full).squaredNorm()), bits((x - fast).squaredNorm())) << k;
+    }
+  }
+  A(2, 0) = 1e-300;
+  EXPECT_FALSE(is_diagonal(A));
 }
 
 TEST(PeriodicCell, AffineOnlyMotionCreatesNoFluctuatingVelocity) {

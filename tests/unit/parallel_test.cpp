@@ -86,6 +86,18 @@ TEST(ParallelParticles, ExactReductionEqualsTheSerialResultForAnyThreadCount) {
   parallel::set_threads(0);
 }
 
+// The runs for_weighted_range hands out, in ascending order.
+std::vector<std::pair<std::size_t, std::size_t>> weighted_runs(std::size_t n, const parallel::WeightFn& weight) {
+  std::mutex m;
+  std::vector<std::pair<std::size_t, std::size_t>> runs;
+  parallel::for_weighted_range(n, weight, [&](std::size_t b, std::size_t e) {
+    std::lock_guard<std::mutex> lock(m);
+    runs.emplace_back(b, e);
+  });
+  std::sort(runs.begin(), runs.end());
+  return runs;
+}
+
 TEST(ParallelWeighted, OneContiguousRunPerThreadCoveringAllWithEvenWeight) {
   // Blocks 0-9 light, 10-19 four times as heavy: an even split by count would give the
   // second thread 80 % of the weight.
@@ -93,13 +105,7 @@ TEST(ParallelWeighted, OneContiguousRunPerThreadCoveringAllWithEvenWeight) {
   const auto weight = [](std::size_t i) { return std::uint64_t(i < 10 ? 100 : 400); };
   for (int threads : {1, 2, 4}) {
     parallel::set_threads(threads);
-    std::mutex m;
-    std::vector<std::pair<std::size_t, std::size_t>> runs;
-    parallel::for_weighted_range(n, weight, [&](std::size_t b, std::size_t e) {
-      std::lock_guard<std::mutex> lock(m);
-      runs.emplace_back(b, e);
-    });
-    std::sort(runs.begin(), runs.end());
+    const auto runs = weighted_runs(n, weight);
     ASSERT_FALSE(runs.empty());
     EXPECT_LE(runs.size(), std::size_t(threads));
     EXPECT_EQ(runs.front().first, 0u);
@@ -122,24 +128,10 @@ TEST(ParallelWeighted, OneContiguousRunPerThreadCoveringAllWithEvenWeight) {
   // The cut is the first index whose run-up weight (weight + 1 each) reaches half the
   // total: 5,020 in all, 2,614 at index 14 (2,213 at 13).
   parallel::set_threads(2);
-  {
-    std::mutex m;
-    std::vector<std::pair<std::size_t, std::size_t>> runs;
-    parallel::for_weighted_range(n, weight, [&](std::size_t b, std::size_t e) {
-      std::lock_guard<std::mutex> lock(m);
-      runs.emplace_back(b, e);
-    });
-    std::sort(runs.begin(), runs.end());
-    EXPECT_EQ(runs, (std::vector<std::pair<std::size_t, std::size_t>>{{0, 14}, {14, 20}}));
-    // Weight 0 everywhere: run-up i at index i, so the cut falls exactly at 5 of 10.
-    runs.clear();
-    parallel::for_weighted_range(10, [](std::size_t) { return std::uint64_t(0); }, [&](std::size_t b, std::size_t e) {
-      std::lock_guard<std::mutex> lock(m);
-      runs.emplace_back(b, e);
-    });
-    std::sort(runs.begin(), runs.end());
-    EXPECT_EQ(runs, (std::vector<std::pair<std::size_t, std::size_t>>{{0, 5}, {5, 10}}));
-  }
+  using Runs = std::vector<std::pair<std::size_t, std::size_t>>;
+  EXPECT_EQ(weighted_runs(n, weight), (Runs{{0, 14}, {14, 20}}));
+  // Weight 0 everywhere: run-up i at index i, so the cut falls exactly at 5 of 10.
+  EXPECT_EQ(weighted_runs(10, [](std::size_t) { return std::uint64_t(0); }), (Runs{{0, 5}, {5, 10}}));
   // More runs than the cuts kept on the stack (64): every index once.
   parallel::set_threads(70);
   {

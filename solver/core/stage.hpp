@@ -22,8 +22,9 @@ class Stage {
   virtual void run(World& w) = 0;
 };
 
-// A stage whose work for particle k reads and writes only particle k's entries (plus state
-// no stage of the step writes). Consecutive particle stages then give the same bits
+// A stage whose per-particle work for particle k reads and writes only particle k's entries
+// (plus state that nothing writes while the units run, such as the pair slots its own
+// prepare() filled). Consecutive particle stages then give the same bits
 // whether each runs over all particles in turn or all of them run unit by unit, and the
 // pipeline runs them in one parallel region (one fork-join instead of one each, and a
 // unit's arrays stay in cache from one stage to the next: bench (a) +2-9 % and (b)

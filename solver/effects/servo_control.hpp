@@ -22,7 +22,8 @@ struct ServoSettings {
 // servo, so the pipeline can fuse the cell deformation after it into the per-particle
 // region. It reads only the contact kernel's stress sums of this step (or, for clumped
 // scenes, the pair slots and clump arms of this step), which the particle stages before it
-// do not change, and it writes only L, which only the cell deformation reads.
+// do not change, and it writes only L, which nothing in this step reads before the cell
+// deformation (the next step's contact kernel reads it after).
 class ServoControl final : public ParticleStage {
  public:
   explicit ServoControl(const ServoSettings& s) : s_(s) {}

@@ -26,7 +26,9 @@ void Pipeline::add(std::unique_ptr<Stage> s) {
   particle_stages_.insert(particle_stages_.begin() + (pos - stages_.begin()), dynamic_cast<ParticleStage*>(s.get()));
   stages_.insert(pos, std::move(s));
   seconds_.assign(stages_.size(), 0.0);
+  prepare_seconds_.assign(stages_.size(), 0.0);
   busy_.assign(stages_.size(), {});
+  prepare_busy_.assign(stages_.size(), {});
 }
 
 void Pipeline::setup(World& w) {
@@ -81,8 +83,10 @@ std::size_t Pipeline::run_fused(World& w, std::size_t k, bool check_forces_first
     if (part_timing) parallel::part_busy_seconds(busy_before_);
     const auto t0 = clock::now();
     particle_stages_[m]->prepare(w);
-    seconds_[m] += std::chrono::duration<double>(clock::now() - t0).count();
-    if (part_timing) add_busy(m, 1.0);
+    const double took = std::chrono::duration<double>(clock::now() - t0).count();
+    seconds_[m] += took;
+    prepare_seconds_[m] += took;
+    if (part_timing) add_busy(m, 1.0, true);
   }
   if (part_timing) parallel::part_busy_seconds(busy_before_);
   const auto t0 = clock::now();
@@ -173,10 +177,15 @@ void Pipeline::step(World& w) {
   ++w.step;
 }
 
-void Pipeline::add_busy(std::size_t m, double share) {
+void Pipeline::add_busy(std::size_t m, double share, bool prepare) {
   parallel::part_busy_seconds(busy_after_);
   busy_[m].resize(busy_after_.size(), 0.0);
-  for (std::size_t t = 0; t < busy_after_.size(); ++t) busy_[m][t] += share * (busy_after_[t] - busy_before_[t]);
+  if (prepare) prepare_busy_[m].resize(busy_after_.size(), 0.0);
+  for (std::size_t t = 0; t < busy_after_.size(); ++t) {
+    const double d = share * (busy_after_[t] - busy_before_[t]);
+    busy_[m][t] += d;
+    if (prepare) prepare_busy_[m][t] += d;
+  }
 }
 
 std::string Pipeline::describe() const {
@@ -208,8 +217,10 @@ Stage* Pipeline::find(const std::string& name) const {
 
 void Pipeline::reset_timers() {
   std::fill(seconds_.begin(), seconds_.end(), 0.0);
+  std::fill(prepare_seconds_.begin(), prepare_seconds_.end(), 0.0);
   guard_seconds_ = 0;
   busy_.assign(stages_.size(), {});
+  prepare_busy_.assign(stages_.size(), {});
 }
 
 }  // namespace hydem

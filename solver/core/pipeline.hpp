@@ -32,6 +32,10 @@ class Pipeline {
   // With parallel::set_part_timing on: per stage, each thread's busy time inside the
   // stage's parallel regions [s] (a fused region's split by the stages' shares).
   const std::vector<std::vector<double>>& stage_thread_busy_seconds() const { return busy_; }
+  // The part of the above spent in a fused stage's prepare() (the contact stage's pair
+  // loop, a region of its own), so that its balance can be told from the fused region's.
+  const std::vector<double>& stage_prepare_seconds() const { return prepare_seconds_; }
+  const std::vector<std::vector<double>>& stage_prepare_thread_busy_seconds() const { return prepare_busy_; }
   void reset_timers();
 
   GuardSettings guards;
@@ -48,8 +52,9 @@ class Pipeline {
   // check_forces_first, else of the run's own force stage, fused_force_stage_) and the
   // integrate phase's finite-motion guard (fused_motion_stage_).
   std::size_t run_fused(World& w, std::size_t k, bool check_forces_first);
-  // Adds share of each thread's busy time since busy_before_ to stage m.
-  void add_busy(std::size_t m, double share);
+  // Adds share of each thread's busy time since busy_before_ to stage m (and, for a
+  // prepare(), to its prepare's too).
+  void add_busy(std::size_t m, double share, bool prepare = false);
 
   std::vector<std::unique_ptr<Stage>> stages_;
   std::vector<ParticleStage*> particle_stages_;  // per stage: itself if a ParticleStage
@@ -59,7 +64,8 @@ class Pipeline {
   std::vector<std::size_t> unit_bad_force_, unit_bad_motion_;  // per unit: first bad particle
   // The last run's stages whose guards it checked in its units, or guard_none.
   std::size_t fused_force_stage_ = guard_none, fused_motion_stage_ = guard_none;
-  std::vector<std::vector<double>> busy_;
+  std::vector<std::vector<double>> busy_, prepare_busy_;
+  std::vector<double> prepare_seconds_;
   std::vector<double> busy_before_, busy_after_;  // snapshots around a stage
   std::vector<std::string> setup_effects_;
 };

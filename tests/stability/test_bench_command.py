@@ -114,3 +114,19 @@ def test_liggghts_deck_carries_the_bench_scene(tmp_path):
     assert m, deck
     assert [float(v) for v in m.groups()] == [float(grad[a][a]) for a in range(3)]
     assert "thermo_style custom step atoms c_contact_sum" in deck
+
+
+def test_thread_busy_splits_each_stage_by_thread_and_the_pair_loop_from_the_gather():
+    out = hydem("bench", "--packing", PACKING, "--scene", SCENE, "--steps", 50, "--warmup", 5,
+                "--hydrates", 0, "--threads", "1,2", "--thread-busy").stdout
+    lines = [l for l in out.splitlines() if "thread busy [us/step]:" in l]
+    assert len(lines) == 1, out  # printed for the 2-thread row only
+    stages = dict(re.findall(r"(\w+) [0-9.]+ (\[[0-9. ]+\])", lines[0]))
+    for name in ("neighbor_list", "contact_forces", "local_damping", "translation", "rotation"):
+        assert len(stages[name].strip("[]").split()) == 2, lines[0]  # one busy time per thread
+    # The contact stage's pair loop (its prepare, a region of its own) is part of its busy time.
+    m = re.search(r"contact_forces ([0-9.]+) \[([0-9.]+) ([0-9.]+)\] \(prepare ([0-9.]+) \[([0-9.]+) ([0-9.]+)\]\)",
+                  lines[0])
+    assert m, lines[0]
+    wall, b0, b1, pwall, p0, p1 = map(float, m.groups())
+    assert 0 < pwall <= wall and 0 < p0 <= b0 and 0 < p1 <= b1, lines[0]

@@ -50,15 +50,14 @@ std::size_t first_bad_unit(const std::vector<std::size_t>& unit_bad) {
 }
 }  // namespace
 
-std::size_t Pipeline::run_fused(World& w, std::size_t k, bool check_forces_first) {
+std::size_t Pipeline::run_fused(World& w, std::size_t k) {
   using clock = std::chrono::steady_clock;
   const bool part_timing = parallel::part_timing();
   // The run: stage k and the particle stages after it. The guards it passes or ends at
   // (the force phase's finite forces, the integrate phase's finite motion; at most one
-  // of each in a step) are checked in each unit right after the phase's last stage; with
-  // check_forces_first, the force guard of the (unfused) stage before the run is checked
-  // at the start of each unit. step() reports what the units found, in the guards' order.
-  std::size_t force_check_at = check_forces_first ? k : guard_none;  // before this stage
+  // of each in a step) are checked in each unit right after the phase's last stage.
+  // step() reports what the units found, in the guards' order.
+  std::size_t force_check_at = guard_none;  // the check runs before this stage (end: after the last)
   std::size_t motion_check_at = guard_none;
   fused_force_stage_ = guard_none;
   fused_motion_stage_ = guard_none;
@@ -132,13 +131,10 @@ void Pipeline::step(World& w) {
   const bool overlap_due = guards.every > 0 && w.step % static_cast<std::uint64_t>(guards.every) == 0;
   // The contact kernel forms the overlap check's answer on the steps it is due.
   if (guards.enabled && overlap_due) w.kernel_overlap.wanted_step = w.step;
-  // The force phase's last stage, when its guard is left to the fused run after it.
-  std::size_t force_guard_of = guard_none;
   for (std::size_t k = 0; k < stages_.size();) {
     const bool fused = fuse_per_particle && particle_stages_[k];
     if (fused) {
-      k = run_fused(w, k, force_guard_of != guard_none);
-      if (fused_force_stage_ != guard_none) force_guard_of = fused_force_stage_;
+      k = run_fused(w, k);
     } else {
       if (part_timing) parallel::part_busy_seconds(busy_before_);
       const auto t0 = clock::now();
@@ -152,21 +148,16 @@ void Pipeline::step(World& w) {
     if (!guards.enabled) continue;
     const auto t0 = clock::now();
     if (fused) {
-      if (force_guard_of != guard_none) {
-        report_nonfinite_force(w, stages_[force_guard_of]->name(), first_bad_unit(unit_bad_force_));
+      if (fused_force_stage_ != guard_none) {
+        report_nonfinite_force(w, stages_[fused_force_stage_]->name(), first_bad_unit(unit_bad_force_));
         if (overlap_due) check_overlaps(w, guards, deepest_seen);
-        force_guard_of = guard_none;
       }
       if (fused_motion_stage_ != guard_none)
         report_nonfinite_motion(w, stages_[fused_motion_stage_]->name(), first_bad_unit(unit_bad_motion_));
     } else if (guard_after(stages_, k - 1)) {
       if (stages_[k - 1]->phase() == Phase::force) {
-        if (fuse_per_particle && k < stages_.size() && particle_stages_[k]) {
-          force_guard_of = k - 1;
-        } else {
-          check_forces_finite(w, stages_[k - 1]->name());
-          if (overlap_due) check_overlaps(w, guards, deepest_seen);
-        }
+        check_forces_finite(w, stages_[k - 1]->name());
+        if (overlap_due) check_overlaps(w, guards, deepest_seen);
       } else {
         check_motion_finite(w, stages_[k - 1]->name());
       }

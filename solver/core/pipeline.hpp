@@ -48,10 +48,9 @@ class Pipeline {
  private:
   // Runs particle stage k and the particle stages that follow it in one parallel region;
   // returns the index after them. Their units check the guards the run passes or ends at
-  // (unit_bad_*): the force phase's finite-force guard (of the stage before the run with
-  // check_forces_first, else of the run's own force stage, fused_force_stage_) and the
+  // (unit_bad_*): the force phase's finite-force guard (fused_force_stage_) and the
   // integrate phase's finite-motion guard (fused_motion_stage_).
-  std::size_t run_fused(World& w, std::size_t k, bool check_forces_first);
+  std::size_t run_fused(World& w, std::size_t k);
   // Adds share of each thread's busy time since busy_before_ to stage m (and, for a
   // prepare(), to its prepare's too).
   void add_busy(std::size_t m, double share, bool prepare = false);

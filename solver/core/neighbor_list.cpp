@@ -51,7 +51,6 @@ bool NeighborList::needs_rebuild(const Particles& p, const PeriodicCell& cell) c
   if (!built || s_ref.size() != p.size()) return true;
   const Mat3 strain = cell.H * H_ref.inverse() - Mat3::Identity();
   const Mat3 H = cell.H;
-  const bool diagonal = is_diagonal(H);
   // The largest radius comes from the same pass (each thread's own particles), not from a
   // serial one over all radii on the calling thread.
   struct Max {
@@ -60,20 +59,14 @@ bool NeighborList::needs_rebuild(const Particles& p, const PeriodicCell& cell) c
   const Max m = parallel::reduce_exact_over_particles(
       p.size(), Max{},
       [&](std::size_t b, std::size_t e) {
-        Max acc;
-        if (diagonal) {  // the same bits as the full product (is_diagonal), half the work
-          const Vec3 h = H.diagonal();
+        return with_product(H, [&](auto times_H) {
+          Max acc;
           for (std::size_t k = b; k < e; ++k) {
-            acc.disp2 = std::max(acc.disp2, (p.x[k] - h.cwiseProduct(s_ref[k])).squaredNorm());
+            acc.disp2 = std::max(acc.disp2, (p.x[k] - times_H(s_ref[k])).squaredNorm());
             acc.radius = std::max(acc.radius, p.radius[k]);
           }
           return acc;
-        }
-        for (std::size_t k = b; k < e; ++k) {
-          acc.disp2 = std::max(acc.disp2, (p.x[k] - H * s_ref[k]).squaredNorm());
-          acc.radius = std::max(acc.radius, p.radius[k]);
-        }
-        return acc;
+        });
       },
       [](const Max& a, const Max& b) { return Max{std::max(a.disp2, b.disp2), std::max(a.radius, b.radius)}; });
   const double affine = (2.0 * m.radius + skin) * strain.norm();

@@ -14,6 +14,18 @@ inline bool is_diagonal(const Mat3& A) {
   return A(0, 1) == 0 && A(0, 2) == 0 && A(1, 0) == 0 && A(1, 2) == 0 && A(2, 0) == 0 && A(2, 1) == 0;
 }
 
+// Runs body(times) with times(v) == A * v, computed as A.diagonal().cwiseProduct(v) when A
+// is diagonal (the same bits, above; a third of the multiplications): the loops over
+// particles that apply a cell matrix take the short form without a branch per particle.
+template <class Body>
+auto with_product(const Mat3& A, Body&& body) {
+  if (is_diagonal(A)) {
+    const Vec3 d = A.diagonal();
+    return body([d](const Vec3& v) -> Vec3 { return d.cwiseProduct(v); });
+  }
+  return body([A](const Vec3& v) -> Vec3 { return A * v; });
+}
+
 struct PeriodicCell {
   Mat3 H = Mat3::Identity();
   Mat3 H0 = Mat3::Identity();  // reference cell for strains (start of the protocol)

@@ -22,7 +22,6 @@ class CellDeformation final : public ParticleStage {
  private:
   Mat3 L0_;
   Mat3 F_ = Mat3::Identity();  // this step's exp(L dt), formed in prepare()
-  bool F_diagonal_ = true;
   bool set_L_;
 };
 

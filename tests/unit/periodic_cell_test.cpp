@@ -75,8 +75,9 @@ TEST(PeriodicCell, ConstantVelocityGradientGivesExponentialCell) {
   EXPECT_LT((cell.H - expected).norm() / expected.norm(), 1e-12);
 }
 
-// The fast path of the cell deformation and the rebuild test for diagonal matrices
-// (is_diagonal) must give the full product's bits, signs of zero included.
+// with_product, which the cell deformation and the rebuild test apply their matrices
+// through, must give the bits of the plain product written inline: its short form for
+// diagonal matrices (is_diagonal), signs of zero included, and its general form.
 TEST(PeriodicCell, DiagonalProductHasTheFullProductsBits) {
   Mat3 A = Vec3(1.0000000123, 0.99999991, 1.3e-3).asDiagonal();
   ASSERT_TRUE(is_diagonal(A));
@@ -89,12 +90,25 @@ TEST(PeriodicCell, DiagonalProductHasTheFullProductsBits) {
   for (int k = 0; k < 20000; ++k) {
     Vec3 v(next() - 0.5, (next() - 0.5) * 1e-300, (next() - 0.5) * 1e300);
     if (k % 7 == 0) v[k % 3] = 0.0;  // +0 entries (positions from H s with s = 0)
-    const Vec3 full = A * v, fast = A.diagonal().cwiseProduct(v);
+    const Vec3 full = A * v, fast = with_product(A, [&](auto times) { return times(v); });
     const Vec3 x(next(), -next(), 0.0);
-    for (int c = 0; c < 3; ++c) {
-      ASSERT_EQ(bits(full[c]), bits(fast[c])) << k << " " << c;
-      ASSERT_EQ(bits((x - full).squaredNorm()), bits((x - fast).squaredNorm())) << k;
-    }
+    const double inline_norm = (x - A * v).squaredNorm();
+    const double fast_norm = with_product(A, [&](auto times) { return (x - times(v)).squaredNorm(); });
+    for (int c = 0; c < 3; ++c) ASSERT_EQ(bits(full[c]), bits(fast[c])) << k << " " << c;
+    ASSERT_EQ(bits(inline_norm), bits(fast_norm)) << k;
+  }
+  // A general matrix takes the full product, with the same bits as written inline.
+  Mat3 G;
+  G << 1.01, 2e-3, -3e-4, 5e-5, 0.98, 1e-3, -2e-3, 4e-4, 1.02;
+  ASSERT_FALSE(is_diagonal(G));
+  for (int k = 0; k < 2000; ++k) {
+    const Vec3 v(next() - 0.5, next() - 0.5, next() - 0.5), x(next(), next(), next());
+    const Vec3 inline_product = G * v;
+    const Vec3 through = with_product(G, [&](auto times) { return times(v); });
+    for (int c = 0; c < 3; ++c) ASSERT_EQ(bits(inline_product[c]), bits(through[c])) << k;
+    ASSERT_EQ(bits((x - G * v).squaredNorm()),
+              bits(with_product(G, [&](auto times) { return (x - times(v)).squaredNorm(); })))
+        << k;
   }
   A(2, 0) = 1e-300;
   EXPECT_FALSE(is_diagonal(A));

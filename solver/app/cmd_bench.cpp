@@ -185,18 +185,23 @@ std::function<int()> register_bench(CLI::App& app) {
           // Wall time per stage against each thread's time inside its regions: the gap is
           // waiting (imbalance, hand-offs) and the stage's serial part.
           std::ostringstream bt;
-          for (std::size_t k = 0; k < r.busy_us.size(); ++k) {  // stages (guards: not split)
-            bt << r.per_step_us[k].first << " " << std::fixed << std::setprecision(1) << r.per_step_us[k].second << " [";
-            for (std::size_t m = 0; m < r.busy_us[k].size(); ++m) bt << (m ? " " : "") << r.busy_us[k][m];
+          bt << std::fixed << std::setprecision(1);
+          const auto wall_and_busy = [&bt](double wall, const std::vector<double>& busy) {
+            bt << wall << " [";
+            for (std::size_t m = 0; m < busy.size(); ++m) bt << (m ? " " : "") << busy[m];
             bt << "]";
-            // A prepare() that ran parallel regions of its own (the pair loop): its part.
+          };
+          for (std::size_t k = 0; k < r.busy_us.size(); ++k) {  // stages (guards: not split)
+            bt << r.per_step_us[k].first << " ";
+            wall_and_busy(r.per_step_us[k].second, r.busy_us[k]);
+            // A prepare() that ran a parallel region of its own (the pair loop): its part.
+            // Other prepares run no region, so their busy times are exactly zero.
             double prepare_busy = 0;
             for (double b : r.prepare_busy_us[k]) prepare_busy += b;
-            if (prepare_busy > 0.05) {
-              bt << " (prepare " << r.prepare_us[k] << " [";
-              for (std::size_t m = 0; m < r.prepare_busy_us[k].size(); ++m)
-                bt << (m ? " " : "") << r.prepare_busy_us[k][m];
-              bt << "])";
+            if (prepare_busy > 0) {
+              bt << " (prepare ";
+              wall_and_busy(r.prepare_us[k], r.prepare_busy_us[k]);
+              bt << ")";
             }
             bt << "  ";
           }

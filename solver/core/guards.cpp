@@ -14,8 +14,6 @@
 namespace hydem {
 namespace {
 
-constexpr std::size_t none = guard_none;
-
 // True when every double of [d, d + m) is finite: x - x is +0 (all bits clear) for a
 // finite x and NaN for an infinite or NaN one, so the OR of those bit patterns is zero
 // exactly when all are finite. Without branches, and vectorised by the compiler (a loop of
@@ -37,21 +35,20 @@ bool all_finite(const std::vector<Vec3>& v, std::size_t b, std::size_t e) {
 
 bool finite(const Vec3& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
 
-// The lowest particle in [b, e) for which bad(k) holds, or none. A range whose arrays are
-// all finite (every range of a healthy run) is cleared by one branch-free sweep; only a
-// range that fails it is searched particle by particle.
+// The lowest particle in [b, e) for which bad(k) holds, or guard_none. A range whose
+// arrays are all finite (every range of a healthy run) is cleared by one branch-free
+// sweep; only a range that fails it is searched particle by particle.
 template <class Clear, class Bad>
 std::size_t first_bad_in(std::size_t b, std::size_t e, Clear clear, Bad bad) {
-  if (clear(b, e)) return none;
+  if (clear(b, e)) return guard_none;
   for (std::size_t k = b; k < e; ++k)
     if (bad(k)) return k;
-  return none;
+  return guard_none;
 }
 
-std::size_t first_bad_over_particles(std::size_t n, std::size_t (*first)(const Particles&, std::size_t, std::size_t),
-                                     const Particles& p) {
+std::size_t first_bad_over_particles(const Particles& p, std::size_t (*first)(const Particles&, std::size_t, std::size_t)) {
   return parallel::reduce_exact_over_particles(
-      n, none, [&](std::size_t b, std::size_t e) { return first(p, b, e); },
+      p.size(), guard_none, [&](std::size_t b, std::size_t e) { return first(p, b, e); },
       [](std::size_t a, std::size_t b) { return std::min(a, b); });
 }
 
@@ -77,19 +74,19 @@ std::size_t first_nonfinite_motion(const Particles& p, std::size_t b, std::size_
 }
 
 void report_nonfinite_force(const World& w, const std::string& stage, std::size_t k) {
-  if (k != none) fail(w, stage, "particle " + std::to_string(k) + " has a non-finite force");
+  if (k != guard_none) fail(w, stage, "particle " + std::to_string(k) + " has a non-finite force");
 }
 
 void report_nonfinite_motion(const World& w, const std::string& stage, std::size_t k) {
-  if (k != none) fail(w, stage, "particle " + std::to_string(k) + " has a non-finite position or velocity");
+  if (k != guard_none) fail(w, stage, "particle " + std::to_string(k) + " has a non-finite position or velocity");
 }
 
 void check_forces_finite(const World& w, const std::string& stage) {
-  report_nonfinite_force(w, stage, first_bad_over_particles(w.particles.size(), first_nonfinite_force, w.particles));
+  report_nonfinite_force(w, stage, first_bad_over_particles(w.particles, first_nonfinite_force));
 }
 
 void check_motion_finite(const World& w, const std::string& stage) {
-  report_nonfinite_motion(w, stage, first_bad_over_particles(w.particles.size(), first_nonfinite_motion, w.particles));
+  report_nonfinite_motion(w, stage, first_bad_over_particles(w.particles, first_nonfinite_motion));
 }
 
 DeepestOverlap deepest_overlap(const World& w) {
@@ -120,7 +117,7 @@ DeepestOverlap deepest_overlap(const World& w) {
         better);
   }
   DeepestOverlap d;
-  if (best.pair == none) return d;
+  if (best.pair == guard_none) return d;
   d.ratio = best.ratio;
   d.step = w.step;
   d.i = c.i[best.pair];

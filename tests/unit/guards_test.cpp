@@ -85,12 +85,6 @@ TEST(Guards, FiniteChecksNameTheLowestBadParticle) {
   parallel::set_threads(0);
 }
 
-}  // namespace
-}  // namespace hydem
-
-namespace hydem {
-namespace {
-
 // The finite guards folded into the fused per-particle region stop the run at the same
 // step with the same message as the guards run as passes of their own.
 std::string first_stop(bool fuse, int threads, bool bad_position) {

@@ -35,7 +35,7 @@ void expect_identical(const World& a, const World& b) {
 // Runs the gas; returns the simulation and the number of contact-steps seen.
 std::pair<Simulation, std::size_t> run_gas(int threads, int steps) {
   parallel::set_threads(threads);
-  Simulation s = test::make_sim(test::random_gas(600, 0.35, 7), test::gas_scene());
+  Simulation s = test::gas_sim(600, 0.35, 7);
   std::size_t contact_steps = 0;
   for (int k = 0; k < steps; ++k) {
     s.pipeline.step(s.world);
@@ -61,7 +61,7 @@ TEST(Determinism, OneTwoAndFourThreadsGiveBitIdenticalStates) {
 TEST(Determinism, ParticlesCrossFacesDuringTheInvarianceRun) {
   // Guards the test above: some particle must leave the cell and be wrapped.
   parallel::set_threads(1);
-  Simulation s = test::make_sim(test::random_gas(600, 0.35, 7), test::gas_scene());
+  Simulation s = test::gas_sim(600, 0.35, 7);
   const Vec3Array x0 = s.world.particles.x;
   s.run_steps(600);
   std::size_t jumped = 0;
@@ -74,10 +74,10 @@ TEST(Determinism, ParticlesCrossFacesDuringTheInvarianceRun) {
 TEST(Determinism, ResumeFromASavedStateIsExact) {
   const int n = 300;
   parallel::set_threads(2);
-  Simulation straight = test::make_sim(test::random_gas(600, 0.35, 11), test::gas_scene());
+  Simulation straight = test::gas_sim(600, 0.35, 11);
   straight.run_steps(2 * n);
 
-  Simulation first = test::make_sim(test::random_gas(600, 0.35, 11), test::gas_scene());
+  Simulation first = test::gas_sim(600, 0.35, 11);
   first.run_steps(n);
   const auto dir = std::filesystem::temp_directory_path() / ("hydem_resume_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);

@@ -32,4 +32,9 @@ inline std::string gas_scene() {
                                 "  cell_deformation: {velocity_gradient: [[0, 0, 0], [0, 0, 0], [0, 0, -300]]}\n"));
 }
 
+// The gas under gas_scene(), assembled: the set-up of most multi-step tests.
+inline Simulation gas_sim(std::size_t n, double solid_fraction, std::uint64_t seed) {
+  return make_sim(random_gas(n, solid_fraction, seed), gas_scene());
+}
+
 }  // namespace hydem::test

@@ -14,8 +14,8 @@ namespace {
 TEST(FusedStages, SameBitsAsOneStageAtATime) {
   for (int threads : {1, 2}) {
     parallel::set_threads(threads);
-    Simulation fused = test::make_sim(test::random_gas(2000, 0.4, 21), test::gas_scene());
-    Simulation apart = test::make_sim(test::random_gas(2000, 0.4, 21), test::gas_scene());
+    Simulation fused = test::gas_sim(2000, 0.4, 21);
+    Simulation apart = test::gas_sim(2000, 0.4, 21);
     apart.pipeline.fuse_per_particle = false;
     ASSERT_NE(dynamic_cast<ParticleStage*>(fused.pipeline.find("local_damping")), nullptr);
     ASSERT_NE(dynamic_cast<ParticleStage*>(fused.pipeline.find("contact_forces")), nullptr);
@@ -23,7 +23,7 @@ TEST(FusedStages, SameBitsAsOneStageAtATime) {
     fused.run_steps(300);
     apart.run_steps(300);
     // The servo moved the cell (not a no-op), the same way in both.
-    EXPECT_NE(fused.world.cell.H(0, 0), test::make_sim(test::random_gas(2000, 0.4, 21), test::gas_scene()).world.cell.H(0, 0));
+    EXPECT_NE(fused.world.cell.H(0, 0), test::gas_sim(2000, 0.4, 21).world.cell.H(0, 0));
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) {
         ASSERT_EQ(fused.world.cell.H(r, c), apart.world.cell.H(r, c)) << "threads " << threads;

@@ -16,7 +16,7 @@ namespace {
 TEST(Gather, EqualsTheAscendingSlotSumBitForBit) {
   for (int threads : {1, 2}) {
     parallel::set_threads(threads);
-    Simulation s = test::make_sim(test::random_gas(3000, 0.4, 9), test::gas_scene());
+    Simulation s = test::gas_sim(3000, 0.4, 9);
     const auto table = ContactForces::pair_table(s.world);
     for (int round = 0; round < 6; ++round) {
       s.run_steps(40);  // rebuilds, wrapping, contacts opening and closing

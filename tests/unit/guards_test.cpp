@@ -21,7 +21,7 @@ namespace {
 TEST(Guards, KernelsDeepestOverlapEqualsTheGuardsPass) {
   for (int threads : {1, 2}) {
     parallel::set_threads(threads);
-    Simulation sim = test::make_sim(test::random_gas(2000, 0.45, 5), test::gas_scene());
+    Simulation sim = test::gas_sim(2000, 0.45, 5);
     Stage* contacts = sim.pipeline.find("contact_forces");
     ASSERT_NE(contacts, nullptr);
     int compared = 0;
@@ -89,7 +89,7 @@ TEST(Guards, FiniteChecksNameTheLowestBadParticle) {
 // step with the same message as the guards run as passes of their own.
 std::string first_stop(bool fuse, int threads, bool bad_position) {
   parallel::set_threads(threads);
-  Simulation sim = test::make_sim(test::random_gas(2000, 0.4, 3), test::gas_scene());
+  Simulation sim = test::gas_sim(2000, 0.4, 3);
   sim.pipeline.fuse_per_particle = fuse;
   sim.run_steps(20);
   const double nan = std::numeric_limits<double>::quiet_NaN();

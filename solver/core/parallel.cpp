@@ -8,7 +8,8 @@
 #include <oneapi/tbb/task_arena.h>
 
 #include <algorithm>
-#include <array>
+#include <atomic>
+#include <chrono>
 #include <map>
 #include <memory>
 #include <vector>
@@ -123,31 +124,61 @@ void for_particle_units(std::size_t n, const RangeFn& fn) {
   });
 }
 
-void for_weighted_range(std::size_t n, const WeightFn& weight, const RangeFn& fn) {
+namespace {
+// Run p's carry is done for the region of this epoch (epochs only grow). One line each:
+// run p writes its own, run p+1 reads it.
+struct alignas(64) CarryDone {
+  std::atomic<std::uint64_t> epoch{0};
+};
+std::uint64_t g_carry_epoch = 0;
+std::unique_ptr<CarryDone[]> g_carry_done;
+std::size_t g_carry_done_size = 0;
+}  // namespace
+
+void for_balanced_runs(std::size_t n, std::size_t grain, RunBalance& balance, const RangeFn& work,
+                       const RangeFn& carry) {
   if (n == 0) return;
-  const std::size_t runs = std::min<std::size_t>(static_cast<std::size_t>(threads()), n);
+  if (grain == 0) grain = 1;
+  const std::size_t runs = std::min<std::size_t>(static_cast<std::size_t>(threads()), (n + grain - 1) / grain);
   if (runs <= 1) {
-    fn(0, n);
+    work(0, n);
+    carry(0, n);
     return;
   }
-  // cut[r] is the first index whose run-up weight P_i = sum over k < i of (weight(k) + 1)
-  // reaches r/runs of the total (+1: no empty tail), found in one walk with P_i, without a
-  // prefix array. Up to 64 runs the cuts live on the stack: no allocation per region.
-  std::uint64_t total = 0;
-  for (std::size_t i = 0; i < n; ++i) total += weight(i) + 1;
-  std::array<std::size_t, 65> cut_small{};
-  std::vector<std::size_t> cut_large(runs < cut_small.size() ? 0 : runs + 1);
-  std::size_t* const cut = runs < cut_small.size() ? cut_small.data() : cut_large.data();
-  cut[0] = 0;
-  cut[runs] = n;
-  std::size_t i = 0;
-  std::uint64_t run_up = 0;  // P_i
-  for (std::size_t r = 1; r < runs; ++r) {
-    const std::uint64_t target = total * r / runs;
-    while (run_up < target) run_up += weight(i++) + 1;
-    cut[r] = std::min(std::max(cut[r - 1], i), n);
+  const std::vector<std::size_t> cut = balance.cuts(n, grain, runs);
+  if (oversubscribed()) {
+    // TBB may run a later run before an earlier one on the same thread, so no run may
+    // wait for another: the carries run here, in order, after all the work. The times of
+    // more threads than CPUs would teach the balance nothing.
+    run_cut(runs, [&cut](std::size_t p) { return cut[p]; }, work);
+    for (std::size_t p = 0; p < runs; ++p)
+      if (cut[p] < cut[p + 1]) carry(cut[p], cut[p + 1]);
+    return;
   }
-  run_cut(runs, [cut](std::size_t p) { return cut[p]; }, fn);
+  if (g_carry_done_size < runs) {  // between regions: no run reads these now
+    g_carry_done = std::make_unique<CarryDone[]>(runs);
+    g_carry_done_size = runs;
+  }
+  const std::uint64_t epoch = ++g_carry_epoch;
+  std::vector<double> seconds(runs, 0.0);
+  CarryDone* const done = g_carry_done.get();
+  auto piece = [&](std::size_t p) {
+    // Published even if work or carry throws, so that later runs do not wait forever (the
+    // region then rethrows).
+    struct Publish {
+      CarryDone& d;
+      std::uint64_t epoch;
+      ~Publish() { d.epoch.store(epoch, std::memory_order_release); }
+    } publish{done[p], epoch};
+    const std::size_t b = cut[p], e = cut[p + 1];
+    const auto t0 = std::chrono::steady_clock::now();
+    if (b < e) work(b, e);
+    seconds[p] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (p > 0) wait_until(done[p - 1].epoch, epoch);
+    if (b < e) carry(b, e);
+  };
+  team().run(runs, piece);
+  balance.learn(cut, seconds);
 }
 
 }  // namespace hydem::parallel

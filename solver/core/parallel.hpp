@@ -9,6 +9,8 @@
 #include <functional>
 #include <vector>
 
+#include "core/run_balance.hpp"
+
 namespace hydem::parallel {
 
 // Sets the number of worker threads for the rest of the process (0 = all cores).
@@ -38,11 +40,15 @@ void for_particles(std::size_t n, const RangeFn& fn);
 // chunk's units in ascending order on that chunk's thread.
 void for_particle_units(std::size_t n, const RangeFn& fn);
 
-// Runs fn over [0, n) as one contiguous run per thread, the runs cut so that their summed
-// weight(i) is about equal: for loops whose cost per index varies (pair blocks with more
-// or fewer touching pairs). Like every loop here, the result must not depend on the cut.
-using WeightFn = std::function<std::uint64_t(std::size_t i)>;
-void for_weighted_range(std::size_t n, const WeightFn& weight, const RangeFn& fn);
+// Runs work over [0, n) as one contiguous run per thread, cut at multiples of grain by
+// `balance`, which then learns from the runs' times (core/run_balance.hpp); then, on each
+// run's thread, carry over the same run, in run order: run p's carry starts only after
+// run p-1's carry has finished (for a loop whose runs may end inside a block of a
+// reduction: the next run's carry continues that block's sum, in order). A thread that
+// waits for an earlier carry waits only for a run that is running or will run first, so
+// no order of arrival hangs. Like every loop here, the result must not depend on the cut.
+void for_balanced_runs(std::size_t n, std::size_t grain, RunBalance& balance, const RangeFn& work,
+                       const RangeFn& carry);
 
 inline constexpr std::size_t particle_unit = 64;
 

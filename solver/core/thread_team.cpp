@@ -11,7 +11,6 @@
 #endif
 
 namespace hydem::parallel {
-namespace {
 
 void cpu_relax() {
 #if defined(__x86_64__) || defined(__i386__)
@@ -19,21 +18,13 @@ void cpu_relax() {
 #endif
 }
 
-using clock = std::chrono::steady_clock;
-
-// After this many pauses without news (tens of us on any x86) a waiting thread, caller
-// or helper, yields between looks, so that more threads than cores (a 4-thread test on 2
-// cores) still make progress.
-constexpr std::uint64_t pauses_before_yield = 4096;
-
-// Spins until done() holds.
-template <class Done>
-void wait_until(Done done) {
-  for (std::uint64_t k = 0; !done(); ++k) {
-    cpu_relax();
-    if (k >= pauses_before_yield) std::this_thread::yield();
-  }
+void wait_until(const std::atomic<std::uint64_t>& value, std::uint64_t wanted) {
+  wait_until([&] { return value.load(std::memory_order_acquire) == wanted; });
 }
+
+namespace {
+
+using clock = std::chrono::steady_clock;
 
 // True once a thread in this team is running a piece: a region started inside a piece
 // runs all its pieces inline (no helper would be free to take them).

@@ -13,6 +13,7 @@
 #include "core/pair_stress.hpp"
 #include "core/particles.hpp"
 #include "core/periodic_cell.hpp"
+#include "core/run_balance.hpp"
 
 namespace hydem {
 
@@ -80,10 +81,9 @@ struct World {
   // branches (gather_pair_forces). Chooses a loop, never a result.
   std::vector<std::uint8_t> gather_dense;
 
-  // Touching pairs per kernel block (parallel::reduction_block pairs) at the last step:
-  // the kernel splits its blocks among the threads by the cost they imply. Chooses a
-  // split, never a result.
-  std::vector<std::uint32_t> block_touching;
+  // Where the contact kernel cuts the pairs into the threads' runs, learnt from their
+  // times. Chooses a cut, never a result.
+  parallel::RunBalance pair_balance;
 };
 
 // Fills mass from radius and material density, and inverse inertial mass with the

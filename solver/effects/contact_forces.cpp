@@ -11,6 +11,9 @@
 namespace hydem {
 namespace {
 
+// The pair kernel's runs are cut at multiples of this many pairs (see pair_kernel).
+constexpr std::size_t pair_cut_grain = 64;
+
 // Rotates v by the smallest rotation taking unit vector a onto unit vector b
 // (Rodrigues with c = a x b: R = I + [c]x + [c]x^2 / (1 + a.b)).
 inline Vec3 rotate_between(const Vec3& v, const Vec3& a, const Vec3& b) {
@@ -21,13 +24,15 @@ inline Vec3 rotate_between(const Vec3& v, const Vec3& a, const Vec3& b) {
   return v + cv + c.cross(cv) / (1.0 + cosang);
 }
 
-// The blocks [b0, b1) of pair_kernel, on the thread that runs them. Every constant the
-// loop reads is this thread's own copy, taken from the world, not read through references
-// into the calling thread's stack frame, whose lines that thread keeps writing (measured
-// 1.02 at 1 thread, 1.01 at 2: bench/README.md, 2026-12-18).
+// The pairs [q0, q1) of pair_kernel, on the thread that runs them, walked by reduction
+// block. A run may start inside a block: that block's stress and overlap sums are then
+// left to carry_block_sums, which continues them from the earlier run's part in order.
+// Every constant the loop reads is this thread's own copy, taken from the world, not read
+// through references into the calling thread's stack frame, whose lines that thread keeps
+// writing (measured 1.02 at 1 thread, 1.01 at 2: bench/README.md, 2026-12-18).
 template <bool Friction, bool Rotation, bool Stress, bool SpringRotates>
-void kernel_blocks(World& w, const std::vector<hertz_mindlin::PairConstants>& table, std::size_t b0, std::size_t b1,
-                   bool track_overlap) {
+void kernel_run(World& w, const std::vector<hertz_mindlin::PairConstants>& table, std::size_t q0, std::size_t q1,
+                bool track_overlap) {
   Particles& p = w.particles;
   Pairs& c = w.pairs;
   const Mat3 H = w.cell.H;
@@ -41,8 +46,7 @@ void kernel_blocks(World& w, const std::vector<hertz_mindlin::PairConstants>& ta
   constexpr std::size_t block = parallel::reduction_block;
   KernelStress& ks = w.kernel_stress;
   KernelOverlap& ko = w.kernel_overlap;
-  std::vector<std::uint32_t>& touching_count = w.block_touching;
-  for (std::size_t blk = b0; blk < b1; ++blk) {
+  for (std::size_t blk = q0 / block; blk * block < q1; ++blk) {
     // Summed in memory, not registers: a 12-double accumulator held in registers across
     // the pair loop would crowd out the kernel's own values (measured slower). In this
     // thread's stack, not in ks.blocks: two 96-byte block sums share a cache line, so
@@ -50,7 +54,9 @@ void kernel_blocks(World& w, const std::vector<hertz_mindlin::PairConstants>& ta
     // touching pair.
     PairStressSum block_sum;
     PairStressSum* const stress = Stress ? &block_sum : nullptr;
-    const std::size_t q_end = std::min(n_pairs, (blk + 1) * block);
+    const std::size_t q_begin = std::max(q0, blk * block);
+    const std::size_t q_end = std::min({q1, n_pairs, (blk + 1) * block});
+    const bool continued = q_begin != blk * block;  // the block began in the previous run
     // Pass 1 sorts the block's pairs into touching and apart: a branch on that in the
     // contact law's loop mispredicts about every other pair in a dense packing. The
     // touching ones keep their ascending order (so the stress sums add in the same
@@ -58,7 +64,7 @@ void kernel_blocks(World& w, const std::vector<hertz_mindlin::PairConstants>& ta
     std::array<Index, block> touching_q;
     std::array<Vec3, block> touching_d;
     std::size_t n_touching = 0;
-    for (std::size_t q = blk * block; q < q_end; ++q) {
+    for (std::size_t q = q_begin; q < q_end; ++q) {
       const Index i = c.i[q], j = c.j[q];
       const Vec3 d = p.x[j] + H * c.shift[q].cast<double>() - p.x[i];
       const double sum_r = p.radius[i] + p.radius[j];
@@ -88,7 +94,6 @@ void kernel_blocks(World& w, const std::vector<hertz_mindlin::PairConstants>& ta
         }
       }
     }
-    if (touching_count[blk] != n_touching) touching_count[blk] = std::uint32_t(n_touching);
     for (std::size_t k = 0; k < n_touching; ++k) {
       const std::size_t q = touching_q[k];
       const Index i = c.i[q], j = c.j[q];
@@ -173,6 +178,7 @@ void kernel_blocks(World& w, const std::vector<hertz_mindlin::PairConstants>& ta
       if constexpr (Stress)
         if (!(fn <= 0)) add_pair_stress(*stress, force, d, d, kn);
     }
+    if (continued) continue;  // its sums: carry_block_sums
     if constexpr (Stress) ks.blocks[blk] = block_sum;
     // On a step with an overlap check: the guard's ratio (overlap_ratio, core/guards.hpp)
     // over the block's touching pairs in ascending q (the first of equal ratios stays,
@@ -192,33 +198,58 @@ void kernel_blocks(World& w, const std::vector<hertz_mindlin::PairConstants>& ta
   }
 }
 
+// For a run [q0, q1) that starts inside a reduction block: continues that block's stress
+// and deepest-overlap sums, which the previous run left with its part of the block, over
+// this run's part, in ascending q, from the slots the kernel wrote. The same additions in
+// the same order as one pass over the whole block, so the same bits (a slot with fn = 0
+// is a separated pair, which the kernel skips too; branch, force and kn are the values it
+// added).
+template <bool Stress>
+void carry_block_sums(World& w, std::size_t q0, std::size_t q1, bool track_overlap) {
+  constexpr std::size_t block = parallel::reduction_block;
+  if (q0 % block == 0) return;
+  const Pairs& c = w.pairs;
+  const std::size_t blk = q0 / block;
+  const std::size_t q_end = std::min({q1, c.size(), (blk + 1) * block});
+  if constexpr (Stress) {
+    PairStressSum& sum = w.kernel_stress.blocks[blk];
+    for (std::size_t q = q0; q < q_end; ++q)
+      if (!(c.fn[q] <= 0)) add_pair_stress(sum, c.force[q], c.branch[q], c.branch[q], c.kn[q]);
+  }
+  if (track_overlap) {
+    KernelOverlap::Block& deepest = w.kernel_overlap.blocks[blk];
+    for (std::size_t q = q0; q < q_end; ++q) {
+      if (c.fn[q] <= 0) continue;
+      const double ratio = overlap_ratio(w.particles.radius[c.i[q]], w.particles.radius[c.j[q]], c.branch[q]);
+      if (ratio > deepest.ratio) deepest = KernelOverlap::Block{ratio, q};
+    }
+  }
+}
+
 // Stress: also form this step's Love–Weber block sums (core/pair_stress.hpp) for the
 // stress servo, so that it needs no second pass over the pairs. The pairs are walked in
-// reduction blocks for that reason (any chunking gives the same forces).
+// reduction blocks for that reason (any cut gives the same forces, and carry_block_sums
+// makes any cut give the same sums).
 template <bool Friction, bool Rotation, bool Stress, bool SpringRotates>
 void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& table) {
   const std::size_t n_pairs = w.pairs.size();
   constexpr std::size_t block = parallel::reduction_block;
-  static_assert(parallel::pair_grain % block == 0, "kernel chunks are whole reduction blocks");
   const std::size_t n_blocks = (n_pairs + block - 1) / block;
   KernelStress& ks = w.kernel_stress;
   if constexpr (Stress) ks.blocks.resize(n_blocks);
   KernelOverlap& ko = w.kernel_overlap;
   const bool track_overlap = ko.wanted_step == w.step;  // an overlap check is due
   if (track_overlap) ko.blocks.assign(n_blocks, KernelOverlap::Block{});
-  // Blocks go to the threads in runs of about equal cost, estimated from each block's
-  // listed pairs and its touching pairs at the last step (an even split by pairs left one
-  // thread 16 % more touching pairs on scene (a)). The weight 4 was chosen; 8 and 16
-  // measured no better, and finer cuts than whole blocks were slower (bench/README.md).
-  // Any split gives the same bits.
-  std::vector<std::uint32_t>& touching_count = w.block_touching;
-  touching_count.resize(n_blocks, 0);
-  const auto cost = [&](std::size_t b) {
-    return std::uint64_t(std::min(n_pairs, (b + 1) * block) - b * block) + 4 * std::uint64_t(touching_count[b]);
-  };
-  parallel::for_weighted_range(n_blocks, cost, [&](std::size_t b0, std::size_t b1) {
-    kernel_blocks<Friction, Rotation, Stress, SpringRotates>(w, table, b0, b1, track_overlap);
-  });
+  // One run of pairs per thread, cut where the last steps' times say the runs take equal
+  // time (core/run_balance.hpp), at multiples of 64 pairs (a cut at whole 512-pair blocks
+  // could not balance scene (a): bench/README.md, 2026-12-18c). 64 pairs' slots fill
+  // whole cache lines, so the threads share none at a cut.
+  parallel::for_balanced_runs(
+      n_pairs, pair_cut_grain, w.pair_balance,
+      [&](std::size_t q0, std::size_t q1) {
+        kernel_run<Friction, Rotation, Stress, SpringRotates>(w, table, q0, q1, track_overlap);
+      },
+      [&](std::size_t q0, std::size_t q1) { carry_block_sums<Stress>(w, q0, q1, track_overlap); });
   ko.filled = track_overlap;
   ko.step = w.step;
   ko.pairs = n_pairs;

@@ -1,13 +1,17 @@
 // The per-particle loop and the order-independent reduction over its chunks: chunks
 // start at multiples of particle_unit, cover every particle once, are the same for
 // every loop over the same n, and the reduction equals the serial max / first index for
-// any thread count. The weighted loop: one contiguous run per thread, covering every
-// index once, cut where the weights split evenly.
+// any thread count. The balanced loop: one contiguous run per thread, covering every
+// index once, cut by the learnt shares, its carries in run order.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <limits>
 #include <mutex>
+#include <stdexcept>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -86,69 +90,95 @@ TEST(ParallelParticles, ExactReductionEqualsTheSerialResultForAnyThreadCount) {
   parallel::set_threads(0);
 }
 
-// The runs for_weighted_range hands out, in ascending order.
-std::vector<std::pair<std::size_t, std::size_t>> weighted_runs(std::size_t n, const parallel::WeightFn& weight) {
-  std::mutex m;
-  std::vector<std::pair<std::size_t, std::size_t>> runs;
-  parallel::for_weighted_range(n, weight, [&](std::size_t b, std::size_t e) {
-    std::lock_guard<std::mutex> lock(m);
-    runs.emplace_back(b, e);
-  });
-  std::sort(runs.begin(), runs.end());
-  return runs;
+TEST(RunBalance, CutsAreAscendingMultiplesOfTheGrainAndFollowTheShares) {
+  parallel::RunBalance b;
+  // Fresh: an even split.
+  EXPECT_EQ(b.cuts(1000, 64, 2), (std::vector<std::size_t>{0, 512, 1000}));
+  ASSERT_EQ(b.share.size(), 2u);
+  EXPECT_EQ(b.cuts(1000, 1, 4), (std::vector<std::size_t>{0, 250, 500, 750, 1000}));
+  // Given shares, rounded to the nearest multiple of the grain.
+  b.share = {0.3, 0.7};
+  EXPECT_EQ(b.cuts(1000, 64, 2), (std::vector<std::size_t>{0, 320, 1000}));
+  // A share of nothing gives an empty run, never a cut past n or a descending one.
+  b.share = {0.0, 0.999, 0.001};
+  EXPECT_EQ(b.cuts(100, 64, 3), (std::vector<std::size_t>{0, 0, 100, 100}));
 }
 
-TEST(ParallelWeighted, OneContiguousRunPerThreadCoveringAllWithEvenWeight) {
-  // Blocks 0-9 light, 10-19 four times as heavy: an even split by count would give the
-  // second thread 80 % of the weight.
-  const std::size_t n = 20;
-  const auto weight = [](std::size_t i) { return std::uint64_t(i < 10 ? 100 : 400); };
-  for (int threads : {1, 2, 4}) {
+TEST(RunBalance, LearnsTowardEqualTimesInSmallClampedSteps) {
+  parallel::RunBalance b;
+  std::vector<std::size_t> cut = b.cuts(1000, 1, 2);
+  // Run 0 took twice as long per item: equal times want shares 1/3 and 2/3.
+  b.learn(cut, {2e-3, 1e-3});
+  EXPECT_NEAR(b.share[0], 0.5 + parallel::RunBalance::gain * (1.0 / 3 - 0.5), 1e-12);
+  EXPECT_NEAR(b.share[0] + b.share[1], 1.0, 1e-12);
+  for (int k = 0; k < 400; ++k) b.learn(cut = b.cuts(1000, 1, 2), {2e-6 * double(cut[1]), 1e-6 * double(1000 - cut[1])});
+  EXPECT_NEAR(b.share[0], 1.0 / 3, 2e-3) << "converges to the equal-time cut";
+  // One stalled run (a descheduled core) moves a share by at most `limit` of itself.
+  const double before = b.share[1];
+  cut = b.cuts(1000, 1, 2);
+  b.learn(cut, {1e-6, 1.0});
+  EXPECT_GE(b.share[1], before * (1 - parallel::RunBalance::limit) - 1e-12);
+  // Runs without items or without a time teach nothing.
+  const std::vector<double> kept = b.share;
+  b.learn({0, 0, 1000}, {0.0, 1e-3});
+  b.learn(cut, {0.0, 1e-3});
+  b.learn(cut, {std::numeric_limits<double>::quiet_NaN(), 1e-3});
+  EXPECT_EQ(b.share, kept);
+}
+
+// for_balanced_runs: every index once; each run's carry after the previous run's carry
+// (the order a block sum continued across runs needs), for the team, for TBB (more
+// threads than CPUs) and on one thread.
+TEST(ParallelBalanced, EveryIndexOnceAndCarriesInRunOrder) {
+  for (int threads : {1, 2, 3, 70}) {
     parallel::set_threads(threads);
-    const auto runs = weighted_runs(n, weight);
-    ASSERT_FALSE(runs.empty());
-    EXPECT_LE(runs.size(), std::size_t(threads));
-    EXPECT_EQ(runs.front().first, 0u);
-    EXPECT_EQ(runs.back().second, n);
-    std::uint64_t heaviest = 0, total = 0;
-    for (std::size_t r = 0; r < runs.size(); ++r) {
-      EXPECT_LT(runs[r].first, runs[r].second);
-      if (r > 0) {
-        EXPECT_EQ(runs[r].first, runs[r - 1].second) << "threads " << threads;
+    parallel::RunBalance balance;
+    for (std::size_t n : {std::size_t(1), std::size_t(63), std::size_t(1000), std::size_t(5000)}) {
+      for (int round = 0; round < 5; ++round) {
+        std::vector<int> seen(n, 0);
+        std::vector<std::size_t> carried;  // written by one run at a time, in order
+        std::atomic<int> carries_running{0};
+        parallel::for_balanced_runs(
+            n, 64, balance,
+            [&](std::size_t b, std::size_t e) {
+              for (std::size_t i = b; i < e; ++i) ++seen[i];
+            },
+            [&](std::size_t b, std::size_t e) {
+              EXPECT_EQ(carries_running.fetch_add(1), 0) << "two carries at once";
+              // The first run's carry is slow: a later one that did not wait would overlap it.
+              if (b == 0 && n > 64) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+              EXPECT_EQ(b % 64, 0u);
+              if (!carried.empty()) {
+                EXPECT_EQ(carried.back(), b) << "a carry before the previous run's";
+              }
+              carried.push_back(b);
+              carried.push_back(e);
+              carries_running.fetch_sub(1);
+            });
+        EXPECT_EQ(seen, std::vector<int>(n, 1)) << "threads " << threads << " n " << n;
+        ASSERT_FALSE(carried.empty());
+        EXPECT_EQ(carried.front(), 0u);
+        EXPECT_EQ(carried.back(), n);
       }
-      std::uint64_t w = 0;
-      for (std::size_t i = runs[r].first; i < runs[r].second; ++i) w += weight(i);
-      heaviest = std::max(heaviest, w);
-      total += w;
     }
-    // Within one block (the largest, 400) of an even share.
-    EXPECT_LE(heaviest, total / threads + 400) << "threads " << threads;
   }
   parallel::set_threads(0);
-  // The cut is the first index whose run-up weight (weight + 1 each) reaches half the
-  // total: 5,020 in all, 2,614 at index 14 (2,213 at 13).
+}
+
+// A run that throws still lets the later runs finish (they wait for its carry), and the
+// region rethrows.
+TEST(ParallelBalanced, AThrowingRunNeitherHangsNorIsLost) {
   parallel::set_threads(2);
-  using Runs = std::vector<std::pair<std::size_t, std::size_t>>;
-  EXPECT_EQ(weighted_runs(n, weight), (Runs{{0, 14}, {14, 20}}));
-  // Weight 0 everywhere: run-up i at index i, so the cut falls exactly at 5 of 10.
-  EXPECT_EQ(weighted_runs(10, [](std::size_t) { return std::uint64_t(0); }), (Runs{{0, 5}, {5, 10}}));
-  // More runs than the cuts kept on the stack (64): every index once.
-  parallel::set_threads(70);
-  {
-    std::vector<int> seen(100, 0);
-    parallel::for_weighted_range(100, weight, [&](std::size_t b, std::size_t e) {
-      for (std::size_t i = b; i < e; ++i) ++seen[i];
-    });
-    EXPECT_EQ(seen, std::vector<int>(100, 1));
+  parallel::RunBalance balance;
+  for (int round = 0; round < 20; ++round) {
+    EXPECT_THROW(parallel::for_balanced_runs(
+                     1000, 64, balance,
+                     [&](std::size_t b, std::size_t) {
+                       if (b == 0) throw std::runtime_error("run 0");
+                     },
+                     [](std::size_t, std::size_t) {}),
+                 std::runtime_error);
   }
-  parallel::set_threads(0);
-  // Fewer indices than threads: no empty run, every index once.
-  parallel::set_threads(4);
-  std::vector<int> seen(2, 0);
-  parallel::for_weighted_range(2, [](std::size_t) { return std::uint64_t(1); }, [&](std::size_t b, std::size_t e) {
-    for (std::size_t i = b; i < e; ++i) ++seen[i];
-  });
-  EXPECT_EQ(seen, (std::vector<int>{1, 1}));
   parallel::set_threads(0);
 }
 

@@ -80,6 +80,54 @@ TEST(Stress, KernelBlockSumsEqualTheFullPassBitForBit) {
   parallel::set_threads(0);
 }
 
+// The kernel's threads take runs of pairs cut anywhere at 64-pair multiples, also inside
+// a 512-pair reduction block, whose sums the later run then continues (carry_block_sums).
+// Every cut must give the one-thread bits: slots, history, stress and overlap block sums.
+TEST(Stress, KernelGivesTheSameBitsForAnyCut) {
+  parallel::set_threads(1);
+  Simulation s = make_sim(test::random_gas(3000, 0.4, 7), test::gas_scene(), {"effects.neighbor_list.skin=0.5"});
+  s.run_steps(80);
+  World& w = s.world;
+  const auto table = ContactForces::pair_table(w);
+  const Pairs before = w.pairs;
+  ASSERT_GT(before.size(), 6 * parallel::reduction_block) << "want several reduction blocks";
+  const auto evaluate = [&](int threads, std::vector<double> share) {
+    parallel::set_threads(threads);
+    w.pairs = before;
+    w.pair_balance.share = std::move(share);
+    w.kernel_overlap.wanted_step = w.step;
+    ContactForces::evaluate(w, table);
+    EXPECT_TRUE(kernel_stress_current(w));
+    EXPECT_TRUE(w.kernel_overlap.filled);
+  };
+  evaluate(1, {});
+  const Pairs one = w.pairs;
+  const std::vector<PairStressSum> one_stress = w.kernel_stress.blocks;
+  const std::vector<KernelOverlap::Block> one_overlap = w.kernel_overlap.blocks;
+  const Vec3Array one_f = w.particles.f;
+  // Even, uneven, nearly all on one thread, an empty run, and (3 threads on 2 CPUs: the
+  // TBB path, carries after the work) runs that begin and end inside one block.
+  const std::vector<std::pair<int, std::vector<double>>> cuts = {
+      {2, {0.5, 0.5}}, {2, {0.31, 0.69}}, {2, {0.003, 0.997}}, {2, {1.0, 0.0}},
+      {3, {0.45, 0.01, 0.54}}, {4, {0.2, 0.3, 0.1, 0.4}}};
+  for (const auto& [threads, share] : cuts) {
+    evaluate(threads, share);
+    const std::string at = "threads " + std::to_string(threads) + " first share " + std::to_string(share[0]);
+    EXPECT_EQ(w.pairs.force, one.force) << at;
+    EXPECT_EQ(w.pairs.ft, one.ft) << at;
+    EXPECT_EQ(w.pairs.fn, one.fn) << at;
+    EXPECT_EQ(w.particles.f, one_f) << at;
+    ASSERT_EQ(w.kernel_stress.blocks.size(), one_stress.size());
+    for (std::size_t b = 0; b < one_stress.size(); ++b) {
+      for (int k = 0; k < 9; ++k) EXPECT_EQ(w.kernel_stress.blocks[b].s(k), one_stress[b].s(k)) << at << " block " << b;
+      for (int k = 0; k < 3; ++k) EXPECT_EQ(w.kernel_stress.blocks[b].k[k], one_stress[b].k[k]) << at << " block " << b;
+      EXPECT_EQ(w.kernel_overlap.blocks[b].ratio, one_overlap[b].ratio) << at << " block " << b;
+      EXPECT_EQ(w.kernel_overlap.blocks[b].pair, one_overlap[b].pair) << at << " block " << b;
+    }
+  }
+  parallel::set_threads(0);
+}
+
 TEST(Stress, KernelFormsNoSumsUnlessTheServoIsDeclared) {
   Simulation s = make_sim(test::random_gas(200, 0.35, 5), test::scene_yaml(test::all_effects));
   ContactForces::evaluate(s.world, ContactForces::pair_table(s.world));

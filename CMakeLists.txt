@@ -28,6 +28,17 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release")
   # kernel by 32 bytes and scene (a) ran 5-6 % slower at 1 thread (bench/README.md,
   # 2026-12-18b). Measures changes, not layout luck; alters no result.
   add_compile_options(-falign-functions=64)
+  # Intel's JCC erratum microcode makes a jump that crosses or ends on a 32-byte boundary
+  # slow to decode, so a hot loop's speed also depends on where its jumps fall: after the
+  # pair kernel's runs changed (2026-12-18c) scene (a) ran 7 % slower at 1 thread until the
+  # assembler kept jumps inside 32-byte blocks (1.08 at 1 thread, 1.05 at 2 against the
+  # same code without; the code before the change was unaffected, 0.99-1.01). Changes only
+  # padding, never a result.
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag("-Wa,-mbranches-within-32B-boundaries" HYDEM_HAS_JCC_PADDING)
+  if(HYDEM_HAS_JCC_PADDING)
+    add_compile_options(-Wa,-mbranches-within-32B-boundaries)
+  endif()
 endif()
 if(HYDEM_SANITIZE)
   if(HYDEM_SANITIZE STREQUAL "ON")

@@ -4,6 +4,7 @@
 // thread count, and checks that the final states are bit-identical across counts.
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -120,6 +121,7 @@ std::function<int()> register_bench(CLI::App& app) {
   static std::vector<int> thread_list = {1, 2};
   static std::vector<std::string> overrides;
   static bool thread_busy = false;
+  static int rounds = 1;
   cmd->add_option("--packing", packing, "text packing (x y z r)");
   cmd->add_option("--scene", scene_path, "scene with groups 'sand' and 'hydrate'");
   cmd->add_option("--steps", steps, "timed steps per measurement")->check(CLI::Range(1, 100000000));
@@ -131,6 +133,10 @@ std::function<int()> register_bench(CLI::App& app) {
   cmd->add_flag("--thread-busy", thread_busy,
                 "also print each thread's busy time inside each stage's parallel regions (costs two clock reads per "
                 "thread and region)");
+  cmd->add_option("--rounds", rounds,
+                  "measure each thread count this many times, interleaved (1, 2, 1, 2, ...), and print the median "
+                  "run of each: a speed-up from single runs swings by 10 % on a busy VM")
+      ->check(CLI::Range(1, 99));
   cmd->add_option("--set", overrides, "scene override key.path=value (repeatable), e.g. to time an option");
   return [] {
     const Scene scene = load_scene(scene_path, overrides);
@@ -165,22 +171,33 @@ std::function<int()> register_bench(CLI::App& app) {
                   "wall [s]", "speed-up", "stages [us/step]");
       double base = 0, dt = 0, skin = 0;
       std::size_t rebuilds = 0;
-      std::uint64_t hash0 = 0;
       bool identical = true;
-      for (int t : thread_list) {
-        const BenchResult r = measure(world, scene, t, warmup, steps, thread_busy);
+      // Rounds interleave the thread counts, so that a slow spell of the machine falls on
+      // all of them; each thread count's row is then its median run (by wall time).
+      std::vector<std::vector<BenchResult>> runs(thread_list.size());
+      for (int round = 0; round < rounds; ++round)
+        for (std::size_t k = 0; k < thread_list.size(); ++k)
+          runs[k].push_back(measure(world, scene, thread_list[k], warmup, steps, thread_busy));
+      for (const auto& of_t : runs)
+        for (const BenchResult& r : of_t) identical = identical && r.hash == runs.front().front().hash;
+      for (std::size_t k = 0; k < thread_list.size(); ++k) {
+        const int t = thread_list[k];
+        std::vector<BenchResult>& of_t = runs[k];
+        std::sort(of_t.begin(), of_t.end(), [](const BenchResult& a, const BenchResult& b) { return a.seconds < b.seconds; });
+        const BenchResult& r = of_t[of_t.size() / 2];
         if (base == 0) {
           base = r.seconds;
-          hash0 = r.hash;
           dt = r.dt;
           skin = r.skin;
           rebuilds = r.rebuilds;
         }
-        identical = identical && r.hash == hash0;
         std::ostringstream st;
         for (const auto& [n, us] : r.per_step_us) st << n << " " << static_cast<int>(us + 0.5) << "  ";
         std::printf("%8d %14.4g %14.4g %10.0f %12.3f %10.2f %s\n", t, r.particle_steps_per_s, r.contacts_per_s,
                     r.mean_contacts, r.seconds, base / r.seconds, st.str().c_str());
+        if (rounds > 1)
+          std::printf("%8s median of %d runs; particle-st/s from %.4g to %.4g\n", "", rounds,
+                      of_t.back().particle_steps_per_s, of_t.front().particle_steps_per_s);
         if (thread_busy && t > 1) {
           // Wall time per stage against each thread's time inside its regions: the gap is
           // waiting (imbalance, hand-offs) and the stage's serial part.

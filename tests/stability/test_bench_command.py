@@ -130,3 +130,17 @@ def test_thread_busy_splits_each_stage_by_thread_and_the_pair_loop_from_the_gath
     assert m, lines[0]
     wall, b0, b1, pwall, p0, p1 = map(float, m.groups())
     assert 0 < pwall <= wall and 0 < p0 <= b0 and 0 < p1 <= b1, lines[0]
+
+
+def test_rounds_print_each_thread_counts_median_run_and_its_range():
+    out = hydem("bench", "--packing", PACKING, "--scene", SCENE, "--steps", 20, "--warmup", 5,
+                "--hydrates", 0, "--threads", "1,2", "--rounds", 3).stdout
+    rows = re.findall(r"^\s+([12])\s+([0-9.e+]+)\s.*\n\s+median of 3 runs; particle-st/s from (\S+) to (\S+)$",
+                      out, re.M)
+    assert [t for t, *_ in rows] == ["1", "2"], out
+    for _, rate, low, high in rows:
+        assert float(low) * (1 - 1e-3) <= float(rate) <= float(high) * (1 + 1e-3), out
+    # All six runs, not only the medians, end in the same state.
+    assert "final states bit-identical across thread counts: yes" in out, out
+    r = run_hydem("bench", "--packing", PACKING, "--scene", SCENE, "--steps", 5, "--hydrates", 0, "--rounds", 0)
+    assert r.returncode != 0 and "--rounds" in r.stderr, r.stderr

@@ -42,6 +42,22 @@ bool guard_after(const std::vector<std::unique_ptr<Stage>>& stages, std::size_t 
   return phase_end && (stages[k]->phase() == Phase::force || stages[k]->phase() == Phase::integrate);
 }
 
+// The shortest interval two back-to-back clock reads show, over a thousand tries: the
+// part of a timed interval that is the clock itself (steady_clock on this VM: ~20 ns,
+// against ~50 ns for the cell deformation of a 64-particle unit). Measured once.
+double shortest_clock_interval() {
+  static const double seconds = [] {
+    using clock = std::chrono::steady_clock;
+    auto shortest = clock::duration::max();
+    for (int k = 0; k < 1000; ++k) {
+      const auto t0 = clock::now();
+      shortest = std::min(shortest, clock::now() - t0);
+    }
+    return std::chrono::duration<double>(shortest).count();
+  }();
+  return seconds;
+}
+
 // The lowest bad particle over the units' answers, or guard_none.
 std::size_t first_bad_unit(const std::vector<std::size_t>& unit_bad) {
   std::size_t k = guard_none;
@@ -91,9 +107,16 @@ std::size_t Pipeline::run_fused(World& w, std::size_t k) {
   const auto t0 = clock::now();
   // Unit by unit (64 particles: a unit's arrays stay in L1 from one stage to the next;
   // whole 512-particle chunks per stage made the 24,300-sphere bench scene 3 % slower).
-  // Each stage's share of the region's wall time is read off the first unit alone, so
-  // that timing costs a few clock reads per step, not a few per unit.
+  // Each stage's share of the region's wall time is read off one unit, so that timing
+  // costs a few clock reads per step, not a few per unit. The unit changes from step to
+  // step, so over a run the shares are those of all units on both threads, and each
+  // stage's sample drops the clock read it contains. (Read off the first unit alone, with
+  // the read, the small stages read 20-50 % high against running the stages unfused.)
   fused_share_.assign(end - k, 0.0);
+  const std::size_t p_count = w.particles.size();
+  const std::size_t whole_units = std::max<std::size_t>(1, (p_count + parallel::particle_unit - 1) / parallel::particle_unit);
+  const std::size_t sampled = (w.step % whole_units) * parallel::particle_unit;
+  const double clock_read = shortest_clock_interval();
   const Particles& p = w.particles;
   const auto check = [&](std::size_t m, std::size_t u0, std::size_t u1) {
     if (m == force_check_at) unit_bad_force_[u0 / parallel::particle_unit] = first_nonfinite_force(p, u0, u1);
@@ -104,13 +127,13 @@ std::size_t Pipeline::run_fused(World& w, std::size_t k) {
       check(m, u0, u1);
       ParticleStage& stage = *particle_stages_[m];
       if (!stage.per_particle()) continue;
-      if (u0 != 0) {
+      if (u0 != sampled) {
         stage.run_particles(w, u0, u1);
         continue;
       }
       const auto s0 = clock::now();
       stage.run_particles(w, u0, u1);
-      fused_share_[m - k] = std::chrono::duration<double>(clock::now() - s0).count();
+      fused_share_[m - k] = std::max(0.0, std::chrono::duration<double>(clock::now() - s0).count() - clock_read);
     }
     check(end, u0, u1);
   });

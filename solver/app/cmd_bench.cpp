@@ -66,12 +66,19 @@ BenchResult measure(const World& start, const Scene& scene, int threads, std::ui
   sim.pipeline.reset_timers();
   std::size_t contact_sum = 0;
   const std::size_t builds0 = sim.world.neighbors.stats.builds;
-  const auto t0 = std::chrono::steady_clock::now();
+  // The contacts are sampled every 50 steps, off the clock: the sample is the bench's,
+  // not the engine's (at 2 threads it reads the pair slots the other core wrote).
+  using clock = std::chrono::steady_clock;
+  clock::duration sampling{0};
+  const auto t0 = clock::now();
   for (std::uint64_t k = 0; k < steps; ++k) {
     sim.pipeline.step(sim.world);
-    if (k % 50 == 0) contact_sum += count_contacts(sim.world).contacts;
+    if (k % 50 != 0) continue;
+    const auto s0 = clock::now();
+    contact_sum += count_contacts(sim.world).contacts;
+    sampling += clock::now() - s0;
   }
-  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double secs = std::chrono::duration<double>(clock::now() - t0 - sampling).count();
   BenchResult r;
   r.seconds = secs;
   r.particles = sim.world.particles.size();

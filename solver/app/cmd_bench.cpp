@@ -142,7 +142,7 @@ std::function<int()> register_bench(CLI::App& app) {
                 "thread and region)");
   cmd->add_option("--rounds", rounds,
                   "measure each thread count this many times, interleaved (1, 2, 1, 2, ...), and print the median "
-                  "run of each: a speed-up from single runs swings by 10 % on a busy VM")
+                  "run of each (single runs of scene (a) gave speed-ups of 1.39-1.64 within an hour on a busy VM)")
       ->check(CLI::Range(1, 99));
   cmd->add_option("--set", overrides, "scene override key.path=value (repeatable), e.g. to time an option");
   return [] {
@@ -192,7 +192,7 @@ std::function<int()> register_bench(CLI::App& app) {
         std::vector<BenchResult>& of_t = runs[k];
         std::sort(of_t.begin(), of_t.end(), [](const BenchResult& a, const BenchResult& b) { return a.seconds < b.seconds; });
         const BenchResult& r = of_t[of_t.size() / 2];
-        if (base == 0) {
+        if (k == 0) {
           base = r.seconds;
           dt = r.dt;
           skin = r.skin;

@@ -89,9 +89,18 @@ void check_motion_finite(const World& w, const std::string& stage) {
   report_nonfinite_motion(w, stage, first_bad_over_particles(w.particles, first_nonfinite_motion));
 }
 
-DeepestOverlap deepest_overlap(const World& w) {
+void deepen_over_slots(const World& w, std::size_t b, std::size_t e, KernelOverlap::Block& deepest) {
   const Pairs& c = w.pairs;
   const Particles& p = w.particles;
+  for (std::size_t k = b; k < e; ++k) {
+    if (c.fn[k] <= 0) continue;
+    const double ratio = overlap_ratio(p.radius[c.i[k]], p.radius[c.j[k]], c.branch[k]);
+    if (ratio > deepest.ratio) deepest = KernelOverlap::Block{ratio, k};
+  }
+}
+
+DeepestOverlap deepest_overlap(const World& w) {
+  const Pairs& c = w.pairs;
   using Best = KernelOverlap::Block;
   // Larger ratio wins; on a tie the lower pair index, so the result is thread-invariant.
   const auto better = [](const Best& a, const Best& b) {
@@ -106,12 +115,7 @@ DeepestOverlap deepest_overlap(const World& w) {
         c.size(), Best{},
         [&](std::size_t b, std::size_t e) {
           Best acc;
-          for (std::size_t k = b; k < e; ++k) {
-            if (c.fn[k] <= 0) continue;
-            const double ri = p.radius[c.i[k]], rj = p.radius[c.j[k]];
-            const double ratio = overlap_ratio(ri, rj, c.branch[k]);
-            if (ratio > acc.ratio) acc = Best{ratio, k};
-          }
+          deepen_over_slots(w, b, e, acc);
           return acc;
         },
         better);

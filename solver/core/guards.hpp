@@ -62,6 +62,11 @@ struct KernelOverlap {
 // From the kernel's blocks when they are this step's, else by a pass over the pairs.
 DeepestOverlap deepest_overlap(const World& w);
 
+// Goes on with deepest over the touching pairs [b, e) in ascending q, from the stored
+// slots (a later pair replaces it only with a strictly larger ratio): the full pass's loop,
+// and the contact kernel's for a block split between two threads' runs.
+void deepen_over_slots(const World& w, std::size_t b, std::size_t e, KernelOverlap::Block& deepest);
+
 void check_forces_finite(const World& w, const std::string& stage);
 void check_motion_finite(const World& w, const std::string& stage);
 

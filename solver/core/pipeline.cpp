@@ -89,7 +89,8 @@ std::size_t Pipeline::run_fused(World& w, std::size_t k) {
     }
     if (end == stages_.size() || !particle_stages_[end]) break;
   }
-  const std::size_t units = w.particles.size() / parallel::particle_unit + 1;
+  const Particles& p = w.particles;
+  const std::size_t units = std::max<std::size_t>(1, (p.size() + parallel::particle_unit - 1) / parallel::particle_unit);
   unit_bad_force_.assign(force_check_at != guard_none ? units : 0, guard_none);
   unit_bad_motion_.assign(motion_check_at != guard_none ? units : 0, guard_none);
   // Each prepare is timed as its own stage's (the contact stage's is its pair loop, a
@@ -113,16 +114,13 @@ std::size_t Pipeline::run_fused(World& w, std::size_t k) {
   // stage's sample drops the clock read it contains. (Read off the first unit alone, with
   // the read, the small stages read 20-50 % high against running the stages unfused.)
   fused_share_.assign(end - k, 0.0);
-  const std::size_t p_count = w.particles.size();
-  const std::size_t whole_units = std::max<std::size_t>(1, (p_count + parallel::particle_unit - 1) / parallel::particle_unit);
-  const std::size_t sampled = (w.step % whole_units) * parallel::particle_unit;
+  const std::size_t sampled = (w.step % units) * parallel::particle_unit;
   const double clock_read = shortest_clock_interval();
-  const Particles& p = w.particles;
   const auto check = [&](std::size_t m, std::size_t u0, std::size_t u1) {
     if (m == force_check_at) unit_bad_force_[u0 / parallel::particle_unit] = first_nonfinite_force(p, u0, u1);
     if (m == motion_check_at) unit_bad_motion_[u0 / parallel::particle_unit] = first_nonfinite_motion(p, u0, u1);
   };
-  parallel::for_particle_units(w.particles.size(), [&](std::size_t u0, std::size_t u1) {
+  parallel::for_particle_units(p.size(), [&](std::size_t u0, std::size_t u1) {
     for (std::size_t m = k; m < end; ++m) {
       check(m, u0, u1);
       ParticleStage& stage = *particle_stages_[m];

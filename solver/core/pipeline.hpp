@@ -59,7 +59,7 @@ class Pipeline {
   std::vector<ParticleStage*> particle_stages_;  // per stage: itself if a ParticleStage
   std::vector<double> seconds_;
   double guard_seconds_ = 0;
-  std::vector<double> fused_share_;  // per fused stage: its time on the first unit
+  std::vector<double> fused_share_;  // per fused stage: its time on this step's sampled unit
   std::vector<std::size_t> unit_bad_force_, unit_bad_motion_;  // per unit: first bad particle
   // The last run's stages whose guards it checked in its units, or guard_none.
   std::size_t fused_force_stage_ = guard_none, fused_motion_stage_ = guard_none;

@@ -7,6 +7,7 @@
 #include "core/clumps.hpp"
 #include "core/parallel.hpp"
 #include "core/world.hpp"
+#include "observables/stress.hpp"
 
 namespace hydem {
 namespace {
@@ -200,30 +201,19 @@ void kernel_run(World& w, const std::vector<hertz_mindlin::PairConstants>& table
 
 // For a run [q0, q1) that starts inside a reduction block: continues that block's stress
 // and deepest-overlap sums, which the previous run left with its part of the block, over
-// this run's part, in ascending q, from the slots the kernel wrote. The same additions in
-// the same order as one pass over the whole block, so the same bits (a slot with fn = 0
-// is a separated pair, which the kernel skips too; branch, force and kn are the values it
-// added).
+// this run's part, in ascending q, from the slots the kernel wrote, with the full passes'
+// own loops. The same additions in the same order as one pass over the whole block, so
+// the same bits: the full passes equal the kernel's sums bit for bit (a slot with fn = 0
+// is a separated pair, which the kernel skips too; without clumps, the only case in which
+// the kernel forms stress sums, the carried branch is the branch).
 template <bool Stress>
 void carry_block_sums(World& w, std::size_t q0, std::size_t q1, bool track_overlap) {
   constexpr std::size_t block = parallel::reduction_block;
   if (q0 % block == 0) return;
-  const Pairs& c = w.pairs;
   const std::size_t blk = q0 / block;
-  const std::size_t q_end = std::min({q1, c.size(), (blk + 1) * block});
-  if constexpr (Stress) {
-    PairStressSum& sum = w.kernel_stress.blocks[blk];
-    for (std::size_t q = q0; q < q_end; ++q)
-      if (!(c.fn[q] <= 0)) add_pair_stress(sum, c.force[q], c.branch[q], c.branch[q], c.kn[q]);
-  }
-  if (track_overlap) {
-    KernelOverlap::Block& deepest = w.kernel_overlap.blocks[blk];
-    for (std::size_t q = q0; q < q_end; ++q) {
-      if (c.fn[q] <= 0) continue;
-      const double ratio = overlap_ratio(w.particles.radius[c.i[q]], w.particles.radius[c.j[q]], c.branch[q]);
-      if (ratio > deepest.ratio) deepest = KernelOverlap::Block{ratio, q};
-    }
-  }
+  const std::size_t q_end = std::min({q1, w.pairs.size(), (blk + 1) * block});
+  if constexpr (Stress) add_slot_stress(w, q0, q_end, w.kernel_stress.blocks[blk]);
+  if (track_overlap) deepen_over_slots(w, q0, q_end, w.kernel_overlap.blocks[blk]);
 }
 
 // Stress: also form this step's Love–Weber block sums (core/pair_stress.hpp) for the

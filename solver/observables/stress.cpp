@@ -15,20 +15,24 @@ StressState from_sum(const World& w, const PairStressSum& total) {
 
 }  // namespace
 
-StressState love_weber_stress(const World& w) {
+void add_slot_stress(const World& w, std::size_t b, std::size_t e, PairStressSum& sum) {
   const Pairs& c = w.pairs;
   // Rigid bodies: lever arms from the body's centre, not the sphere's (the members'
   // internal forces never appear as contacts), i.e. the carried branch.
   const World::Carriers carriers = w.carriers();
+  for (std::size_t q = b; q < e; ++q) {
+    if (c.fn[q] <= 0) continue;
+    const Vec3& d = c.branch[q];
+    add_pair_stress(sum, c.force[q], d, carried_branch(d, c.i[q], c.j[q], carriers.clump_of, carriers.arm), c.kn[q]);
+  }
+}
+
+StressState love_weber_stress(const World& w) {
   const PairStressSum total = parallel::reduce(
-      c.size(), PairStressSum{},
+      w.pairs.size(), PairStressSum{},
       [&](std::size_t b, std::size_t e) {
         PairStressSum a;
-        for (std::size_t q = b; q < e; ++q) {
-          if (c.fn[q] <= 0) continue;
-          const Vec3& d = c.branch[q];
-          add_pair_stress(a, c.force[q], d, carried_branch(d, c.i[q], c.j[q], carriers.clump_of, carriers.arm), c.kn[q]);
-        }
+        add_slot_stress(w, b, e, a);
         return a;
       },
       add_blocks);

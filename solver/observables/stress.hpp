@@ -5,6 +5,9 @@
 // Also the cell's axial stiffness estimate used by the stress servo:
 //   K_k = (1/V) sum k_n d_k^4 / |d|^2   (d sigma_kk / d eps_kk under affine strain).
 #pragma once
+#include <cstddef>
+
+#include "core/pair_stress.hpp"
 #include "core/types.hpp"
 
 namespace hydem {
@@ -18,6 +21,10 @@ struct StressState {
 
 // The full pass over the pair store.
 StressState love_weber_stress(const World& w);
+
+// Adds the touching pairs [b, e) to sum in ascending q, from the stored slots: the full
+// pass's loop, and the contact kernel's for a block split between two threads' runs.
+void add_slot_stress(const World& w, std::size_t b, std::size_t e, PairStressSum& sum);
 
 // The same value, bit for bit, from the block sums the contact kernel formed this step
 // (core/pair_stress.hpp) when they are current; otherwise the full pass. For stages that

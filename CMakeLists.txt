@@ -32,8 +32,8 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release")
   # slow to decode, so a hot loop's speed also depends on where its jumps fall: after the
   # pair kernel's runs changed (2026-12-18c) scene (a) ran 7 % slower at 1 thread until the
   # assembler kept jumps inside 32-byte blocks (1.08 at 1 thread, 1.05 at 2 against the
-  # same code without; the code before the change was unaffected, 0.99-1.01). Changes only
-  # padding, never a result.
+  # same code without; the code before the change, built both ways: 1.015 / 1.002, within
+  # the noise). Changes only padding, never a result.
   include(CheckCXXCompilerFlag)
   check_cxx_compiler_flag("-Wa,-mbranches-within-32B-boundaries" HYDEM_HAS_JCC_PADDING)
   if(HYDEM_HAS_JCC_PADDING)

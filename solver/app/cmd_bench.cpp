@@ -205,13 +205,16 @@ std::function<int()> register_bench(CLI::App& app) {
         if (rounds > 1)
           std::printf("%8s median of %d runs; particle-st/s from %.4g to %.4g\n", "", rounds,
                       of_t.back().particle_steps_per_s, of_t.front().particle_steps_per_s);
-        if (thread_busy && t > 1) {
+        if (thread_busy) {
           // Wall time per stage against each thread's time inside its regions: the gap is
           // waiting (imbalance, hand-offs) and the stage's serial part.
           std::ostringstream bt;
           bt << std::fixed << std::setprecision(1);
-          const auto wall_and_busy = [&bt](double wall, const std::vector<double>& busy) {
-            bt << wall << " [";
+          // At 1 thread the regions run inline and keep no busy times: walls only.
+          const auto wall_and_busy = [&bt, t](double wall, const std::vector<double>& busy) {
+            bt << wall;
+            if (t == 1) return;
+            bt << " [";
             for (std::size_t m = 0; m < busy.size(); ++m) bt << (m ? " " : "") << busy[m];
             bt << "]";
           };
@@ -220,9 +223,14 @@ std::function<int()> register_bench(CLI::App& app) {
             wall_and_busy(r.per_step_us[k].second, r.busy_us[k]);
             // A prepare() that ran a parallel region of its own (the pair loop): its part.
             // Other prepares run no region, so their busy times are exactly zero.
+            // At 1 thread no busy times tell which: a prepare that is a real part of its
+            // stage's time but not all of it (the pair loop; a servo's prepare is all of it).
             double prepare_busy = 0;
             for (double b : r.prepare_busy_us[k]) prepare_busy += b;
-            if (prepare_busy > 0) {
+            const double stage_us = r.per_step_us[k].second;
+            const bool own_region = t == 1 ? r.prepare_us[k] > 0.05 * stage_us && r.prepare_us[k] < 0.99 * stage_us
+                                           : prepare_busy > 0;
+            if (own_region) {
               bt << " (prepare ";
               wall_and_busy(r.prepare_us[k], r.prepare_busy_us[k]);
               bt << ")";

@@ -15,6 +15,17 @@ namespace {
 // The pair kernel's runs are cut at multiples of this many pairs (see pair_kernel).
 constexpr std::size_t pair_cut_grain = 64;
 
+// How far ahead the kernel asks for the lines it will read: the positions of the pair
+// this many pairs ahead in pass 1, the velocities and spins of the touching pair this
+// many touching pairs ahead in pass 2. Those are gathers through i and j, which the
+// hardware prefetchers cannot follow. Any distance from 8 to 48 gave the same gain
+// for pass 1 (bench/README.md, 2026-12-18d).
+constexpr std::size_t positions_ahead = 24;
+constexpr std::size_t motion_ahead = 8;
+
+// A hint only: no result depends on it.
+inline void prefetch(const void* line) { __builtin_prefetch(line, 0, 3); }
+
 // Rotates v by the smallest rotation taking unit vector a onto unit vector b
 // (Rodrigues with c = a x b: R = I + [c]x + [c]x^2 / (1 + a.b)).
 inline Vec3 rotate_between(const Vec3& v, const Vec3& a, const Vec3& b) {
@@ -47,6 +58,9 @@ void kernel_run(World& w, const std::vector<hertz_mindlin::PairConstants>& table
   constexpr std::size_t block = parallel::reduction_block;
   KernelStress& ks = w.kernel_stress;
   KernelOverlap& ko = w.kernel_overlap;
+  // Pass 2's motion prefetch pays at 2 threads, where a tenth of the touching pairs read
+  // the other core's lines; at 1 thread it cost 1-2 % (bench/README.md, 2026-12-18d).
+  const bool prefetch_motion = parallel::threads() > 1;
   for (std::size_t blk = q0 / block; blk * block < q1; ++blk) {
     // Summed in memory, not registers: a 12-double accumulator held in registers across
     // the pair loop would crowd out the kernel's own values (measured slower). In this
@@ -66,6 +80,10 @@ void kernel_run(World& w, const std::vector<hertz_mindlin::PairConstants>& table
     std::array<Vec3, block> touching_d;
     std::size_t n_touching = 0;
     for (std::size_t q = q_begin; q < q_end; ++q) {
+      if (q + positions_ahead < q1) {
+        prefetch(&p.x[c.j[q + positions_ahead]]);
+        prefetch(&p.x[c.i[q + positions_ahead]]);
+      }
       const Index i = c.i[q], j = c.j[q];
       const Vec3 d = p.x[j] + H * c.shift[q].cast<double>() - p.x[i];
       const double sum_r = p.radius[i] + p.radius[j];
@@ -96,6 +114,16 @@ void kernel_run(World& w, const std::vector<hertz_mindlin::PairConstants>& table
       }
     }
     for (std::size_t k = 0; k < n_touching; ++k) {
+      if constexpr (Friction)
+        if (prefetch_motion && k + motion_ahead < n_touching) {
+          const std::size_t ahead = touching_q[k + motion_ahead];
+          prefetch(&p.v[c.j[ahead]]);
+          prefetch(&p.v[c.i[ahead]]);
+          if constexpr (Rotation) {
+            prefetch(&p.omega[c.j[ahead]]);
+            prefetch(&p.omega[c.i[ahead]]);
+          }
+        }
       const std::size_t q = touching_q[k];
       const Index i = c.i[q], j = c.j[q];
       const Vec3 d = touching_d[k];

@@ -18,8 +18,8 @@ constexpr std::size_t pair_cut_grain = 64;
 // How far ahead the kernel asks for the lines it will read: the positions of the pair
 // this many pairs ahead in pass 1, the velocities and spins of the touching pair this
 // many touching pairs ahead in pass 2. Those are gathers through i and j, which the
-// hardware prefetchers cannot follow. Any distance from 8 to 48 gave the same gain
-// for pass 1 (bench/README.md, 2026-12-18d).
+// hardware prefetchers cannot follow. Distances 8, 24 and 48 gave the same gain in
+// pass 1, 4, 8 and 16 about the same in pass 2 (bench/README.md, 2026-12-18d).
 constexpr std::size_t positions_ahead = 24;
 constexpr std::size_t motion_ahead = 8;
 
@@ -58,8 +58,8 @@ void kernel_run(World& w, const std::vector<hertz_mindlin::PairConstants>& table
   constexpr std::size_t block = parallel::reduction_block;
   KernelStress& ks = w.kernel_stress;
   KernelOverlap& ko = w.kernel_overlap;
-  // Pass 2's motion prefetch pays at 2 threads, where a tenth of the touching pairs read
-  // the other core's lines; at 1 thread it cost 1-2 % (bench/README.md, 2026-12-18d).
+  // Pass 2's motion prefetch is for 2+ threads, where a tenth of the touching pairs read
+  // lines the other core wrote; at 1 thread it cost 1-2 % (bench/README.md, 2026-12-18d).
   const bool prefetch_motion = parallel::threads() > 1;
   for (std::size_t blk = q0 / block; blk * block < q1; ++blk) {
     // Summed in memory, not registers: a 12-double accumulator held in registers across

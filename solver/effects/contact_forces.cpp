@@ -24,7 +24,11 @@ constexpr std::size_t positions_ahead = 24;
 constexpr std::size_t motion_ahead = 8;
 
 // A hint only: no result depends on it.
-inline void prefetch(const void* line) { __builtin_prefetch(line, 0, 3); }
+inline void prefetch([[maybe_unused]] const void* line) {
+#if defined(__GNUC__)
+  __builtin_prefetch(line, 0, 3);
+#endif
+}
 
 // Rotates v by the smallest rotation taking unit vector a onto unit vector b
 // (Rodrigues with c = a x b: R = I + [c]x + [c]x^2 / (1 + a.b)).

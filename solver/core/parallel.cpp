@@ -25,10 +25,11 @@ bool g_part_timing = false;
 
 // TBB runs the team's helper loops on its workers, in an arena of n slots. The arenas are
 // never destroyed: a helper that is leaving may still be inside one when the team is
-// replaced or the process ends.
+// replaced or the process ends. Nor is their map, so that they stay reachable to the end
+// and LeakSanitizer does not report them (it checks after static destructors have run).
 tbb::task_arena& arena_for(int n) {
-  static std::map<int, tbb::task_arena*> arenas;
-  tbb::task_arena*& a = arenas[n];
+  static auto* const arenas = new std::map<int, tbb::task_arena*>;
+  tbb::task_arena*& a = (*arenas)[n];
   if (!a) a = new tbb::task_arena(n);
   return *a;
 }

@@ -63,7 +63,7 @@ void kernel_run(World& w, const std::vector<hertz_mindlin::PairConstants>& table
   KernelStress& ks = w.kernel_stress;
   KernelOverlap& ko = w.kernel_overlap;
   // Pass 2's motion prefetch is for 2+ threads, where a tenth of the touching pairs read
-  // lines the other core wrote; at 1 thread it cost 1-2 % (bench/README.md, 2026-12-18d).
+  // lines the other core wrote; at 1 thread it cost 0.1-1.4 % (bench/README.md, 2026-12-18d).
   const bool prefetch_motion = parallel::threads() > 1;
   for (std::size_t blk = q0 / block; blk * block < q1; ++blk) {
     // Summed in memory, not registers: a 12-double accumulator held in registers across
@@ -213,19 +213,12 @@ void kernel_run(World& w, const std::vector<hertz_mindlin::PairConstants>& table
     }
     if (continued) continue;  // its sums: carry_block_sums
     if constexpr (Stress) ks.blocks[blk] = block_sum;
-    // On a step with an overlap check: the guard's ratio (overlap_ratio, core/guards.hpp)
-    // over the block's touching pairs in ascending q (the first of equal ratios stays,
-    // as in the guard's own pass), while they are in L1. Kept out of the loop above,
-    // whose code it slowed by 5-10 % even on the steps without a check.
+    // On a step with an overlap check: the guard's own loop over the block's slots, just
+    // written and still in L1 (the branch stored is the d above). Kept out of the loop
+    // above, whose code it slowed by 5-10 % even on the steps without a check.
     if (track_overlap) {
       KernelOverlap::Block deepest;
-      for (std::size_t k = 0; k < n_touching; ++k) {
-        const std::size_t q = touching_q[k];
-        if (c.fn[q] <= 0) continue;
-        const double ri = p.radius[c.i[q]], rj = p.radius[c.j[q]];
-        const double ratio = overlap_ratio(ri, rj, touching_d[k]);
-        if (ratio > deepest.ratio) deepest = KernelOverlap::Block{ratio, q};
-      }
+      deepen_over_slots(w, q_begin, q_end, deepest);
       ko.blocks[blk] = deepest;
     }
   }

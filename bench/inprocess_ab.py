@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """In-process A/B for a code change too small for this VM's noise (bench/README.md, 2026-12-18d).
 
-Two binaries measured in turns (bench/ab_compare.sh) differ by 3-5 % on this VM with the
-same code, as its placement drifts between runs. This instead puts both variants in one
+Two binaries measured in turns (bench/ab_compare.sh) differ by a few per cent on this VM
+with the same code (the same binary against itself: 1.021 / 1.011 over 10 rounds), as its
+placement drifts between runs. This instead puts both variants in one
 binary and switches between them every N steps of one `hydem bench` run, so both see the
 same phases of the machine; each thread count then prints the variants' rates and their
 ratio. With no variant code the ratio stayed within 0.993-1.011 (runs of 20,000-40,000 steps).

@@ -28,13 +28,19 @@ std::function<int()> register_seed(CLI::App& app) {
   static SeedingSettings s;
   static double delta = NAN;
   static bool overwrite = false, quiet = false;
+  static std::string filling = "chain";
   cmd->add_option("--in", in, "stressed sand state")->required();
   cmd->add_option("--out", out, "seeded state")->required();
   cmd->add_option("--k", s.k, "hydrate size: R_hyd = k * 0.1 mm, > 0")->required();
   cmd->add_option("--remove-pore-filling", delta, "delete hydrates with tan(alpha) > DELTA (0 % pore filling)");
+  cmd->add_option("--filling", filling,
+                  "after the first hydrate of a ring: chain (each touches the one before; the paper's rule) or "
+                  "lattice (every free slot theta0 + m dtheta)")
+      ->check(CLI::IsMember({"chain", "lattice"}));
   cmd->add_flag("--overwrite", overwrite, "replace an existing output");
   cmd->add_flag("--quiet", quiet, "print nothing but errors");
   return [] {
+    s.filling = filling == "lattice" ? HydrateFilling::lattice : HydrateFilling::chain;
     refuse_overwrite(out, overwrite);
     check_writable(out);
     World w;
@@ -52,6 +58,10 @@ std::function<int()> register_seed(CLI::App& app) {
     meta.protocol["hydrate_radius"] = st.hydrate_radius;
     meta.protocol["qualifying_pairs"] = static_cast<double>(st.qualifying_pairs);
     meta.protocol["rings_seeded"] = static_cast<double>(st.rings_seeded);
+    meta.protocol["single_rings"] = static_cast<double>(st.single_rings);
+    meta.protocol["hydrates_on_single_rings"] = static_cast<double>(st.on_single_rings);
+    meta.protocol["hydrates_touching_third_grain"] = static_cast<double>(st.touching_third);
+    meta.protocol["lattice_filling"] = s.filling == HydrateFilling::lattice ? 1.0 : 0.0;
     meta.protocol["hydrates"] = static_cast<double>(st.hydrates);
     meta.protocol["saturation"] = st.saturation;
     meta.protocol["removed_pore_filling"] = static_cast<double>(st.removed_pore_filling);
@@ -62,10 +72,14 @@ std::function<int()> register_seed(CLI::App& app) {
     save_state(out, w, meta);
     if (!quiet) {
       std::printf("seeded k = %.4g (R_hyd = %.4g m) on %zu sand grains\n", s.k, st.hydrate_radius, st.sand);
-      std::printf("  pairs with N < Gamma   %zu\n  qualifying pairs       %zu (ring radius > R_hyd)\n", st.pairs_in_range,
-                  st.qualifying_pairs);
+      std::printf("  pairs with N < Gamma   %zu\n  rings                  %zu (%zu with ring radius <= R_hyd: one hydrate)\n",
+                  st.pairs_in_range, st.qualifying_pairs, st.single_rings);
+      std::printf("  filling                %s\n", filling.c_str());
       std::printf("  rings seeded           %zu\n  hydrates placed        %zu%s\n", st.rings_seeded, st.hydrates,
                   s.remove_pore_filling ? " (after removal)" : "");
+      std::printf("  on single rings        %zu\n  touching a third grain %zu (%.1f %% of those placed)\n",
+                  st.on_single_rings, st.touching_third,
+                  100.0 * static_cast<double>(st.touching_third) / static_cast<double>(st.hydrates + st.removed_pore_filling));
       if (s.remove_pore_filling)
         std::printf("  removed pore filling   %zu (tan alpha > %.4g)\n", st.removed_pore_filling, s.delta);
       std::printf("  saturation S_h         %.4f\n  tan(alpha) quantiles   ", st.saturation);

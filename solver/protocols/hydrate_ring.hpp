@@ -8,21 +8,27 @@
 //   tan(alpha) = sqrt((Gamma^2 - N^2) / (N^2 - dR^2)),
 // shared by every hydrate of the ring. Neighbours on a ring just touch at
 //   dtheta = 2 asin(Rh / rho).
+// A ring with rho <= Rh (a gap of nearly one hydrate diameter) holds exactly one
+// hydrate: two on it would overlap. That "pin" sits almost on the axis and has the
+// smallest tan(alpha) of all, so it is kept (paper: every pair with N < Gamma).
 #pragma once
 #include <cmath>
+#include <numbers>
 
 #include "core/types.hpp"
 
 namespace hydem::hydrate_ring {
 
 struct Ring {
-  bool exists = false;  // N < Gamma, N > |dR| and rho > Rh
+  bool exists = false;  // N < Gamma and N > |dR|
+  bool single = false;  // rho <= Rh: room for one hydrate only (dtheta undefined, 0)
   Vec3 centre = Vec3::Zero();
   Vec3 axis = Vec3::UnitZ();  // e
   Vec3 u = Vec3::UnitX(), w = Vec3::UnitY();  // orthonormal basis of the ring plane
   double radius = 0;     // rho
   double tan_alpha = 0;  // critical friction delta_crit
-  double dtheta = 0;     // angular spacing of touching neighbours
+  double dtheta = 0;     // angular spacing of touching neighbours (0 on a single ring)
+  int slots = 0;         // hydrates a free ring holds: floor(2 pi / dtheta), or 1
 };
 
 // A fixed orthonormal basis perpendicular to e: u from the coordinate axis least
@@ -48,10 +54,16 @@ inline Ring ring(const Vec3& c1, double R1, const Vec3& c2, double R2, double Rh
   r.axis = delta / N;
   r.centre = 0.5 * (c1 + c2) + (G * dR / (2 * N2)) * delta;
   r.tan_alpha = std::sqrt((G * G - N2) / (N2 - dR * dR));
-  if (!(r.radius > Rh)) return r;
-  r.dtheta = 2 * std::asin(Rh / r.radius);
   plane_basis(r.axis, r.u, r.w);
   r.exists = true;
+  if (r.radius > Rh) {
+    r.dtheta = 2 * std::asin(Rh / r.radius);
+    // The 1e-9 keeps a ring of exactly n touching hydrates at n despite round-off.
+    r.slots = static_cast<int>(std::floor(2 * std::numbers::pi / r.dtheta + 1e-9));
+  } else {
+    r.single = true;
+    r.slots = 1;
+  }
   return r;
 }
 

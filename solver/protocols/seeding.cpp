@@ -7,51 +7,61 @@
 #include "core/error.hpp"
 #include "core/parallel.hpp"
 #include "protocols/hydrate_ring.hpp"
+#include "protocols/ring_arcs.hpp"
 
 namespace hydem {
 namespace {
 
-struct Candidate {
-  Vec3 x;
-  double theta;
+// A sand grain near a ring (minimum image, relative to the ring's frame).
+struct Obstacle {
+  Vec3 c;
+  double r;
 };
 
-struct PairRings {
+struct PairRing {
   Index a = 0, b = 0;  // local sand ids
   bool in_range = false;
-  bool exists = false;
-  double tan_alpha = 0;
-  std::vector<Candidate> free_of_sand;  // in ring order m = 0, +1, -1, ...
+  hydrate_ring::Ring ring;
+  std::vector<Obstacle> thirds;              // every sand grain that can touch a hydrate of the ring
+  std::vector<ring_arcs::Arc> sand_arcs;     // the arcs those grains block
+  double target = 0;                         // ring angle nearest the closest third grain
 };
 
 // Periodic hash of equal spheres in fractional coordinates (general cell).
 class HydrateHash {
  public:
-  HydrateHash(const PeriodicCell& cell, double radius) : H_(cell.H), Hinv_(cell.inverse()), r_(radius) {
-    const Vec3 w = cell.widths();
+  HydrateHash(const PeriodicCell& cell, double radius)
+      : H_(cell.H), Hinv_(cell.inverse()), widths_(cell.widths()), r_(radius) {
+    const Vec3 w = widths_;
     for (int a = 0; a < 3; ++a) n_[a] = std::max(1, static_cast<int>(std::floor(w[a] / (2 * radius))));
     bins_.resize(static_cast<std::size_t>(n_[0]) * n_[1] * n_[2]);
   }
   // True when a sphere at x overlaps one stored (beyond the relative tolerance).
   bool overlaps(const Vec3& x, double tol) const {
-    const Vec3 s = frac(x);
-    const double lim = 2 * r_ * (1 - tol);
+    bool hit = false;
+    for_each_near(x, 2 * r_ * (1 - tol), [&](const Vec3&) { hit = true; });
+    return hit;
+  }
+  // Calls f(y) for every stored sphere within `radius` of x, y the image nearest x.
+  template <class F>
+  void for_each_near(const Vec3& x, double radius, F&& f) const {
+    const Vec3 s = frac(x), w = widths_;
     int b[3], lo[3], cnt[3];
     for (int a = 0; a < 3; ++a) {
       b[a] = static_cast<int>(std::floor(s[a] * n_[a]));
-      lo[a] = n_[a] >= 3 ? -1 : 0;  // grids of 1 or 2 bins: visit each bin once
-      cnt[a] = std::min(3, n_[a]);
+      const int span = static_cast<int>(std::ceil(radius / (w[a] / n_[a])));
+      lo[a] = 2 * span + 1 >= n_[a] ? -b[a] : -span;  // a query wider than the grid visits each bin once
+      cnt[a] = 2 * span + 1 >= n_[a] ? n_[a] : 2 * span + 1;
     }
     for (int dz = lo[2]; dz < lo[2] + cnt[2]; ++dz)
       for (int dy = lo[1]; dy < lo[1] + cnt[1]; ++dy)
-        for (int dx = lo[0]; dx < lo[0] + cnt[0]; ++dx) {
+        for (int dx = lo[0]; dx < lo[0] + cnt[0]; ++dx)
           for (const Vec3& y : bins_[index(b[0] + dx, b[1] + dy, b[2] + dz)]) {
             Vec3 ds = Hinv_ * (y - x);
             for (int a = 0; a < 3; ++a) ds[a] -= std::round(ds[a]);
-            if ((H_ * ds).squaredNorm() < lim * lim) return true;
+            const Vec3 d = H_ * ds;
+            if (d.squaredNorm() < radius * radius) f(Vec3(x + d));
           }
-        }
-    return false;
   }
   void insert(const Vec3& x) {
     const Vec3 s = frac(x);
@@ -73,6 +83,7 @@ class HydrateHash {
     return (static_cast<std::size_t>(z) * n_[1] + y) * n_[0] + x;
   }
   Mat3 H_, Hinv_;
+  Vec3 widths_;
   double r_;
   int n_[3];
   std::vector<std::vector<Vec3>> bins_;
@@ -130,11 +141,12 @@ SeedingStats seed_hydrates(World& w, StateData& meta, int sand_group, int hydrat
   const Particles& sp = sand.particles;
   const Mat3 H = sand.cell.H;
 
-  // Phase 1 (parallel, per pair): ring, theta0, candidates free of sand.
-  std::vector<PairRings> rings(pairs.size());
+  // Phase 1 (parallel, per pair): the ring, the sand grains that can touch it, the arcs
+  // they block and the angle nearest the closest of them.
+  std::vector<PairRing> rings(pairs.size());
   parallel::for_range(pairs.size(), 64, [&](std::size_t b0, std::size_t b1) {
     for (std::size_t q = b0; q < b1; ++q) {
-      PairRings& pr = rings[q];
+      PairRing& pr = rings[q];
       pr.a = pairs.i[q];
       pr.b = pairs.j[q];
       const Vec3 c1 = sp.x[pr.a];
@@ -144,12 +156,9 @@ SeedingStats seed_hydrates(World& w, StateData& meta, int sand_group, int hydrat
       if (!w.clump_of.empty() && w.clump_of[global[pr.a]] >= 0 && w.clump_of[global[pr.a]] == w.clump_of[global[pr.b]])
         continue;
       pr.in_range = (c2 - c1).norm() < R1 + R2 + 2 * Rh;
-      const hydrate_ring::Ring ring = hydrate_ring::ring(c1, R1, c2, R2, Rh);
-      if (!ring.exists) continue;
-      pr.exists = true;
-      pr.tan_alpha = ring.tan_alpha;
+      pr.ring = hydrate_ring::ring(c1, R1, c2, R2, Rh);
+      if (!pr.ring.exists) continue;
       // Third grains: neighbours of a (images relative to c1) and of b (relative to c2).
-      std::vector<std::pair<Vec3, double>> thirds;
       const auto gather = [&](Index p, const Vec3& cp) {
         for (Index e = pairs.offset[p]; e < pairs.offset[p + 1]; ++e) {
           const Index entry = pairs.incident[e];
@@ -158,54 +167,85 @@ SeedingStats seed_hydrates(World& w, StateData& meta, int sand_group, int hydrat
           const Index other = j_side ? pairs.i[qq] : pairs.j[qq];
           if (other == pr.a || other == pr.b) continue;
           const Vec3 d = sp.x[pairs.j[qq]] + H * pairs.shift[qq].cast<double>() - sp.x[pairs.i[qq]];
-          thirds.emplace_back(cp + (j_side ? Vec3(-d) : d), sp.radius[other]);
+          pr.thirds.push_back({cp + (j_side ? Vec3(-d) : d), sp.radius[other]});
         }
       };
       gather(pr.a, c1);
       gather(pr.b, c2);
-      double theta0 = 0, best = INFINITY;
-      for (const auto& [ct, rt] : thirds) {
-        const double th = hydrate_ring::nearest_angle(ring, ct);
-        const double gap = (hydrate_ring::point(ring, th) - ct).norm() - rt - Rh;
+      // "As close as possible to an additional soil grain": the third grain whose surface
+      // comes nearest the ring (most overlapping first), aimed at its nearest ring point.
+      // No third grain: theta = 0, the direction u.
+      double best = INFINITY;
+      for (const Obstacle& t : pr.thirds) {
+        const double th = hydrate_ring::nearest_angle(pr.ring, t.c);
+        const double gap = (hydrate_ring::point(pr.ring, th) - t.c).norm() - t.r - Rh;
         if (gap < best) {
           best = gap;
-          theta0 = th;
+          pr.target = th;
         }
-      }
-      const int slots = static_cast<int>(std::floor(2 * std::numbers::pi / ring.dtheta + 1e-9));
-      for (int c = 0; c < slots; ++c) {
-        const int m = (c % 2 == 1) ? (c + 1) / 2 : -(c / 2);  // 0, +1, -1, +2, -2, ...
-        const double th = theta0 + m * ring.dtheta;
-        const Vec3 h = hydrate_ring::point(ring, th);
-        bool free = true;
-        for (const auto& [ct, rt] : thirds) {
-          const double lim = (rt + Rh) * (1 - s.overlap_tolerance);
-          if ((h - ct).squaredNorm() < lim * lim) {
-            free = false;
-            break;
-          }
-        }
-        if (free) pr.free_of_sand.push_back({h, th});
+        ring_arcs::Arc arc;
+        if (ring_arcs::blocked_arc(pr.ring, t.c, t.r + Rh, arc)) pr.sand_arcs.push_back(arc);
       }
     }
   });
 
-  // Phase 2 (sequential, fixed order): accept candidates free of earlier hydrates.
+  // Phase 2 (sequential, fixed order): theta0 is the free angle nearest the target, free
+  // of sand and of hydrates placed before; then a chain each way from theta0 at dtheta,
+  // each direction stopping at its first blocked slot (or, with lattice filling, every
+  // free slot of the lattice theta0 + m dtheta).
   HydrateHash hash(sand.cell, Rh);
   const std::size_t first = w.particles.size();
-  for (const PairRings& pr : rings) {
-    st.pairs_in_range += pr.in_range;
-    if (!pr.exists) continue;
-    ++st.qualifying_pairs;
-    bool seeded = false;
-    for (const Candidate& c : pr.free_of_sand) {
-      if (hash.overlaps(c.x, s.overlap_tolerance)) continue;
-      hash.insert(c.x);
-      meta.hydrates.push_back({static_cast<Index>(w.particles.size()), global[pr.a], global[pr.b], c.theta, pr.tan_alpha});
-      w.particles.add(c.x, Rh, 0, static_cast<std::uint16_t>(hydrate_group));
-      seeded = true;
+  const auto touches_sand = [&](const PairRing& pr, const Vec3& h) {
+    for (const Obstacle& t : pr.thirds) {
+      const double lim = (t.r + Rh) * (1 - s.overlap_tolerance);
+      if ((h - t.c).squaredNorm() < lim * lim) return true;
     }
-    st.rings_seeded += seeded;
+    return false;
+  };
+  const auto touches_third = [&](const PairRing& pr, const Vec3& h) {
+    for (const Obstacle& t : pr.thirds) {
+      const double lim = (t.r + Rh) * (1 + s.overlap_tolerance);
+      if ((h - t.c).squaredNorm() <= lim * lim) return true;
+    }
+    return false;
+  };
+  std::vector<ring_arcs::Arc> arcs;
+  for (const PairRing& pr : rings) {
+    st.pairs_in_range += pr.in_range;
+    if (!pr.ring.exists) continue;
+    const hydrate_ring::Ring& ring = pr.ring;
+    ++st.qualifying_pairs;
+    st.single_rings += ring.single;
+    arcs = pr.sand_arcs;
+    hash.for_each_near(ring.centre, ring.radius + 2 * Rh, [&](const Vec3& y) {
+      ring_arcs::Arc arc;
+      if (ring_arcs::blocked_arc(ring, y, 2 * Rh, arc)) arcs.push_back(arc);
+    });
+    double theta0 = 0;
+    if (!ring_arcs::nearest_free(arcs, pr.target, theta0)) continue;
+    std::size_t placed = 0;
+    const auto place = [&](double th) {
+      const Vec3 h = hydrate_ring::point(ring, th);
+      if (touches_sand(pr, h) || hash.overlaps(h, s.overlap_tolerance)) return false;
+      hash.insert(h);
+      meta.hydrates.push_back(
+          {static_cast<Index>(w.particles.size()), global[pr.a], global[pr.b], ring_arcs::wrap(th), ring.tan_alpha});
+      w.particles.add(h, Rh, 0, static_cast<std::uint16_t>(hydrate_group));
+      st.touching_third += touches_third(pr, h);
+      st.on_single_rings += ring.single;
+      ++placed;
+      return true;
+    };
+    // theta0 is free by construction; the direct check guards the closed form.
+    if (!place(theta0)) continue;
+    bool up = true, down = true;
+    for (int c = 1; c < ring.slots; ++c) {
+      const int m = (c % 2 == 1) ? (c + 1) / 2 : -(c / 2);  // +1, -1, +2, -2, ...
+      bool& open = m > 0 ? up : down;
+      if (!open && s.filling == HydrateFilling::chain) continue;
+      if (!place(theta0 + m * ring.dtheta)) open = false;
+    }
+    st.rings_seeded += placed > 0;
   }
   st.hydrates = w.particles.size() - first;
   if (!w.clump_of.empty()) w.clump_of.resize(w.particles.size(), -1);  // hydrates are single bodies

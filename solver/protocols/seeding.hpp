@@ -1,11 +1,14 @@
-// The seeding protocol (SPEC "Hydrate seeding"): on a stressed, frozen sand skeleton,
-// every sand pair with centre distance N < Gamma (minimum image) gets a ring of
-// hydrates touching both grains, starting at the ring angle nearest a third grain and
-// continuing at theta0 +- m dtheta. A hydrate is accepted only if it overlaps no sand
-// grain and no hydrate placed before (periodic images included). Pairs are processed in
-// ascending (i, j) order of sand indices; within a ring, m = 0, +1, -1, +2, -2, ...
-// Sand positions and contact history are not touched; hydrates touch their parents
-// with zero overlap.
+// The seeding protocol (SPEC "Hydrate seeding", paper 2.1): on a stressed, frozen sand
+// skeleton, every sand pair with centre distance N < Gamma (minimum image) gets a ring
+// of hydrates touching both grains. The first, at theta0, is "as close as possible to
+// an additional soil grain": the ring point nearest the closest third grain, or, where
+// a hydrate there would overlap anything, the nearest free angle, where it touches the
+// obstacle. The others are "in contact with previous hydrate particles": a chain at
+// theta0 +- m dtheta, each direction stopping at its first blocked slot. A ring with
+// rho <= R_hyd holds one hydrate. Nothing overlaps any sand grain or hydrate placed
+// before (periodic images included). Pairs are processed in ascending (i, j) order of
+// sand indices; within a ring, m = 0, +1, -1, +2, -2, ... Sand positions and contact
+// history are not touched; hydrates touch their parents with zero overlap.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -16,20 +19,29 @@
 
 namespace hydem {
 
+// How a ring is filled after theta0: the paper's chain (each hydrate touches the one
+// before), or every free slot of the lattice theta0 + m dtheta (hydrates after a
+// blocked slot touch no earlier one; kept for comparison).
+enum class HydrateFilling { chain, lattice };
+
 struct SeedingSettings {
   double k = 0.2;                    // R_hyd = k * radius_unit
   double radius_unit = 1.0e-4;       // 0.1 mm: the paper's mean sand radius
   double overlap_tolerance = 1e-9;   // relative: a touch within this is not an overlap
   bool remove_pore_filling = false;  // delete hydrates with tan(alpha) > delta
   double delta = 0.75;
+  HydrateFilling filling = HydrateFilling::chain;
 };
 
 struct SeedingStats {
   std::size_t sand = 0;
-  std::size_t qualifying_pairs = 0;  // N < Gamma and a ring exists (rho > R_hyd)
+  std::size_t qualifying_pairs = 0;  // N < Gamma and N > |R1 - R2|: a ring exists
   std::size_t pairs_in_range = 0;    // N < Gamma
+  std::size_t single_rings = 0;      // rings with rho <= R_hyd (room for one hydrate)
   std::size_t rings_seeded = 0;      // rings with at least one hydrate
   std::size_t hydrates = 0;
+  std::size_t on_single_rings = 0;   // hydrates on rho <= R_hyd rings
+  std::size_t touching_third = 0;    // hydrates touching a sand grain besides their parents
   std::size_t removed_pore_filling = 0;
   double saturation = 0;             // S_h = V_hyd / (V_cell - V_sand)
   double hydrate_radius = 0;

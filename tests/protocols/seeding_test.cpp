@@ -156,11 +156,12 @@ TEST(Seeding, NoHydratesAroundTheBondOfAClump) {
   w.clumps.add({best->first.first, best->first.second}, w.clump_of);
   SeedingSettings set;
   set.k = 0.2;
-  seed_hydrates(w, meta, 0, 1, set);
+  const SeedingStats bonded = seed_hydrates(w, meta, 0, 1, set);
   for (const auto& h : meta.hydrates)
     EXPECT_FALSE(h.parent_i == best->first.first && h.parent_j == best->first.second);
   EXPECT_EQ(w.clump_of.size(), w.particles.size());
-  EXPECT_LT(meta.hydrates.size(), s.meta.hydrates.size());
+  // The bond's ring is gone (its space may go to neighbouring rings' chains).
+  EXPECT_EQ(bonded.qualifying_pairs + 1, s.st.qualifying_pairs);
 }
 
 TEST(Seeding, BadInputIsRejected) {

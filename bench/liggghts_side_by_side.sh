@@ -25,7 +25,7 @@ cd "$(dirname "$0")/.."
 ROUNDS=${1:-6}
 STEPS=${2:-20000}
 HYDEM=${3:-build/hydem}
-PACKING=../shared/data/sand1300_loose.txt
+PACKING=data/sand1300_loose.txt
 SCENE=config/scenes/bench_strain_path.yaml
 [ $((ROUNDS % 2)) -eq 0 ] || { echo "liggghts_side_by_side: rounds must be even (each code on each core)" >&2; exit 2; }
 [ -x "$HYDEM" ] || { echo "liggghts_side_by_side: $HYDEM not found (bash tools/build.sh)" >&2; exit 2; }

@@ -6,7 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/setup-debian.sh
 bash tools/build.sh
-packing=${PACKING:-../shared/data/sand1300_loose.txt}
+packing=${PACKING:-data/sand1300_loose.txt}
 [ -f "$packing" ] || { echo "demo: packing $packing not found (set PACKING=...)" >&2; exit 2; }
 out=results/demo
 mkdir -p "$out"

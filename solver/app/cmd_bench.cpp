@@ -120,7 +120,7 @@ void print_core_handoff(const char* when) {
 
 std::function<int()> register_bench(CLI::App& app) {
   auto* cmd = app.add_subcommand("bench", "throughput benchmark: clean packing and packing + small spheres");
-  static std::string packing = "../shared/data/sand1300_loose.txt";
+  static std::string packing = "data/sand1300_loose.txt";
   static std::string scene_path = "config/scenes/bench_triaxial.yaml";
   static std::uint64_t steps = 2000, warmup = 200, seed = 1;
   static std::size_t hydrates = 23000;

@@ -1,5 +1,5 @@
 // Plain-text packings: first line "# cell Lx Ly Lz" (m), then one "x y z r" per line (m).
-// This is the format of ../shared/data/sand1300_loose.txt (written by YADE).
+// This is the format of data/sand1300_loose.txt (written by YADE).
 #pragma once
 #include <string>
 #include <vector>

@@ -12,7 +12,7 @@ import yaml
 
 from conftest import ROOT, SCENES, hydem, run_hydem
 
-PACKING = ROOT.parent / "shared" / "data" / "sand1300_loose.txt"
+PACKING = ROOT / "data" / "sand1300_loose.txt"
 SCENE = SCENES / "bench_triaxial.yaml"
 
 

@@ -68,3 +68,9 @@ add_test(NAME stability.bench_command
           /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/stability/test_bench_command.py
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(stability.bench_command PROPERTIES TIMEOUT 300)
+# The product as a stranger gets it: an install to a fresh prefix, a clone elsewhere.
+add_test(NAME product.standalone
+  COMMAND ${CMAKE_COMMAND} -E env HYDEM_BUILD_DIR=${CMAKE_BINARY_DIR} HYDEM_SAMPLE=${HYDEM_TEST_DATA}/sample200.h5
+          /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/product/test_standalone.py
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(product.standalone PROPERTIES FIXTURES_REQUIRED sample200 TIMEOUT 600)

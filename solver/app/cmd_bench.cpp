@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "app/commands.hpp"
+#include "app/data_paths.hpp"
 #include "app/core_handoff.hpp"
 #include "core/error.hpp"
 #include "core/parallel.hpp"
@@ -120,8 +121,7 @@ void print_core_handoff(const char* when) {
 
 std::function<int()> register_bench(CLI::App& app) {
   auto* cmd = app.add_subcommand("bench", "throughput benchmark: clean packing and packing + small spheres");
-  static std::string packing = "data/sand1300_loose.txt";
-  static std::string scene_path = "config/scenes/bench_triaxial.yaml";
+  static std::string packing, scene_path;
   static std::uint64_t steps = 2000, warmup = 200, seed = 1;
   static std::size_t hydrates = 23000;
   static double hydrate_radius = 2.0e-5;
@@ -129,8 +129,8 @@ std::function<int()> register_bench(CLI::App& app) {
   static std::vector<std::string> overrides;
   static bool thread_busy = false;
   static int rounds = 1;
-  cmd->add_option("--packing", packing, "text packing (x y z r)");
-  cmd->add_option("--scene", scene_path, "scene with groups 'sand' and 'hydrate'");
+  cmd->add_option("--packing", packing, "text packing (x y z r; default: the shipped sand1300_loose.txt)");
+  cmd->add_option("--scene", scene_path, "scene with groups 'sand' and 'hydrate' (default: the shipped bench_triaxial.yaml)");
   cmd->add_option("--steps", steps, "timed steps per measurement")->check(CLI::Range(1, 100000000));
   cmd->add_option("--warmup", warmup, "untimed steps first");
   cmd->add_option("--hydrates", hydrates, "small spheres for scene (b); 0 skips it");
@@ -146,6 +146,8 @@ std::function<int()> register_bench(CLI::App& app) {
       ->check(CLI::Range(1, 99));
   cmd->add_option("--set", overrides, "scene override key.path=value (repeatable), e.g. to time an option");
   return [] {
+    if (packing.empty()) packing = shipped_data("sand1300_loose.txt");
+    if (scene_path.empty()) scene_path = shipped_scene("bench_triaxial.yaml");
     const Scene scene = load_scene(scene_path, overrides);
     const int sand = scene.table.group_index("sand");
     const int hyd = scene.table.group_index("hydrate");

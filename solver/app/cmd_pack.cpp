@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "app/commands.hpp"
+#include "app/data_paths.hpp"
 #include "core/error.hpp"
 #include "io/atomic_output.hpp"
 #include "io/csv_series.hpp"
@@ -14,11 +15,11 @@ std::function<int()> register_pack(CLI::App& app) {
   auto* cmd = app.add_subcommand("pack", "make a periodic sand sample: random gas, isotropic compaction, target porosity");
   static CommonOptions common;
   static PackingSettings s;
-  static std::string scene = "config/scenes/packing.yaml", out, series;
+  static std::string scene, out, series;
   static double porosity = -1;
   static CLI::Option* porosity_opt = nullptr;
   add_common(cmd, common);
-  cmd->add_option("--scene", scene, "compaction scene (servo on x, y, z)");
+  cmd->add_option("--scene", scene, "compaction scene (servo on x, y, z; default: the shipped packing.yaml)");
   cmd->add_option("--out", out, "state file to write")->required();
   cmd->add_option("--series", series, "compaction path CSV");
   cmd->add_option("--count", s.count, "number of spheres")->check(CLI::Range(2, 100000000));
@@ -60,6 +61,8 @@ std::function<int()> register_pack(CLI::App& app) {
       row.insert(row.end(), values.begin(), values.begin() + static_cast<long>(record_cols.size()));
       csv.row(row);
     };
+    if (scene.empty()) scene = shipped_scene("packing.yaml");
+    if (!common.quiet) std::printf("scene     %s\n", scene.c_str());
     PackingResult r = run_packing(scene, common.overrides, s, record, common.quiet);
     csv.finish();
     auto& pm = r.sim.meta.protocol;

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "app/commands.hpp"
+#include "app/data_paths.hpp"
 #include "core/parallel.hpp"
 #include "io/atomic_output.hpp"
 #include "protocols/triaxial.hpp"
@@ -13,11 +14,11 @@ std::function<int()> register_triaxial(CLI::App& app) {
   auto* cmd = app.add_subcommand("triaxial", "strain-controlled triaxial test with servo-held lateral stress");
   static CommonOptions common;
   static TriaxialSettings s;
-  static TriaxialFiles f{"config/scenes/triaxial.yaml", "", "", ""};
+  static TriaxialFiles f{"", "", "", ""};
   static bool resume = false;
   static std::string timing;
   add_common(cmd, common);
-  cmd->add_option("--scene", f.scene, "triaxial scene");
+  cmd->add_option("--scene", f.scene, "triaxial scene (default: the shipped triaxial.yaml)");
   cmd->add_option("--in", f.input, "state to test (e.g. from hydem pack)")->required();
   cmd->add_option("--out", f.output, "final state")->required();
   cmd->add_option("--series", f.series, "CSV series, one row per record");
@@ -29,6 +30,8 @@ std::function<int()> register_triaxial(CLI::App& app) {
   cmd->add_flag("--resume", resume, "continue from <out>.checkpoint.h5 if it exists");
   cmd->add_option("--timing", timing, "CSV of wall time per pipeline stage, steps and particle-steps of this invocation");
   return [] {
+    if (f.scene.empty()) f.scene = shipped_scene("triaxial.yaml");
+    if (!common.quiet) std::printf("scene     %s\n", f.scene.c_str());
     if (!resume || !std::filesystem::exists(f.checkpoint())) {
       refuse_overwrite(f.output, common.overwrite);
       if (!f.series.empty()) refuse_overwrite(f.series, common.overwrite);

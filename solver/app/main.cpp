@@ -4,6 +4,7 @@
 #include <exception>
 
 #include "app/commands.hpp"
+#include "app/data_paths.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
 #include "protocols/simulation.hpp"
@@ -13,7 +14,7 @@ int main(int argc, char** argv) {
   app::set_command_line(argc, argv);
   CLI::App cli{"hydem " + hydem_version() + " - discrete element laboratory for gas-hydrate-bearing sand"};
   cli.require_subcommand(1);
-  cli.set_version_flag("--version", hydem_version());
+  cli.set_version_flag("--version", "hydem " + app::version_with_commit());
   std::vector<std::pair<CLI::App*, std::function<int()>>> actions;
   const auto add = [&](std::function<int()> (*reg)(CLI::App&)) {
     const std::size_t before = cli.get_subcommands({}).size();

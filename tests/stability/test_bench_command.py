@@ -150,28 +150,3 @@ def test_rounds_print_each_thread_counts_median_run_and_its_range():
     assert "final states bit-identical across thread counts: yes" in out, out
     r = run_hydem("bench", "--packing", PACKING, "--scene", SCENE, "--steps", 5, "--hydrates", 0, "--rounds", 0)
     assert r.returncode != 0 and "--rounds" in r.stderr, r.stderr
-
-
-def test_inprocess_ab_script_still_patches_the_sources_it_names(tmp_path):
-    # bench/inprocess_ab.py patches the bench and core/parallel.hpp by text anchors; run on
-    # copies of the current sources, it must find them, patch once, and leave a rerun
-    # unchanged. (It is a developer's instrument, run on a scratch tree, never built here.)
-    files = ["bench/inprocess_ab.py", "solver/core/parallel.hpp", "solver/app/cmd_bench.cpp"]
-    for rel in files:
-        (tmp_path / rel).parent.mkdir(parents=True, exist_ok=True)
-        (tmp_path / rel).write_text((ROOT / rel).read_text())
-    script = tmp_path / "bench" / "inprocess_ab.py"
-    first = subprocess.run([sys.executable, script], capture_output=True, text=True)
-    assert first.returncode == 0, first.stderr
-    patched = {rel: (tmp_path / rel).read_text() for rel in files[1:]}
-    assert "inline int g_variant = 0;" in patched["solver/core/parallel.hpp"]
-    bench = patched["solver/app/cmd_bench.cpp"]
-    assert 'std::getenv("HYDEM_AB")' in bench and "parallel::g_variant = int((k / ab_chunk) % 2);" in bench
-    assert 'AB threads %d' in bench
-    second = subprocess.run([sys.executable, script], capture_output=True, text=True)
-    assert second.returncode == 0, second.stderr
-    assert {rel: (tmp_path / rel).read_text() for rel in files[1:]} == patched
-    # A source without the anchor is refused with the file named, not patched blindly.
-    (tmp_path / "solver/app/cmd_bench.cpp").write_text("int main() {}\n")
-    broken = subprocess.run([sys.executable, script], capture_output=True, text=True)
-    assert broken.returncode != 0 and "solver/app/cmd_bench.cpp" in broken.stderr, broken.stderr

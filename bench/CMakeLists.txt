@@ -1,4 +1,4 @@
-# The solver's own benchmarks live in the hydem executable (hydem bench); see bench/README.md.
+# The solver's own benchmarks live in the hydem executable (hydem bench); see bench/log.md.
 # Machine-level probes use Google Benchmark (Debian: libbenchmark-dev), built when present.
 find_package(benchmark QUIET)
 if(benchmark_FOUND)

@@ -3,7 +3,7 @@
 # 1 thread, both pinned to the same core and alternated A, B, A, B ... in short runs, so
 # that this VM's slow phase changes (minutes) fall on both alike; prints the medians and
 # the median and geometric mean of the per-round time ratios B/A. The same binary against
-# itself gave a median of 1.01 (bench/README.md).
+# itself gave a median of 1.01 (bench/log.md).
 #   A_ARGS=... B_ARGS=... bash bench/ab_alternating.sh BIN_A BIN_B [rounds] [steps] [core]
 # e.g. B_ARGS="--set effects.coulomb_friction.spring_frame=project" \
 #        bash bench/ab_alternating.sh build/hydem build/hydem 16 5000

@@ -6,7 +6,7 @@
 # each core runs each binary equally often, which cancels the cores' own difference:
 # up to 25 % here at times), and whether the series of A and B are byte-identical.
 # Why side by side: this VM moves absolute timings by up to 1.5x from one minute to the
-# next (bench/README.md), so runs one after the other compare phases, not binaries; two
+# next (bench/log.md), so runs one after the other compare phases, not binaries; two
 # processes running together see the same phase, and this VM gives two independent
 # processes 2.00x one core (bench/machine_ceiling.sh). It is also how the paper workflow
 # runs (threads: 1, two jobs side by side).

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Scene (a)'s 2-thread speed-up next to the cross-core hand-off latency the bench measures
 # in the same run, repeated over time: on this VM both move with the machine's phase, and
-# a series shows whether they move together (bench/README.md). One line per run.
+# a series shows whether they move together (bench/log.md). One line per run.
 #   bash bench/handoff_series.sh [runs] [seconds between runs] [steps] [binary]
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""In-process A/B for a code change too small for this VM's noise (bench/README.md, 2026-12-18d).
+"""In-process A/B for a code change too small for this VM's noise (bench/log.md, 2026-12-18d).
 
 Two binaries measured in turns (bench/ab_compare.sh) differ by a few per cent on this VM
 with the same code (the same binary against itself: 1.021 / 1.011 over 10 rounds), as its

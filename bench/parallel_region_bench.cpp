@@ -1,6 +1,6 @@
 // What a parallel region costs on this machine, apart from the physics (Google Benchmark).
 // Scene (a) of `hydem bench` runs six regions per step over 1,300 particles; its
-// per-particle stages take 2-3x longer at 2 threads than at 1 (bench/README.md). These
+// per-particle stages take 2-3x longer at 2 threads than at 1 (bench/log.md). These
 // cases separate the candidates:
 //   Region/n/threads        one region of an integrator-like loop (x += v dt, v += f dt):
 //                            the fork-join itself;

@@ -8,7 +8,7 @@
 # Runs the preset's triaxial command line at 1 thread, two runs at a time: clean sand at
 # four safeties per setting, the hydrate sample at 0.3 (both settings) and 0.2999 (rotate);
 # prints mean +- sd and the difference in standard errors (clean), one row per run (k = 0.25).
-# bench/README.md ("The tangential spring's frame") has the numbers of a run to 15 %.
+# bench/log.md ("The tangential spring's frame") has the numbers of a run to 15 %.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 END=${1:-0.15}

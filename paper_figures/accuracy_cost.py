@@ -65,6 +65,7 @@ def stage_panel(timings, cases, png, pdf, preset):
 
 if "snakemake" in globals():
     sm = snakemake  # noqa: F821
+    sys.stderr = open(sm.log[0], "w", buffering=1)  # warnings and tracebacks go to the rule's log
     table = pd.read_csv(sm.input.table)
     error_panels(table, sm.params.cases, sm.output.png, sm.output.pdf, sm.params.preset)
     stage_panel(sm.input.timing, sm.params.cases, sm.output.stages_png, sm.output.stages_pdf, sm.params.preset)

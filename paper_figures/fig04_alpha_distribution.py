@@ -10,6 +10,7 @@ import pandas as pd
 from style import panel_letters, save
 
 sm = snakemake  # noqa: F821
+sys.stderr = open(sm.log[0], "w", buffering=1)  # warnings and tracebacks go to the rule's log
 fig, (a, b) = plt.subplots(1, 2, figsize=(8, 3.4))
 ks = sorted({re.search(r"/k([0-9.]+)\.alpha", p).group(1) for p in sm.input.alpha}, key=float)
 palette = plt.cm.viridis(np.linspace(0.0, 0.9, max(2, len(ks))))  # a colour per k

@@ -6,6 +6,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 from style import panel_letters, run_label, save, stress_strain_panels
 
 sm = snakemake  # noqa: F821
+sys.stderr = open(sm.log[0], "w", buffering=1)  # warnings and tracebacks go to the rule's log
 fig, (a, b) = plt.subplots(1, 2, figsize=(8, 3.4))
 stress_strain_panels(a, b, sm.input.series, [run_label(l) for l in sm.params.labels])
 panel_letters((a, b))

@@ -8,6 +8,7 @@ import pandas as pd  # noqa: E402
 from style import COLORS, delta_from, panel_letters, run_label, save, stress_strain_panels  # noqa: E402
 
 sm = snakemake  # noqa: F821
+sys.stderr = open(sm.log[0], "w", buffering=1)  # warnings and tracebacks go to the rule's log
 spec = sm.params.spec
 ks = [float(k) for k in spec["k"]]
 deltas = [delta_from(p) for p in sm.input.deltas]

@@ -6,6 +6,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 from style import COLORS, panel_letters, run_label, save, stress_strain_panels  # noqa: E402
 
 sm = snakemake  # noqa: F821
+sys.stderr = open(sm.log[0], "w", buffering=1)  # warnings and tracebacks go to the rule's log
 styles = []
 for i, label in enumerate(sm.params.labels):
     styles.append({"color": COLORS[2 * (i // 2)], "linestyle": "--" if label.endswith("_pf0") else "-"})

@@ -12,6 +12,7 @@ from style import COLORS, read_series, run_label, save  # noqa: E402
 from triaxial_metrics import fit_mohr_coulomb, peak_principal_stresses  # noqa: E402
 
 sm = snakemake  # noqa: F821
+sys.stderr = open(sm.log[0], "w", buffering=1)  # warnings and tracebacks go to the rule's log
 groups = {}
 for path, label in zip(sm.input.series, sm.params.labels):
     variant = label.split("/")[-1]

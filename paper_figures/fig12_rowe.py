@@ -14,6 +14,7 @@ from style import COLORS, panel_letters, read_series, run_label, save  # noqa: E
 from triaxial_metrics import fit_rowe, rowe_points  # noqa: E402
 
 sm = snakemake  # noqa: F821
+sys.stderr = open(sm.log[0], "w", buffering=1)  # warnings and tracebacks go to the rule's log
 fig, axes = plt.subplots(1, 2, figsize=(8, 3.6))
 groups = {False: axes[0], True: axes[1]}
 for ax in axes:

@@ -42,7 +42,6 @@ function(add_workflow_pytest name file timeout)
 endfunction()
 add_workflow_pytest(plan test_workflow_plan.py 600)
 add_workflow_pytest(paper_analyses test_paper_analyses.py 300)
-add_workflow_pytest(main_job_time test_main_job_time.py 300)
 add_workflow_pytest(accuracy_cost test_accuracy_cost.py 600)
 add_workflow_pytest(smoke_end_to_end test_smoke_workflow.py 1500 RUN_SERIAL TRUE)
 

@@ -1,93 +1,81 @@
-"""How long the main job took, from Snakemake's own logs (.snakemake/log/*.snakemake.log).
+"""How long a preset's jobs took, from the workflow's own benchmark files
+(results/<preset>/logs/**/*.time.tsv: one per job, written by Snakemake's `benchmark:`).
 
 Run under Debian's interpreter:  /usr/bin/python3 tools/main_job_time.py [--preset paper]
 
-A reproduction that was stopped and given again runs in several sittings (one Snakemake
-invocation each). For every sitting that ran jobs of the preset (outputs under
-results/<preset>/, the accuracy-cost studies and their sized samples excluded: they are
-not part of `all`), this
-prints its start, end (last timestamp in its log: a job finishing, failing or the stop),
-elapsed time and jobs per rule, then the elapsed time of all sittings together (where two
-overlapped, that time counts once). Each job's own duration
-(start to "Finished job") is summed per rule as well, so the packing and seeding time,
-which have no benchmark file, are measured too. Sittings that overlapped in time (two
-Snakemake processes at once) are flagged: they shared the machine.
+Per rule: jobs, summed wall time and CPU time. Overall: the elapsed time the jobs
+spanned, i.e. the union of their [end - s, end] intervals (end = the benchmark file's
+modification time), so two jobs side by side count once and idle gaps between sittings
+not at all. A triaxial run resumed from a checkpoint has a benchmark of its last sitting
+only; the earlier sittings' wall time (from the run's log, as in the summary table) is
+printed apart. The accuracy-cost studies' runs are left out: they are not part of `all`.
 """
 import argparse
+import csv
 import re
 import sys
-from collections import Counter, defaultdict
-from datetime import datetime
+from collections import defaultdict
 from pathlib import Path
 
-STAMP = re.compile(r"^\[(\w{3} \w{3} +\d+ \d\d:\d\d:\d\d \d{4})\]$")
-RULE = re.compile(r"^(?:local)?rule (\w+):$")
-JOBID = re.compile(r"^\s+jobid: (\d+)$")
-OUTPUT = re.compile(r"^\s+output: (.*)$")
-FINISHED = re.compile(r"^Finished job (\d+)\.$")
-# The accuracy studies' sized samples (<sample>_n<grains>_s<seed>, workflow/scripts/
-# accuracy_plan.py) are packed and seeded by the shared rules but are not the main job's.
-STUDY_SAMPLE = re.compile(r"_n\d+_s\d+[/.]")
+EARLIER = re.compile(r"whole run: (\d+) sittings; earlier sittings ([0-9.eE+-]+) s wall, ([0-9.eE+-]+) s CPU")  # hydem triaxial's line
 
 
-def parse(path, preset):
-    """(start, end, {rule: count}, {rule: seconds}) of the preset's jobs in one log, or None."""
-    now, rule, outputs, jobs, started = None, None, "", {}, {}
-    stamps, durations = [], defaultdict(float)
-    for line in Path(path).read_text(errors="replace").splitlines():
-        m = STAMP.match(line)
-        if m:
-            now = datetime.strptime(m.group(1), "%a %b %d %H:%M:%S %Y")
-            stamps.append(now)
-            rule, outputs = None, ""
+def jobs(root):
+    """(rule folder, path, wall s, cpu s, end time) of every benchmark under root/logs."""
+    out = []
+    for p in sorted((root / "logs").rglob("*.time.tsv")):
+        rel = p.relative_to(root / "logs")
+        if rel.parts[0].startswith("accuracy"):
             continue
-        if (m := RULE.match(line)) and now is not None:
-            rule = m.group(1)
-        elif (m := OUTPUT.match(line)) and rule:
-            outputs = m.group(1)
-        elif (m := JOBID.match(line)) and rule:
-            if f"results/{preset}/" in outputs and not rule.startswith("accuracy") and \
-                    f"results/{preset}/accuracy" not in outputs and not STUDY_SAMPLE.search(outputs):
-                jobs[m.group(1)] = rule
-                started[m.group(1)] = now
-        elif (m := FINISHED.match(line)) and m.group(1) in started:
-            durations[jobs[m.group(1)]] += (now - started.pop(m.group(1))).total_seconds()
-    if not jobs:
-        return None
-    return stamps[0], stamps[-1], Counter(jobs.values()), dict(durations)
+        with p.open() as f:
+            row = next(csv.DictReader(f, delimiter="\t"))
+        cpu = row.get("cpu_time", "NA")
+        out.append((rel.parts[0], p, float(row["s"]), float(cpu) if cpu not in ("", "NA") else 0.0, p.stat().st_mtime))
+    return out
 
 
-def main(argv):
+def union_length(intervals):
+    total, end = 0.0, -float("inf")
+    for a, b in sorted(intervals):
+        if b <= end:
+            continue
+        total += b - max(a, end)
+        end = b
+    return total
+
+
+def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--preset", default="paper")
-    ap.add_argument("--logs", default=".snakemake/log")
-    a = ap.parse_args(argv)
-    sittings = []
-    for p in sorted(Path(a.logs).glob("*.snakemake.log")):
-        r = parse(p, a.preset)
-        if r:
-            sittings.append((p.name, *r))
-    if not sittings:
-        print(f"main_job_time: no sitting of preset '{a.preset}' in {a.logs}", file=sys.stderr)
-        return 1
-    total, per_rule = 0.0, defaultdict(float)
-    covered_until = None  # the sittings' union: time two sittings overlapped counts once
-    for name, start, end, counts, durations in sittings:
-        elapsed = (end - start).total_seconds()
-        shared = covered_until is not None and start < covered_until
-        lo = max(start, covered_until) if covered_until else start
-        total += max(0.0, (end - lo).total_seconds())
-        covered_until = max(end, covered_until) if covered_until else end
-        for k, v in durations.items():
-            per_rule[k] += v
-        jobs = ", ".join(f"{k} {v}" for k, v in sorted(counts.items()))
-        print(f"{name}: {start:%Y-%m-%d %H:%M:%S} -> {end:%H:%M:%S}, {elapsed / 60:.1f} min"
-              f"{' (overlaps the previous sitting)' if shared else ''}; jobs: {jobs}")
-    print(f"elapsed over {len(sittings)} sittings (overlaps counted once): {total / 3600:.2f} h")
-    print("job time per rule (start to finish, finished jobs only): "
-          + ", ".join(f"{k} {v / 60:.1f} min" for k, v in sorted(per_rule.items())))
+    ap.add_argument("--results", type=Path, default=Path("results"))
+    a = ap.parse_args()
+    root = a.results / a.preset
+    js = jobs(root)
+    if not js:
+        print(f"main_job_time: no benchmark file under {root}/logs (has the preset run?)", file=sys.stderr)
+        return 2
+    per = defaultdict(lambda: [0, 0.0, 0.0])
+    earlier = 0.0
+    for rule, path, wall, cpu, _ in js:
+        per[rule][0] += 1
+        per[rule][1] += wall
+        per[rule][2] += cpu
+        log = path.with_name(path.name.replace(".time.tsv", ".log"))
+        if rule == "triaxial" and log.exists():
+            found = EARLIER.findall(log.read_text(errors="replace"))
+            if found:
+                earlier += float(found[-1][1])
+    print(f"preset {a.preset}: {len(js)} jobs with a benchmark file")
+    print(f"{'step':<12} {'jobs':>5} {'job wall [h]':>13} {'job CPU [h]':>12}")
+    for rule in sorted(per):
+        n, wall, cpu = per[rule]
+        print(f"{rule:<12} {n:>5} {wall / 3600:>13.3f} {cpu / 3600:>12.3f}")
+    elapsed = union_length([(end - wall, end) for _, _, wall, _, end in js])
+    print(f"elapsed (union of the jobs' intervals): {elapsed / 3600:.3f} h")
+    if earlier > 0:
+        print(f"earlier sittings of resumed triaxial runs (not in their benchmarks): {earlier / 3600:.3f} h of job wall time")
     return 0
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    sys.exit(main())

@@ -94,7 +94,7 @@ std::function<int()> register_seed(CLI::App& app) {
 
 std::function<int()> register_alpha(CLI::App& app) {
   auto* cmd = app.add_subcommand("alpha", "critical friction tan(alpha) distribution and participation factor P(delta)");
-  static std::string in, csv;
+  static std::string in, csv, delta_file;
   static double grid_max = 2.0, participation = NAN, delta = NAN;
   static int bins = 200;
   static bool overwrite = false;
@@ -105,11 +105,17 @@ std::function<int()> register_alpha(CLI::App& app) {
   cmd->add_option("--participation", participation, "print the delta giving this participation, in [0, 1]")
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--delta", delta, "print the participation P(delta)");
+  cmd->add_option("--write-delta", delta_file, "write the delta for --participation to this file (the number alone)");
   cmd->add_flag("--overwrite", overwrite, "replace an existing output");
   return [] {
     World w;
     const StateData meta = load_state(in, w);
     if (meta.hydrates.empty()) throw Error(ExitCode::bad_input, in + ": state holds no hydrates (/hydrates missing)");
+    if (!delta_file.empty()) {
+      if (std::isnan(participation)) throw Error(ExitCode::bad_input, "alpha: --write-delta needs --participation");
+      refuse_overwrite(delta_file, overwrite);
+      check_writable(delta_file);
+    }
     std::vector<double> ta;
     for (const auto& h : meta.hydrates) ta.push_back(h.tan_alpha);
     std::sort(ta.begin(), ta.end());
@@ -139,6 +145,14 @@ std::function<int()> register_alpha(CLI::App& app) {
       // Smallest delta with P(delta) >= participation (the empirical quantile).
       const std::size_t idx = std::min(ta.size() - 1, static_cast<std::size_t>(std::ceil(participation * ta.size())) - (participation > 0 ? 1 : 0));
       std::printf("delta for participation %.4g: %.6f\n", participation, ta[idx]);
+      if (!delta_file.empty()) {
+        const std::string tmp = temporary_name(delta_file);
+        std::FILE* f = std::fopen(tmp.c_str(), "w");
+        if (!f) throw io_error(delta_file, "cannot write");
+        std::fprintf(f, "%.6f\n", ta[idx]);
+        if (std::fclose(f) != 0) throw io_error(delta_file, "write failed (disk full?)");
+        commit_output(tmp, delta_file);
+      }
     }
     return 0;
   };

@@ -2,7 +2,7 @@
 // at the moment `hydem bench` runs. On a VM the two virtual CPUs can sit on physical cores
 // that share a cache or not, and that can change from hour to hour; the 2-thread speed-up
 // of a small scene follows it, because every step hands particle and pair data between
-// the cores (bench/README.md).
+// the cores (bench/log.md).
 #pragma once
 
 namespace hydem::app {

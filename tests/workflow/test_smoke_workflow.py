@@ -76,6 +76,14 @@ def test_smoke_workflow_end_to_end_and_reproducible():
     assert ac["wall_s"].gt(0).all() and ac["err_peak_q"].map(math.isfinite).all()
     for name in ("accuracy_cost", "accuracy_cost_stages"):
         assert (RES / "figures" / f"{name}.png").stat().st_size > 1000
+    # Every step's job times come from the workflow's benchmark files.
+    jt = subprocess.run(["/usr/bin/python3", "tools/main_job_time.py", "--preset", PRESET], cwd=ROOT,
+                        capture_output=True, text=True)
+    assert jt.returncode == 0, jt.stderr
+    steps = {m.group(1): int(m.group(2)) for m in re.finditer(r"^(\w+)\s+(\d+)\s+[0-9.]+\s+[0-9.]+$", jt.stdout, re.M)}
+    assert steps.get("triaxial") == len(s) and steps.get("figures") == len(FIGS), jt.stdout
+    assert steps.get("packing", 0) > 0 and steps.get("seeding", 0) > 0 and steps.get("postprocess", 0) > 0, jt.stdout
+    assert re.search(r"^elapsed \(union of the jobs' intervals\): [0-9.]+ h$", jt.stdout, re.M), jt.stdout
     first = digests()
     assert len(first) > 30
     run_smoke()

@@ -32,8 +32,8 @@ def enabled(cfg):
 
 def test_paper_config_plans_every_enabled_figure_and_the_summary():
     jobs = planned_jobs("all")
-    for fig in enabled(PAPER):
-        assert jobs.get(fig) == 1, f"{fig} not planned: {jobs}"
+    # one job of the figure rule per enabled figure (`all` names their files)
+    assert jobs.get("figure") == len(enabled(PAPER)), jobs
     assert jobs.get("summary") == 1 and jobs.get("paper_vs_ours") == 1
     # 1300-grain samples: one per density/stress the figures need.
     assert jobs["pack"] == 6
@@ -58,7 +58,7 @@ def expected_triaxial(fig):
 @pytest.mark.parametrize("fig", ["fig04", "fig05", "fig06", "fig07", "fig08", "fig09", "fig10", "fig11", "fig12"])
 def test_each_figure_target_pulls_in_only_its_runs(fig):
     jobs = planned_jobs(fig)
-    assert jobs.get(fig) == 1
+    assert jobs.get(fig) == 1 and jobs.get("figure") == 1, jobs
     assert jobs.get("triaxial", 0) == expected_triaxial(fig), jobs
     # fig12 is drawn from fig10's runs, so fig10's own figure is not pulled in.
     others = [f for f in enabled(PAPER) if f != fig]
@@ -89,8 +89,18 @@ def test_smoke_config_is_the_same_dag_at_small_scale():
     assert enabled(smoke) == enabled(PAPER)
     assert smoke["sand"]["count"] < PAPER["sand"]["count"]
     jobs = planned_jobs("all", "--configfile", "config/smoke.yaml")
-    for fig in enabled(smoke):
-        assert jobs.get(fig) == 1
+    assert jobs.get("figure") == len(enabled(smoke)), jobs
+
+
+@pytest.mark.parametrize("config", ["config/paper.yaml", "config/smoke.yaml"])
+def test_lint_finds_nothing_but_the_software_deployment_it_does_not_use(config):
+    # hydem's rules run Debian's packages (tools/setup-debian.sh), not conda or containers,
+    # so the one lint left is "Specify a conda environment or container"; any other fails.
+    r = subprocess.run(["snakemake", "--lint", "--configfile", config], cwd=ROOT, capture_output=True, text=True)
+    lints = [line.strip() for line in (r.stdout + r.stderr).splitlines() if line.startswith("    * ")]
+    assert lints, "the lint printed nothing: is --lint still parsed?"
+    other = [x for x in lints if not x.startswith("* Specify a conda environment or container")]
+    assert not other, "\n".join(other)
 
 
 def test_watchdog_limit_follows_the_confining_stress():

@@ -1,70 +1,6 @@
 # The accuracy-cost study (docs/accuracy-cost.md): one knob at a time around the defaults,
 # errors against the most accurate setting of each sweep, cost in wall time and particle-steps.
 #   snakemake --cores 2 accuracy_cost
-import sys
-
-import yaml
-
-sys.path.insert(0, os.path.join(workflow.basedir, "scripts"))
-import accuracy_plan  # noqa: E402
-
-AC = config.get("accuracy_cost")
-if AC is not None:
-    _errs = accuracy_plan.validate(AC)
-    if _errs:
-        raise ValueError("config: " + "; ".join(_errs))
-    AC = accuracy_plan.selected(AC)  # only the cases in `run_cases`, if given
-# A study other than the default (key `study`, e.g. the hydrate rate-convergence study of
-# config/accuracy-rate.yaml) has its own results folder, figures and generated page.
-STUDY = accuracy_plan.study_name(AC) if AC else accuracy_plan.DEFAULT_STUDY
-ACRES = f"{RES}/{STUDY}"
-STUDY_DOC = f"docs/{STUDY.replace('_', '-')}.md"
-
-
-def ac_sample(settings):
-    """The packing of a run: the study's base sample, or a sized/seeded sibling of it."""
-    if int(settings["grains"]) == config["sand"]["count"] and int(settings["seed"]) == config["sand"]["seed"]:
-        return AC["sample"]
-    return f"{AC['sample']}_n{int(settings['grains'])}_s{int(settings['seed'])}"
-
-
-def ac_settings(w):
-    return accuracy_plan.parse_run_id(w.run, accuracy_plan.case_defaults(AC, w.case))
-
-
-class _Wild:
-    def __init__(self, sample, variant):
-        self.sample, self.variant = sample, variant
-
-
-def ac_inputs(w):
-    s = ac_settings(w)
-    variant = accuracy_plan.case_variant(AC["cases"][w.case])
-    return triaxial_inputs(_Wild(ac_sample(s), variant))
-
-
-def ac_strain_rate(settings, scene):
-    """I = rate d_mean sqrt(rho / sigma3) with d_mean of the configured distribution."""
-    rho = yaml.safe_load(open(scene))["materials"]["sand"]["density"]
-    d_mean = 0.5 * (config["sand"]["d_min"] + config["sand"]["d_max"])
-    sigma3 = sample_params(AC["sample"])[1]
-    return settings["inertial"] / (d_mean * (rho / sigma3) ** 0.5)
-
-
-def ac_command_sets(w, input):
-    s = ac_settings(w)
-    variant = accuracy_plan.case_variant(AC["cases"][w.case])
-    sets = [f"timestep.safety={s['safety']}", f"effects.local_damping.coefficient={s['damping']}",
-            f"effects.neighbor_list.skin={s['skin']}"]
-    if variant != "clean":
-        m = VARIANT.match(variant)
-        delta = m.group("d") if m.group("d") is not None else "$(cat " + input.delta + ")"
-        sets.append(f"materials.hydrate.friction={delta}")
-        if s["mass_scaling"] != 1:
-            sets.append(f"'effects.mass_scaling={{hydrate: {fmt(s['mass_scaling'])}}}'")
-    return " ".join(f"--set {x}" for x in sets)
-
-
 rule pack_sized:
     """A sibling of a study sample with another grain count and seed (same protocol)."""
     input:
@@ -123,10 +59,6 @@ rule accuracy_run:
         "--out {output.state} --series {output.series} --timing {output.timing} > {log} 2>&1"
 
 
-def ac_all_runs():
-    return accuracy_plan.runs(AC) if AC else []
-
-
 rule accuracy_table:
     """Errors against each sweep's reference and the cost of every point (CSV + Markdown)."""
     input:
@@ -138,7 +70,6 @@ rule accuracy_table:
     params:
         section=AC,
         preset=PRESET,
-        root=ACRES,
     log:
         f"{RES}/logs/{STUDY}/table.log",
     script:
@@ -170,8 +101,10 @@ rule accuracy_doc:
         f"results/paper/{STUDY}/accuracy-cost.md",
     output:
         STUDY_DOC,
+    log:
+        f"{RES}/logs/{STUDY}/doc.log",
     shell:
-        "cp {input} {output}"
+        "cp {input} {output} 2> {log}"
 
 
 rule accuracy_cost:

@@ -1,5 +1,6 @@
 # Shared definitions: config validation, result paths, and the runs each figure needs.
 import os
+import re
 
 from snakemake.utils import validate
 
@@ -60,7 +61,7 @@ def runs_for(name):
     if name == "fig11":
         s = sample_id(f["density"], f["stress_mpa"])
         v = f"k{fmt(f['k'])}_d{fmt(f['delta'])}"
-        return [(s, "clean"), (s, v), (s, v + "_lock")]
+        return [(s, "clean"), (s, v), (s, f"{v}_lock")]
     return []  # fig04 needs seeding only; figs 10 and 12 wait for clumps (issue 6)
 
 
@@ -99,3 +100,97 @@ def sample_params(sample):
     """loose_0.5MPa -> (target porosity, stress in Pa)."""
     density, stress = sample.rsplit("_", 1)
     return config["densities"][density], float(stress[:-3]) * 1e6
+
+
+# ---- triaxial runs: inputs and command settings of a (sample, variant)
+# clean | k<K>_d<DELTA>[_lock] | k<K>_p<P>[_pf0][_lock]; _lock: hydrates translate only
+VARIANT = re.compile(r"^(clean|k(?P<k>[0-9.]+)_(d(?P<d>[0-9.]+)|p(?P<p>[0-9.]+)(?P<pf0>_pf0)?)(?P<lock>_lock)?)$")
+
+
+def triaxial_inputs(w):
+    m = VARIANT.match(w.variant)
+    if not m:
+        raise ValueError(f"triaxial: variant '{w.variant}' is not clean | k<K>_d<DELTA>[_lock] | k<K>_p<P>[_pf0][_lock]")
+    ins = {"hydem": ancient(HYDEM)}
+    clumped = "_clumped" if clump_fraction(w.sample) > 0 else ""
+    if m.group(1) == "clean":
+        ins["state"] = f"{RES}/packing/{w.sample}.h5"
+        ins["scene"] = f"config/scenes/triaxial{clumped}.yaml"
+        return ins
+    k = m.group("k")
+    if m.group("lock") and clumped:
+        raise ValueError("triaxial: the rotation lock on clumped samples has no scene yet")
+    ins["scene"] = ("config/scenes/triaxial_hydrate_locked.yaml" if m.group("lock")
+                    else f"config/scenes/triaxial_hydrate{clumped}.yaml")
+    if m.group("d") is not None:
+        ins["state"] = f"{RES}/seeding/{w.sample}/k{k}.h5"
+    else:
+        p = m.group("p")
+        ins["delta"] = f"{RES}/seeding/{w.sample}/k{k}_p{p}.delta"
+        ins["state"] = (f"{RES}/seeding/{w.sample}/k{k}_p{p}_pf0.h5" if m.group("pf0")
+                        else f"{RES}/seeding/{w.sample}/k{k}.h5")
+    return ins
+
+
+# The solver's default watchdog limit (GuardSettings, solver/core/guards.hpp), not passed so that
+# the 1 MPa runs keep their command; the smoke test fails if the two drift apart.
+SOLVER_MAX_OVERLAP = 0.5
+
+
+def watchdog_limit(sample):
+    """Overlap limit for a sample's triaxial runs: loaded contacts overlap as sigma^(2/3)
+    (Hertz), so the limit follows the confining stress from its 1 MPa value, capped
+    (docs/robustness.md). None: the solver's default applies (not passed)."""
+    wd = config.get("watchdog_overlap")
+    if not wd:
+        return None
+    sigma3 = sample_params(sample)[1]
+    lim = float(f"{min(wd['max'], wd['at_1mpa'] * max(1.0, sigma3 / 1e6) ** (2.0 / 3.0)):.3g}")
+    return None if lim == SOLVER_MAX_OVERLAP else lim
+
+
+def triaxial_sets(w, input):
+    m = VARIANT.match(w.variant)
+    sets = [f"timestep.safety={TX['safety']}", f"effects.local_damping.coefficient={TX['damping']}"]
+    lim = watchdog_limit(w.sample)
+    if lim is not None:
+        sets.append(f"guards.max_overlap={lim}")
+    if m.group(1) != "clean":
+        delta = m.group("d") if m.group("d") is not None else f"$(cat {input.delta})"
+        sets.append(f"materials.hydrate.friction={delta}")
+        if TX["hydrate_mass_scaling"] != 1:  # declares the effect (whole entry)
+            sets.append(f"'effects.mass_scaling={{hydrate: {TX['hydrate_mass_scaling']}}}'")
+    return " ".join(f"--set {s}" for s in sets)
+
+
+# ---- figures
+def enabled_runs(name):
+    """A figure's runs, or none when the config disables it."""
+    return runs_for(name) if name in enabled_figures() else []
+
+
+def fig_runs(name):
+    return [series(r) for r in runs_for(name)]
+
+
+def fig_labels(name):
+    return [f"{r[0]}/{r[1]}" for r in runs_for(name)]
+
+
+def fig_sample(name):
+    return sample_id(FIG[name]["density"], FIG[name]["stress_mpa"])
+
+
+def fig_alpha(name):
+    if name == "fig04":
+        return [f"{RES}/seeding/{s}/k{k}.alpha.csv" for s, k in seedings_for(name)]
+    if name == "fig07":
+        return [f"{RES}/seeding/{fig_sample(name)}/k{fmt(k)}.alpha.csv" for k in FIG[name]["k"]]
+    return []
+
+
+def fig_deltas(name):
+    if name in ("fig07", "fig08", "fig10"):
+        p = fmt(FIG[name]["participation"])
+        return [f"{RES}/seeding/{fig_sample(name)}/k{fmt(k)}_p{p}.delta" for k in FIG[name]["k"]]
+    return []

@@ -8,6 +8,8 @@ rule pack:
         path=f"{RES}/packing/{{sample}}.csv",
     log:
         f"{RES}/logs/packing/{{sample}}.log",
+    benchmark:
+        f"{RES}/logs/packing/{{sample}}.time.tsv"
     wildcard_constraints:
         sample=r"[a-z]+_[0-9.]+MPa",
     threads: THREADS

@@ -7,6 +7,8 @@ rule run_metrics:
         f"{RES}/postprocess/metrics/{{sample}}/{{variant}}.csv",
     log:
         f"{RES}/logs/postprocess/{{sample}}/{{variant}}.log",
+    benchmark:
+        f"{RES}/logs/postprocess/{{sample}}/{{variant}}.time.tsv"
     script:
         "../scripts/run_metrics.py"
 
@@ -22,13 +24,10 @@ rule summary:
         timing=f"{RES}/postprocess/timing.csv",
     log:
         f"{RES}/logs/postprocess/summary.log",
+    benchmark:
+        f"{RES}/logs/postprocess/summary.time.tsv"
     script:
         "../scripts/summary.py"
-
-
-def enabled_runs(name):
-    """A figure's runs, or none when the config disables it."""
-    return runs_for(name) if name in enabled_figures() else []
 
 
 rule paper_vs_ours:
@@ -45,10 +44,13 @@ rule paper_vs_ours:
     output:
         f"{RES}/postprocess/paper-vs-ours.md",
     params:
-        config=config,
+        # only what the comparison reads, so an unrelated key reruns nothing
+        config={k: config[k] for k in ("preset", "figures", "extra_runs", "trend_noise") if k in config},
         mohr_coulomb_labels=[f"{r[0]}/{r[1]}" for r in enabled_runs("fig09")],
         rowe_labels=[f"{r[0]}/{r[1]}" for r in enabled_runs("fig12")],
     log:
         f"{RES}/logs/postprocess/paper-vs-ours.log",
+    benchmark:
+        f"{RES}/logs/postprocess/paper-vs-ours.time.tsv"
     script:
         "../scripts/paper_vs_ours.py"

@@ -6,6 +6,8 @@ rule seed:
         state=f"{RES}/seeding/{{sample}}/k{{k}}.h5",
     log:
         f"{RES}/logs/seeding/{{sample}}_k{{k}}.log",
+    benchmark:
+        f"{RES}/logs/seeding/{{sample}}_k{{k}}.time.tsv"
     wildcard_constraints:
         k=r"[0-9.]+",
     shell:
@@ -21,6 +23,8 @@ rule alpha:
         f"{RES}/seeding/{{sample}}/k{{k}}.alpha.csv",
     log:
         f"{RES}/logs/seeding/{{sample}}_k{{k}}.alpha.log",
+    benchmark:
+        f"{RES}/logs/seeding/{{sample}}_k{{k}}.alpha.time.tsv"
     wildcard_constraints:
         k=r"[0-9.]+",
     shell:
@@ -36,12 +40,14 @@ rule participation_delta:
         f"{RES}/seeding/{{sample}}/k{{k}}_p{{p}}.delta",
     log:
         f"{RES}/logs/seeding/{{sample}}_k{{k}}_p{{p}}.log",
+    benchmark:
+        f"{RES}/logs/seeding/{{sample}}_k{{k}}_p{{p}}.time.tsv"
     wildcard_constraints:
         k=r"[0-9.]+",
         p=r"[0-9.]+",
     shell:
-        "{input.hydem} alpha {input.state} --participation {wildcards.p} > {log} 2>&1 && "
-        "sed -n 's/^delta for participation [^:]*: //p' {log} > {output}"
+        "{input.hydem} alpha {input.state} --participation {wildcards.p} --write-delta {output} --overwrite "
+        "> {log} 2>&1"
 
 
 rule seed_without_pore_filling:
@@ -54,6 +60,8 @@ rule seed_without_pore_filling:
         state=f"{RES}/seeding/{{sample}}/k{{k}}_p{{p}}_pf0.h5",
     log:
         f"{RES}/logs/seeding/{{sample}}_k{{k}}_p{{p}}_pf0.log",
+    benchmark:
+        f"{RES}/logs/seeding/{{sample}}_k{{k}}_p{{p}}_pf0.time.tsv"
     wildcard_constraints:
         k=r"[0-9.]+",
         p=r"[0-9.]+",

@@ -238,4 +238,6 @@ def main(section, root, out_csv, out_md, preset):
 
 if "snakemake" in globals():
     sm = snakemake  # noqa: F821
-    main(sm.params.section, sm.params.root, sm.output.csv, sm.output.md, sm.params.preset)
+    sys.stderr = open(sm.log[0], "w", buffering=1)  # warnings and tracebacks go to the rule's log
+    # the runs live beside the table (the study's results folder)
+    main(sm.params.section, str(Path(sm.output.csv).parent), sm.output.csv, sm.output.md, sm.params.preset)

@@ -204,4 +204,5 @@ def main(sm):
 
 
 if "snakemake" in globals():
+    sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821  (warnings and tracebacks to the rule's log)
     main(snakemake)  # noqa: F821

@@ -51,4 +51,5 @@ def main(series, state, out, sample, variant):
 
 if __name__ == "__main__" and "snakemake" in globals():
     sm = snakemake  # noqa: F821
+    sys.stderr = open(sm.log[0], "w", buffering=1)  # warnings and tracebacks go to the rule's log
     main(sm.input.series, sm.input.state, sm.output[0], sm.wildcards.sample, sm.wildcards.variant)

@@ -1,6 +1,7 @@
 """Snakemake script: summary table of all runs (CSV + Markdown) and wall times."""
 import math
 import re
+import sys
 from pathlib import Path
 
 import pandas as pd
@@ -66,4 +67,5 @@ def main(metric_files, timing_files, out_csv, out_md, out_timing):
 
 if "snakemake" in globals():
     sm = snakemake  # noqa: F821
+    sys.stderr = open(sm.log[0], "w", buffering=1)  # warnings and tracebacks go to the rule's log
     main(sm.input.metrics, sm.input.timings, sm.output.csv, sm.output.md, sm.output.timing)

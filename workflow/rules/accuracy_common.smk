@@ -1,0 +1,68 @@
+# The accuracy-cost study's plan (rules in accuracy_cost.smk): the study section of the
+# config, its results folder, and the settings of each run.
+import sys
+
+import yaml
+
+sys.path.insert(0, os.path.join(workflow.basedir, "scripts"))
+import accuracy_plan  # noqa: E402
+
+AC = config.get("accuracy_cost")
+if AC is not None:
+    _errs = accuracy_plan.validate(AC)
+    if _errs:
+        raise ValueError(f"config: {'; '.join(_errs)}")
+    AC = accuracy_plan.selected(AC)  # only the cases in `run_cases`, if given
+# A study other than the default (key `study`, e.g. the hydrate rate-convergence study of
+# config/accuracy-rate.yaml) has its own results folder, figures and generated page.
+STUDY = accuracy_plan.study_name(AC) if AC else accuracy_plan.DEFAULT_STUDY
+ACRES = f"{RES}/{STUDY}"
+STUDY_DOC = f"docs/{STUDY.replace('_', '-')}.md"
+
+
+def ac_sample(settings):
+    """The packing of a run: the study's base sample, or a sized/seeded sibling of it."""
+    if int(settings["grains"]) == config["sand"]["count"] and int(settings["seed"]) == config["sand"]["seed"]:
+        return AC["sample"]
+    return f"{AC['sample']}_n{int(settings['grains'])}_s{int(settings['seed'])}"
+
+
+def ac_settings(w):
+    return accuracy_plan.parse_run_id(w.run, accuracy_plan.case_defaults(AC, w.case))
+
+
+class _Wild:
+    def __init__(self, sample, variant):
+        self.sample, self.variant = sample, variant
+
+
+def ac_inputs(w):
+    s = ac_settings(w)
+    variant = accuracy_plan.case_variant(AC["cases"][w.case])
+    return triaxial_inputs(_Wild(ac_sample(s), variant))
+
+
+def ac_strain_rate(settings, scene):
+    """I = rate d_mean sqrt(rho / sigma3) with d_mean of the configured distribution."""
+    rho = yaml.safe_load(open(scene))["materials"]["sand"]["density"]
+    d_mean = 0.5 * (config["sand"]["d_min"] + config["sand"]["d_max"])
+    sigma3 = sample_params(AC["sample"])[1]
+    return settings["inertial"] / (d_mean * (rho / sigma3) ** 0.5)
+
+
+def ac_command_sets(w, input):
+    s = ac_settings(w)
+    variant = accuracy_plan.case_variant(AC["cases"][w.case])
+    sets = [f"timestep.safety={s['safety']}", f"effects.local_damping.coefficient={s['damping']}",
+            f"effects.neighbor_list.skin={s['skin']}"]
+    if variant != "clean":
+        m = VARIANT.match(variant)
+        delta = m.group("d") if m.group("d") is not None else f"$(cat {input.delta})"
+        sets.append(f"materials.hydrate.friction={delta}")
+        if s["mass_scaling"] != 1:
+            sets.append(f"'effects.mass_scaling={{hydrate: {fmt(s['mass_scaling'])}}}'")
+    return " ".join(f"--set {x}" for x in sets)
+
+
+def ac_all_runs():
+    return accuracy_plan.runs(AC) if AC else []

@@ -1,5 +1,6 @@
 """Fig. 7: 50 % participation with different (k, delta): (a) q, (b) volumetric strain,
-(c) the CDFs with the delta giving P = 50 % for each k, ours beside the paper's."""
+(c) the CDFs with the delta giving P = 50 % for each k, (d) that delta against k, ours
+beside the paper's (a panel of its own: an inset in (c) covered the CDFs)."""
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)  # noqa: F821  (shared style.py beside this script)
@@ -13,7 +14,7 @@ spec = sm.params.spec
 ks = [float(k) for k in spec["k"]]
 deltas = [delta_from(p) for p in sm.input.deltas]
 labels = [f"{run_label(l)}, δ = {d:.3f}" for l, d in zip(sm.params.labels, deltas)]
-fig, (a, b, c) = plt.subplots(1, 3, figsize=(11, 3.4))
+fig, (a, b, c, dk) = plt.subplots(1, 4, figsize=(14, 3.4))
 stress_strain_panels(a, b, sm.input.series, labels)
 P = float(spec["participation"])
 for i, (path, k) in enumerate(zip(sm.input.alpha, ks)):
@@ -24,16 +25,15 @@ c.plot(deltas, [P] * len(deltas), "o", color="k", label=f"ours: δ for P = {P:.0
 paper = spec.get("paper_delta", [])
 if paper:
     c.plot(paper, [P] * len(paper), "x", color="r", ms=7, label="paper: δ for P = 50 %")
-inset = c.inset_axes([0.58, 0.12, 0.38, 0.35])
-inset.plot(ks, deltas, "o-", color="k", label="ours")
+dk.plot(ks, deltas, "o-", color="k", label="ours")
 if paper:
-    inset.plot(ks[: len(paper)], paper, "x--", color="r", label="paper")
-inset.set_xlabel("k", fontsize=7)
-inset.set_ylabel("δ (P = 50 %)", fontsize=7)
-inset.tick_params(labelsize=6)
+    dk.plot(ks[: len(paper)], paper, "x--", color="r", label="paper")
+dk.set_xlabel("hydrate size k [-]")
+dk.set_ylabel(f"δ giving P = {P:.0%} [-]")
+dk.legend(loc="upper left")
 c.set_xlim(0, 1.2)
 c.set_xlabel(r"$\delta$ = tan α [-]")
 c.set_ylabel("participation factor P [-]")
 c.legend(loc="upper left")
-panel_letters((a, b, c))
+panel_letters((a, b, c, dk))
 save(fig, sm.output.png, sm.output.pdf, f"Fig. 7 ({sm.params.preset}): participation factor {P:.0%}")

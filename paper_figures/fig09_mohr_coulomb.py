@@ -21,7 +21,7 @@ for path, label in zip(sm.input.series, sm.params.labels):
 n = len(groups)
 cols = min(3, n)
 rows = math.ceil(n / cols)
-fig, axes = plt.subplots(rows, cols, figsize=(3.6 * cols, 3.0 * rows), squeeze=False)
+fig, axes = plt.subplots(rows, cols, figsize=(3.6 * cols, 3.6 * rows), squeeze=False)  # room for the legends below
 theta = np.linspace(0, math.pi, 100)
 for i, (variant, peaks) in enumerate(groups.items()):
     ax = axes[i // cols][i % cols]
@@ -43,7 +43,7 @@ for i, (variant, peaks) in enumerate(groups.items()):
     ax.set_xlabel(r"normal stress $\sigma$ [MPa]")
     ax.set_ylabel(r"shear stress $\tau$ [MPa]")
     ax.set_title(run_label(variant), fontsize=8)
-    ax.legend(loc="upper left", fontsize=6)
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.25), fontsize=6, ncol=2)  # off the circles
 for j in range(n, rows * cols):
     axes[j // cols][j % cols].axis("off")
 save(fig, sm.output.png, sm.output.pdf, f"Fig. 9 ({sm.params.preset}): Mohr-Coulomb analysis of peak states")

@@ -47,10 +47,15 @@ def stress_strain_panels(ax_q, ax_v, series, labels, styles=None):
     ax_q.set_ylabel(r"deviatoric stress $q$ [MPa]")
     ax_v.set_xlabel(r"axial strain $\varepsilon_a$ [%]")
     ax_v.set_ylabel(r"volumetric strain $\varepsilon_v$ [%] (compression +)")
-    # "best": at paper scale the hydrate curves peak early and soften into the lower right,
-    # at smoke scale (1.5 % strain) they fill the upper half; placement depends only on the data.
-    ax_q.legend(loc="best")
-    ax_v.legend(loc="best")
+    # Below the panels: inside, "best" avoids the data's points but not the lines between
+    # them, and at smoke scale (few records) it covered curves.
+    legend_below(ax_q)
+    legend_below(ax_v)
+
+
+def legend_below(ax, ncol=2):
+    """The axis' legend under its x label, off the data (tight_layout makes room)."""
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=ncol)
 
 
 def panel_letters(axes):

@@ -7,7 +7,7 @@
 #   A_ARGS=... B_ARGS=... bash bench/ab_alternating.sh BIN_A BIN_B [rounds] [steps] [core]
 # e.g. B_ARGS="--set effects.coulomb_friction.spring_frame=project" \
 #        bash bench/ab_alternating.sh build/hydem build/hydem 16 5000
-# Both sides get --hydrates 0 (scene (a)) unless BENCH_ARGS says otherwise.
+# Both sides get --skip-seeded --hydrates 0 (scene (a)) unless BENCH_ARGS says otherwise.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 A=$1
@@ -21,7 +21,7 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 wall() {  # binary, extra args -> wall seconds of the 1-thread row of the first scene
   # shellcheck disable=SC2086  # the *_ARGS are lists of options
-  taskset -c "$CORE" "$1" bench ${BENCH_ARGS:---hydrates 0} --steps "$STEPS" --threads 1 $2 > "$tmp/out.txt"
+  taskset -c "$CORE" "$1" bench ${BENCH_ARGS:---skip-seeded --hydrates 0} --steps "$STEPS" --threads 1 $2 > "$tmp/out.txt"
   bench_field "$tmp/out.txt" 1 5
 }
 for r in $(seq 1 "$ROUNDS"); do

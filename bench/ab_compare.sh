@@ -4,7 +4,7 @@
 # count. Interleaving spreads this VM's slow drifts over both; medians drop outliers
 # (single runs here vary by up to 1.5x). Run it on an otherwise idle machine.
 #   bash bench/ab_compare.sh BIN_A BIN_B [rounds] [steps] [threads...]
-# BENCH_ARGS adds bench options, e.g. BENCH_ARGS="--hydrates 0" for scene (a) alone.
+# BENCH_ARGS adds bench options, e.g. BENCH_ARGS="--skip-seeded --hydrates 0" for scene (a) alone.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 A=$1
@@ -20,11 +20,12 @@ trap 'rm -rf "$tmp"' EXIT
 for r in $(seq 1 "$ROUNDS"); do
   for side in A B; do
     bin=$A; [ $side = B ] && bin=$B
-    # Rows of the table: thread count, particle-steps/s, ...; scene (a) rows, then (b).
+    # Rows of the table: thread count, particle-steps/s, ...; each scene's rows follow its
+    # header line "(tag) ...": the seeded samples (s0.2), (s0.15), then (a) and (b).
     # shellcheck disable=SC2086  # BENCH_ARGS is a list of options
     "$bin" bench --threads "${THREADS[@]}" --steps "$STEPS" ${BENCH_ARGS:-} 2>/dev/null |
-      awk -v side=$side -v nt=${#THREADS[@]} '$1 ~ /^[0-9]+$/ && $2 ~ /^[0-9.e+]+$/ {
-        n++; scene = (n <= nt) ? "a" : "b"; print side, scene, $1, $2 }' >> "$tmp/rates"
+      awk -v side=$side '$1 ~ /^\(.*\)$/ { scene = substr($1, 2, length($1) - 2) }
+        $1 ~ /^[0-9]+$/ && $2 ~ /^[0-9.e+]+$/ { print side, scene, $1, $2 }' >> "$tmp/rates"
   done
   echo "round $r of $ROUNDS done" >&2
 done
@@ -34,14 +35,15 @@ import statistics, sys
 rows = [l.split() for l in open(sys.argv[1])]
 print(f"A = {sys.argv[2]}\nB = {sys.argv[3]}")
 print("scene threads   median A [M p-steps/s]   median B   B/A    (runs each)")
-for scene in ("a", "b"):
+scenes = list(dict.fromkeys(r[1] for r in rows))  # in the bench's order
+for scene in scenes:
     for t in sorted({r[2] for r in rows if r[1] == scene}, key=int):
         a = [float(r[3]) for r in rows if r[:3] == ["A", scene, t]]
         b = [float(r[3]) for r in rows if r[:3] == ["B", scene, t]]
         ma, mb = statistics.median(a), statistics.median(b)
-        print(f"  ({scene})   {t:>3}      {ma / 1e6:10.3f}            {mb / 1e6:8.3f}   {mb / ma:5.3f}  ({len(a)})")
+        print(f"  ({scene:>5})   {t:>3}      {ma / 1e6:10.3f}            {mb / 1e6:8.3f}   {mb / ma:5.3f}  ({len(a)})")
 med = lambda side, scene, t: statistics.median(float(r[3]) for r in rows if r[:3] == [side, scene, t])
-for scene in ("a", "b"):
+for scene in scenes:
     ts = {r[2] for r in rows if r[1] == scene}
     if {"1", "2"} <= ts:
         print(f"  ({scene}) 2-thread speed-up (median 2 / median 1): A {med('A', scene, '2') / med('A', scene, '1'):.2f}, "

@@ -16,7 +16,7 @@ trap 'rm -f "$out"' EXIT
 echo "time      hand-off before [ns]  after [ns]  (a) 1 thread [M/s]  2 threads [M/s]  speed-up"
 for r in $(seq 1 "$RUNS"); do
   t=$(date +%H:%M:%S)
-  "$BIN" bench --steps "$STEPS" --hydrates 0 --threads 1,2 > "$out" 2>/dev/null
+  "$BIN" bench --steps "$STEPS" --skip-seeded --hydrates 0 --threads 1,2 > "$out" 2>/dev/null
   awk -v t="$t" -v before="$(bench_handoff "$out" before)" -v after="$(bench_handoff "$out" after)" \
     -v one="$(bench_field "$out" 1 2)" -v two="$(bench_field "$out" 2 2)" 'BEGIN {
     printf "%s  %20s  %10s  %18.2f  %15.2f  %8.2f\n", t, before, after, one / 1e6, two / 1e6, two / one }'

@@ -44,7 +44,7 @@ fi
 . bench/bench_output.sh
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-"$HYDEM" bench --scene "$SCENE" --hydrates 0 --steps 1 --warmup 0 --threads 1 > "$tmp/probe.txt"
+"$HYDEM" bench --scene "$SCENE" --skip-seeded --hydrates 0 --steps 1 --warmup 0 --threads 1 > "$tmp/probe.txt"
 read -r DT SKIN < <(bench_step_and_skin "$tmp/probe.txt")
 [ -n "${DT:-}" ] || { echo "liggghts_side_by_side: no time step in hydem bench output" >&2; exit 1; }
 
@@ -71,14 +71,14 @@ for r in $(seq 1 "$ROUNDS"); do
   cl=$(( (r + 1) % 2 )); ch=$(( r % 2 ))
   deck "$LSTEPS" "$tmp/sbs"
   (cd "$tmp/sbs" && taskset -c $cl liggghts -in in.bench > lig.log 2>&1) & pl=$!
-  taskset -c $ch "$HYDEM" bench --scene "$SCENE" --hydrates 0 --steps "$STEPS" --threads 1 > "$tmp/hyd_sbs.txt" & ph=$!
+  taskset -c $ch "$HYDEM" bench --scene "$SCENE" --skip-seeded --hydrates 0 --steps "$STEPS" --threads 1 > "$tmp/hyd_sbs.txt" & ph=$!
   wait $pl $ph
   l1=$(lig_rate "$tmp/sbs/lig.log"); h1=$(hyd_rate "$tmp/hyd_sbs.txt" 1)
   lc=$(lig_contacts "$tmp/sbs/lig.log"); hc=$(hyd_contacts "$tmp/hyd_sbs.txt" 1)
   LSTEPS=$(awk -v s="$STEPS" -v l="$l1" -v h="$h1" 'BEGIN { printf "%d\n", s * l / h }')
   (cd "$tmp/seq" && liggghts -in in.bench > lig1.log 2>&1)
   (cd "$tmp/seq" && mpirun --allow-run-as-root -np 2 --bind-to core liggghts -in in.bench > lig2.log 2>&1)
-  "$HYDEM" bench --scene "$SCENE" --hydrates 0 --steps "$STEPS" --threads 1,2 > "$tmp/hyd_seq.txt"
+  "$HYDEM" bench --scene "$SCENE" --skip-seeded --hydrates 0 --steps "$STEPS" --threads 1,2 > "$tmp/hyd_seq.txt"
   s1=$(lig_rate "$tmp/seq/lig1.log"); s2=$(lig_rate "$tmp/seq/lig2.log")
   t1=$(hyd_rate "$tmp/hyd_seq.txt" 1); t2=$(hyd_rate "$tmp/hyd_seq.txt" 2)
   [ -n "$lc" ] && [ -n "$hc" ] || { echo "liggghts_side_by_side: no contact count in the logs" >&2; exit 1; }

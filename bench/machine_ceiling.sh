@@ -16,9 +16,9 @@ trap 'rm -rf "$tmp"' EXIT
 . bench/bench_output.sh
 rate() { bench_field "$1" 1 2; }  # particle-steps/s of the 1-thread scene (a) row
 
-"$HYDEM" bench --threads 1 --hydrates 0 --steps "$STEPS" > "$tmp/alone.txt"
-"$HYDEM" bench --threads 1 --hydrates 0 --steps "$STEPS" > "$tmp/pair1.txt" &
-"$HYDEM" bench --threads 1 --hydrates 0 --steps "$STEPS" > "$tmp/pair2.txt" &
+"$HYDEM" bench --threads 1 --skip-seeded --hydrates 0 --steps "$STEPS" > "$tmp/alone.txt"
+"$HYDEM" bench --threads 1 --skip-seeded --hydrates 0 --steps "$STEPS" > "$tmp/pair1.txt" &
+"$HYDEM" bench --threads 1 --skip-seeded --hydrates 0 --steps "$STEPS" > "$tmp/pair2.txt" &
 wait
 alone=$(rate "$tmp/alone.txt")
 p1=$(rate "$tmp/pair1.txt")

@@ -1,4 +1,6 @@
-// `hydem bench`: throughput of the engine on (a) an imported 1300-grain packing under
+// `hydem bench`: throughput of the engine, first on the workload the paper spends its time
+// on, the shipped 1300-grain packing seeded by hydem (k = 0.2 and 0.15 by default) under
+// the paper preset's triaxial hydrate settings; then on (a) the bare packing under
 // triaxial loading and (b) the same plus small spheres placed randomly in its pores.
 // Prints particle-steps/s, contacts/s, time per step by stage, peak memory, at each
 // thread count, and checks that the final states are bit-identical across counts.
@@ -15,11 +17,13 @@
 #include "app/data_paths.hpp"
 #include "app/core_handoff.hpp"
 #include "core/error.hpp"
+#include "core/format.hpp"
 #include "core/parallel.hpp"
 #include "core/spatial_order.hpp"
 #include "io/xyzr_text.hpp"
 #include "observables/sample_state.hpp"
 #include "protocols/random_insertion.hpp"
+#include "protocols/seeding.hpp"
 #include "protocols/simulation.hpp"
 
 namespace hydem::app {
@@ -121,7 +125,9 @@ void print_core_handoff(const char* when) {
 
 std::function<int()> register_bench(CLI::App& app) {
   auto* cmd = app.add_subcommand("bench", "throughput benchmark: clean packing and packing + small spheres");
-  static std::string packing, scene_path;
+  static std::string packing, scene_path, seeded_scene_path;
+  static std::vector<double> seeded_k = {0.2, 0.15};
+  static bool skip_seeded = false;
   static std::uint64_t steps = 2000, warmup = 200, seed = 1;
   static std::size_t hydrates = 23000;
   static double hydrate_radius = 2.0e-5;
@@ -131,6 +137,13 @@ std::function<int()> register_bench(CLI::App& app) {
   static int rounds = 1;
   cmd->add_option("--packing", packing, "text packing (x y z r; default: the shipped sand1300_loose.txt)");
   cmd->add_option("--scene", scene_path, "scene with groups 'sand' and 'hydrate' (default: the shipped bench_triaxial.yaml)");
+  cmd->add_option("--seeded", seeded_k, "hydrate sizes k of the seeded samples, measured first")
+      ->delimiter(',')
+      ->check(CLI::Range(0.01, 1.0));
+  cmd->add_flag("--skip-seeded", skip_seeded, "measure scenes (a) and (b) only");
+  cmd->add_option("--seeded-scene", seeded_scene_path,
+                  "scene of the seeded samples (default: the shipped bench_seeded.yaml; the hydrate friction is set to "
+                  "each seeding's delta for 50 % participation)");
   cmd->add_option("--steps", steps, "timed steps per measurement")->check(CLI::Range(1, 100000000));
   cmd->add_option("--warmup", warmup, "untimed steps first");
   cmd->add_option("--hydrates", hydrates, "small spheres for scene (b); 0 skips it");
@@ -159,7 +172,35 @@ std::function<int()> register_bench(CLI::App& app) {
     for (std::size_t k = 0; k < tp.x.size(); ++k)
       a.particles.add(tp.x[k], tp.radius[k], 0, static_cast<std::uint16_t>(sand));
     apply_order(a.particles, morton_order(a.particles, a.cell));
-    std::vector<std::pair<std::string, World>> cases = {{"(a) sand packing", a}};
+    // Each case: label, start, scene (the seeded samples have their own, with their delta).
+    struct Case {
+      std::string label;
+      World world;
+      Scene scene;
+    };
+    std::vector<Case> cases;
+    if (!skip_seeded) {
+      if (seeded_scene_path.empty()) seeded_scene_path = shipped_scene("bench_seeded.yaml");
+      for (double k : seeded_k) {
+        World s = a;
+        StateData meta;
+        meta.group_names = {"sand", "hydrate"};
+        SeedingSettings set;
+        set.k = k;
+        const SeedingStats st = seed_hydrates(s, meta, sand, hyd, set);
+        std::vector<double> ta;
+        for (const auto& h : meta.hydrates) ta.push_back(h.tan_alpha);
+        std::sort(ta.begin(), ta.end());
+        const double delta = ta[(ta.size() + 1) / 2 - 1];  // the empirical median: P(delta) = 50 %
+        std::vector<std::string> ov = overrides;
+        ov.push_back("materials.hydrate.friction=" + exact_number(delta));
+        char label[160];
+        std::snprintf(label, sizeof label, "(s%g) seeded k = %g, delta = %.4f (P = 50 %%), %zu hydrates", k, k, delta,
+                      st.hydrates);
+        cases.push_back({label, std::move(s), load_scene(seeded_scene_path, ov)});
+      }
+    }
+    cases.push_back({"(a) sand packing", a, scene});
     if (hydrates > 0) {
       World b = a;
       const auto ins = insert_random_spheres(b, hydrates, hydrate_radius, hydrate_radius, static_cast<std::uint16_t>(hyd),
@@ -167,14 +208,15 @@ std::function<int()> register_bench(CLI::App& app) {
       std::printf("scene (b): placed %zu of %zu spheres of radius %.3g m in %zu attempts\n", ins.placed, hydrates,
                   hydrate_radius, ins.attempts);
       apply_order(b.particles, morton_order(b.particles, b.cell));
-      cases.emplace_back("(b) sand + small spheres", std::move(b));
+      cases.push_back({"(b) sand + small spheres", std::move(b), scene});
     }
-    std::printf("hydem bench: %llu timed steps after %llu warm-up steps; scene %s\n",
-                static_cast<unsigned long long>(steps), static_cast<unsigned long long>(warmup), scene_path.c_str());
+    std::printf("hydem bench: %llu timed steps after %llu warm-up steps; scene %s%s%s\n",
+                static_cast<unsigned long long>(steps), static_cast<unsigned long long>(warmup), scene_path.c_str(),
+                skip_seeded ? "" : ", seeded samples ", skip_seeded ? "" : seeded_scene_path.c_str());
     for (const auto& o : overrides) std::printf("scene override: %s\n", o.c_str());
-    std::vector<double> per_thread_ps;
+    std::vector<std::pair<std::string, double>> per_core_rate;  // case tag, particle-steps/s per thread
     print_core_handoff("before the scenes");
-    for (const auto& [label, world] : cases) {
+    for (const auto& [label, world, case_scene] : cases) {
       std::printf("\n%s: %zu particles\n", label.c_str(), world.particles.size());
       std::printf("%8s %14s %14s %10s %12s %10s %s\n", "threads", "particle-st/s", "contacts/s", "contacts",
                   "wall [s]", "speed-up", "stages [us/step]");
@@ -186,7 +228,7 @@ std::function<int()> register_bench(CLI::App& app) {
       std::vector<std::vector<BenchResult>> runs(thread_list.size());
       for (int round = 0; round < rounds; ++round)
         for (std::size_t k = 0; k < thread_list.size(); ++k)
-          runs[k].push_back(measure(world, scene, thread_list[k], warmup, steps, thread_busy));
+          runs[k].push_back(measure(world, case_scene, thread_list[k], warmup, steps, thread_busy));
       for (const auto& of_t : runs)
         for (const BenchResult& r : of_t) identical = identical && r.hash == runs.front().front().hash;
       for (std::size_t k = 0; k < thread_list.size(); ++k) {
@@ -241,7 +283,7 @@ std::function<int()> register_bench(CLI::App& app) {
           }
           std::printf("%8s thread busy [us/step]: %s\n", "", bt.str().c_str());
         }
-        if (t == thread_list.front()) per_thread_ps.push_back(r.particle_steps_per_s / t);
+        if (t == thread_list.front()) per_core_rate.emplace_back(label.substr(0, label.find(')') + 1), r.particle_steps_per_s / t);
       }
       // Printed so that another code can run the same scene with the same step (bench/liggghts_side_by_side.sh).
       std::printf("time step %.6e s, neighbor skin %.6e m\n", dt, skin);
@@ -251,8 +293,13 @@ std::function<int()> register_bench(CLI::App& app) {
       if (!identical) return static_cast<int>(ExitCode::runtime);
     }
     print_core_handoff("after the scenes");
-    if (per_thread_ps.size() == 2)
-      std::printf("\ncost per particle-step, (b) / (a): %.2f\n", per_thread_ps[0] / per_thread_ps[1]);
+    // Cost per particle-step of each scene against the bare packing (a), at the first thread count.
+    const auto a_rate = std::find_if(per_core_rate.begin(), per_core_rate.end(), [](const auto& c) { return c.first == "(a)"; });
+    if (a_rate != per_core_rate.end()) {
+      std::printf("\n");
+      for (const auto& [tag, rate] : per_core_rate)
+        if (tag != "(a)") std::printf("cost per particle-step, %s / (a): %.2f\n", tag.c_str(), a_rate->second / rate);
+    }
     return 0;
   };
 }

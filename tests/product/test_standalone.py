@@ -32,7 +32,8 @@ def test_an_install_runs_version_and_a_triaxial_with_no_scene_from_an_empty_dire
     assert Path(scene) == prefix / "share" / "hydem" / "scenes" / "triaxial.yaml"
     assert (work / "t.h5").is_file()
     # The bench's default packing and scene come from the install too.
-    out = run([hydem, "bench", "--steps", 5, "--warmup", 1, "--hydrates", 50, "--threads", 1], cwd=work, env=env)
+    out = run([hydem, "bench", "--seeded", "0.3", "--steps", 5, "--warmup", 1, "--hydrates", 50, "--threads", 1],
+              cwd=work, env=env)
     assert re.search(r"^time step \S+ s, neighbor skin \S+ m$", out, re.M), out
 
 

@@ -21,7 +21,7 @@ def approx(x):
 
 
 def short_bench(*extra):
-    return hydem("bench", "--packing", PACKING, "--scene", SCENE, "--steps", 20, "--warmup", 5,
+    return hydem("bench", "--skip-seeded", "--packing", PACKING, "--scene", SCENE, "--steps", 20, "--warmup", 5,
                  "--hydrates", 300, "--threads", "1,2", *extra).stdout
 
 
@@ -67,7 +67,7 @@ def test_bench_applies_and_echoes_a_scene_override():
 
 
 def test_bench_rejects_a_bad_override_by_key():
-    r = run_hydem("bench", "--packing", PACKING, "--scene", SCENE, "--steps", 5, "--hydrates", 0,
+    r = run_hydem("bench", "--skip-seeded", "--packing", PACKING, "--scene", SCENE, "--steps", 5, "--hydrates", 0,
                   "--set", "effects.coulomb_friction.spring_frame=sideways")
     assert r.returncode == 2, r.stdout + r.stderr
     assert "effects.coulomb_friction.spring_frame" in r.stderr and "rotate, project" in r.stderr, r.stderr
@@ -117,7 +117,7 @@ def test_liggghts_deck_carries_the_bench_scene(tmp_path):
 
 
 def test_thread_busy_splits_each_stage_by_thread_and_the_pair_loop_from_the_gather():
-    out = hydem("bench", "--packing", PACKING, "--scene", SCENE, "--steps", 50, "--warmup", 5,
+    out = hydem("bench", "--skip-seeded", "--packing", PACKING, "--scene", SCENE, "--steps", 50, "--warmup", 5,
                 "--hydrates", 0, "--threads", "1,2", "--thread-busy").stdout
     lines = [l for l in out.splitlines() if "thread busy [us/step]:" in l]
     assert len(lines) == 2, out  # one per thread count
@@ -139,7 +139,7 @@ def test_thread_busy_splits_each_stage_by_thread_and_the_pair_loop_from_the_gath
 
 
 def test_rounds_print_each_thread_counts_median_run_and_its_range():
-    out = hydem("bench", "--packing", PACKING, "--scene", SCENE, "--steps", 20, "--warmup", 5,
+    out = hydem("bench", "--skip-seeded", "--packing", PACKING, "--scene", SCENE, "--steps", 20, "--warmup", 5,
                 "--hydrates", 0, "--threads", "1,2", "--rounds", 3).stdout
     rows = re.findall(r"^\s+([12])\s+([0-9.e+]+)\s.*\n\s+median of 3 runs; particle-st/s from (\S+) to (\S+)$",
                       out, re.M)
@@ -148,5 +148,25 @@ def test_rounds_print_each_thread_counts_median_run_and_its_range():
         assert float(low) * (1 - 1e-3) <= float(rate) <= float(high) * (1 + 1e-3), out
     # All six runs, not only the medians, end in the same state.
     assert "final states bit-identical across thread counts: yes" in out, out
-    r = run_hydem("bench", "--packing", PACKING, "--scene", SCENE, "--steps", 5, "--hydrates", 0, "--rounds", 0)
+    r = run_hydem("bench", "--skip-seeded", "--packing", PACKING, "--scene", SCENE, "--steps", 5, "--hydrates", 0, "--rounds", 0)
     assert r.returncode != 0 and "--rounds" in r.stderr, r.stderr
+
+
+def test_bench_measures_the_seeded_samples_first_with_the_delta_hydem_alpha_gives(tmp_path):
+    # The seeded sample is the one `hydem seed` makes from the imported packing, run with
+    # the delta giving 50 % participation; both thread counts end in the same state.
+    out = hydem("bench", "--packing", PACKING, "--seeded", "0.3", "--steps", 10, "--warmup", 2, "--hydrates", 0,
+                "--threads", "1,2").stdout
+    first = out.split("\n\n")[1]
+    m = re.match(r"\(s0\.3\) seeded k = 0\.3, delta = ([0-9.]+) \(P = 50 %\), (\d+) hydrates: (\d+) particles", first)
+    assert m, out
+    hydem("import", PACKING, "--out", tmp_path / "sand.h5")
+    seeded = hydem("seed", "--in", tmp_path / "sand.h5", "--k", "0.3", "--out", tmp_path / "k.h5").stdout
+    assert int(re.search(r"hydrates placed\s+(\d+)", seeded).group(1)) == int(m.group(2))
+    alpha = hydem("alpha", tmp_path / "k.h5", "--participation", "0.5").stdout
+    assert float(re.search(r"delta for participation 0.5: ([0-9.]+)", alpha).group(1)) == pytest.approx(float(m.group(1)), abs=6e-5)
+    assert int(m.group(3)) == 1300 + int(m.group(2))
+    rows = re.findall(r"^\s+([12])\s+([0-9.e+]+)\s", first, re.M)
+    assert [r[0] for r in rows] == ["1", "2"], first
+    assert "final states bit-identical across thread counts: yes" in first
+    assert re.search(r"^cost per particle-step, \(s0\.3\) / \(a\): [0-9.]+$", out, re.M), out

@@ -6,7 +6,7 @@ import sys
 sys.path.insert(0, snakemake.scriptdir)  # noqa: F821  (shared style.py beside this script)
 import matplotlib.pyplot as plt  # noqa: E402
 import pandas as pd  # noqa: E402
-from style import COLORS, delta_from, panel_letters, run_label, save, stress_strain_panels  # noqa: E402
+from style import COLORS, delta_from, legend_right, panel_letters, run_label, save, stress_strain_panels  # noqa: E402
 
 sm = snakemake  # noqa: F821
 sys.stderr = open(sm.log[0], "w", buffering=1)  # warnings and tracebacks go to the rule's log
@@ -14,7 +14,7 @@ spec = sm.params.spec
 ks = [float(k) for k in spec["k"]]
 deltas = [delta_from(p) for p in sm.input.deltas]
 labels = [f"{run_label(l)}, δ = {d:.3f}" for l, d in zip(sm.params.labels, deltas)]
-fig, (a, b, c, dk) = plt.subplots(1, 4, figsize=(14, 3.4))
+fig, (a, b, c, dk) = plt.subplots(1, 4, figsize=(16, 3.6))
 stress_strain_panels(a, b, sm.input.series, labels)
 P = float(spec["participation"])
 for i, (path, k) in enumerate(zip(sm.input.alpha, ks)):
@@ -34,6 +34,6 @@ dk.legend(loc="upper left")
 c.set_xlim(0, 1.2)
 c.set_xlabel(r"$\delta$ = tan α [-]")
 c.set_ylabel("participation factor P [-]")
-c.legend(loc="upper left")
+legend_right(c)  # inside it covered the steepest CDF
 panel_letters((a, b, c, dk))
 save(fig, sm.output.png, sm.output.pdf, f"Fig. 7 ({sm.params.preset}): participation factor {P:.0%}")

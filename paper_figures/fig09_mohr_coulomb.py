@@ -43,7 +43,7 @@ for i, (variant, peaks) in enumerate(groups.items()):
     ax.set_xlabel(r"normal stress $\sigma$ [MPa]")
     ax.set_ylabel(r"shear stress $\tau$ [MPa]")
     ax.set_title(run_label(variant), fontsize=8)
-    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.25), fontsize=6, ncol=2)  # off the circles
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.3), fontsize=6, ncol=2)  # below, off the circles
 for j in range(n, rows * cols):
     axes[j // cols][j % cols].axis("off")
 save(fig, sm.output.png, sm.output.pdf, f"Fig. 9 ({sm.params.preset}): Mohr-Coulomb analysis of peak states")

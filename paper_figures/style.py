@@ -46,16 +46,15 @@ def stress_strain_panels(ax_q, ax_v, series, labels, styles=None):
     ax_q.set_xlabel(r"axial strain $\varepsilon_a$ [%]")
     ax_q.set_ylabel(r"deviatoric stress $q$ [MPa]")
     ax_v.set_xlabel(r"axial strain $\varepsilon_a$ [%]")
-    ax_v.set_ylabel(r"volumetric strain $\varepsilon_v$ [%] (compression +)")
-    # Below the panels: inside, "best" avoids the data's points but not the lines between
-    # them, and at smoke scale (few records) it covered curves.
-    legend_below(ax_q)
-    legend_below(ax_v)
+    ax_v.set_ylabel(r"$\varepsilon_v$ [%] (compression +)")
+    # One legend for both panels, right of (b): inside, "best" avoids the data's points but
+    # not the lines between them, and at smoke scale (few records) it covered curves.
+    legend_right(ax_v)
 
 
-def legend_below(ax, ncol=2):
-    """The axis' legend under its x label, off the data (tight_layout makes room)."""
-    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=ncol)
+def legend_right(ax):
+    """The axis' legend beside it, off the data (tight_layout makes room)."""
+    ax.legend(loc="center left", bbox_to_anchor=(1.02, 0.5))
 
 
 def panel_letters(axes):

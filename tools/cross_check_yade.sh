@@ -2,8 +2,11 @@
 # Cross-code check (for comparison only, never a hydem dependency): the same seeded
 # sample through `hydem triaxial` and through YADE (Debian's yade, installed if missing),
 # with the same materials, Hertz-Mindlin, local damping, hydrate mass scaling, time
-# step, strain rate and sigma3 servo. Writes results/cross_check_yade/ and regenerates
-# docs/cross-code-yade.md.
+# step, strain rate and sigma3 servo. hydem also runs each case with two other neighbor
+# skins: a skin changes only the steps at which lists are rebuilt, i.e. rounding-level
+# perturbations, so the spread of those runs is the sample's own noise floor against
+# which a code-to-code difference is read. Writes results/cross_check_yade/ and
+# regenerates docs/cross-code-yade.md.
 #   bash tools/cross_check_yade.sh            # clean, delta = 0, delta = 0.75 to 5 %
 #   END_STRAIN=0.02 CASES="d0.75" bash tools/cross_check_yade.sh
 set -euo pipefail
@@ -12,6 +15,7 @@ END_STRAIN=${END_STRAIN:-0.05}
 CASES=${CASES:-"d0.75 clean d0"}
 K=${K:-0.2}
 SETTLE_STEPS=${SETTLE_STEPS:-10000}
+SKINS=${SKINS:-"0.3 0.4 0.6 0.7"}  # extra hydem runs per case (the scene's own skin is 0.5)
 DAMPING=0.2
 RATE=50
 OUT=results/cross_check_yade
@@ -36,19 +40,21 @@ rm -f "$OUT/dt_probe.h5"
 state_of() { [ "$1" = clean ] && echo "$OUT/clean.h5" || echo "$OUT/k$K.h5"; }
 friction_of() { [ "$1" = clean ] && echo 0.75 || echo "${1#d}"; }
 
-run_hydem() {  # case
-  local c=$1 d; d="$OUT/$c"; mkdir -p "$d"
+run_hydem() {  # case [skin]: files hydem.* for the scene's skin, hydem_skin<S>.* for another
+  local c=$1 skin=${2:-} d; d="$OUT/$c"; mkdir -p "$d"
+  local name=hydem${skin:+_skin$skin}
   local set=(--set "materials.hydrate.friction=$(friction_of "$c")" --set "effects.local_damping.coefficient=$DAMPING"
              --set "timestep={method: fixed, dt: $dt}")
+  [ -n "$skin" ] && set+=(--set "effects.neighbor_list.skin=$skin")
   local t0=$SECONDS
-  $hydem run --scene tools/yade/settle.yaml --in "$(state_of "$c")" --out "$d/hydem_settled.h5" \
-    --steps "$SETTLE_STEPS" --overwrite --quiet "${set[@]}" >"$d/hydem.log" 2>&1
-  $hydem triaxial --scene config/scenes/triaxial_hydrate_massscaled.yaml --in "$d/hydem_settled.h5" \
-    --out "$d/hydem_final.h5" --series "$d/hydem.csv" --sigma3 1e6 --strain-rate "$RATE" \
+  $hydem run --scene tools/yade/settle.yaml --in "$(state_of "$c")" --out "$d/${name}_settled.h5" \
+    --steps "$SETTLE_STEPS" --overwrite --quiet --threads 1 "${set[@]}" >"$d/$name.log" 2>&1
+  $hydem triaxial --scene config/scenes/triaxial_hydrate_massscaled.yaml --in "$d/${name}_settled.h5" \
+    --out "$d/${name}_final.h5" --series "$d/$name.csv" --sigma3 1e6 --strain-rate "$RATE" \
     --end-strain "$END_STRAIN" --record-every 0.001 --checkpoint-every 1 --overwrite --threads 1 "${set[@]}" \
-    >>"$d/hydem.log" 2>&1
-  echo "$((SECONDS - t0))" >"$d/hydem.seconds"
-  echo "cross-check: hydem $c done ($((SECONDS - t0)) s)"
+    >>"$d/$name.log" 2>&1
+  echo "$((SECONDS - t0))" >"$d/$name.seconds"
+  echo "cross-check: hydem $c ${skin:+(skin $skin) }done ($((SECONDS - t0)) s)"
 }
 
 run_yade() {  # case
@@ -68,11 +74,13 @@ JSON
   echo "cross-check: yade $c done ($((SECONDS - t0)) s)"
 }
 
-# hydem's runs on one core, YADE's on the other.
-( for c in $CASES; do run_hydem "$c"; done ) &
+# hydem's runs on one core, YADE's on the other (hydem's are the shorter: its noise-floor
+# runs fit beside YADE's).
+( for c in $CASES; do run_hydem "$c"; done
+  for c in $CASES; do for s in $SKINS; do run_hydem "$c" "$s"; done; done ) &
 hydem_jobs=$!
 for c in $CASES; do run_yade "$c"; done
 wait "$hydem_jobs"
 /usr/bin/python3 tools/yade/cross_check_report.py "$OUT" --k "$K" --damping "$DAMPING" --rate "$RATE" \
-  --settle-steps "$SETTLE_STEPS" --dt "$dt" >docs/cross-code-yade.md
+  --settle-steps "$SETTLE_STEPS" --dt "$dt" --skins $SKINS >docs/cross-code-yade.md
 echo "cross-check: docs/cross-code-yade.md written"

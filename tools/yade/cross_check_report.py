@@ -1,7 +1,8 @@
 """Writes the cross-code page (docs/cross-code-yade.md) and its figure from the runs of
 tools/cross_check_yade.sh: hydem and YADE side by side on the same seeded sample.
 
-usage: cross_check_report.py RESULTS_DIR --k K --damping C --rate R --settle-steps N --dt DT > page.md
+usage: cross_check_report.py RESULTS_DIR --k K --damping C --rate R --settle-steps N --dt DT
+                             [--skins 0.3 0.4] > page.md
 """
 import argparse
 import sys
@@ -16,7 +17,7 @@ import pandas as pd  # noqa: E402
 
 CASES = {"clean": "clean sand", "d0": "k = {k}, δ = 0", "d0.75": "k = {k}, δ = 0.75"}
 STRAINS = (0.005, 0.01, 0.02, 0.05)
-FLAG = 0.10  # differences above this get a measured cause (hand-written notes)
+FLAG = 0.10  # differences above this must be explained by a measurement
 
 
 def at(d, col, eps):
@@ -52,13 +53,16 @@ def main():
     ap.add_argument("--rate", type=float, required=True)
     ap.add_argument("--settle-steps", type=int, required=True)
     ap.add_argument("--dt", type=float, required=True)
+    ap.add_argument("--skins", type=float, nargs="*", default=[],
+                    help="neighbor skins of hydem's extra runs (hydem_skin<S>.csv): the noise floor")
     ap.add_argument("--figure", type=Path, default=Path("docs/img/cross-code-yade.png"))
     a = ap.parse_args()
-    runs = {}
+    runs, others = {}, {}
     for c in CASES:
         h, y = a.results / c / "hydem.csv", a.results / c / "yade.csv"
         if h.exists() and y.exists():
             runs[c] = (pd.read_csv(h), pd.read_csv(y))
+            others[c] = [pd.read_csv(p) for s in a.skins if (p := a.results / c / f"hydem_skin{s:g}.csv").exists()]
     if not runs:
         sys.exit(f"cross_check_report: no case in {a.results} has both hydem.csv and yade.csv")
 
@@ -96,6 +100,14 @@ def main():
     out(f"- Settle: {a.settle_steps} steps under an isotropic servo at 1 MPa. Shear: L_zz = −{a.rate:g} /s, "
         "σ_xx = σ_yy = 1 MPa held by the servo (cap 10 × the axial rate), strains from the start of the shear, "
         "records every 0.1 %.\n")
+    if a.skins:
+        out("- hydem's noise floor: each case is run again with neighbor skins "
+            f"{', '.join(f'{s:g}' for s in a.skins)} (the scene's is 0.5) × the smallest radius. A skin changes "
+            "nothing in the physics, only the steps at which the lists are rebuilt and positions wrapped, i.e. "
+            "perturbations at the rounding level, which a granular sample amplifies. The noise floor of a "
+            "quantity is the largest change these runs make to hydem's value (as a fraction of YADE's, the "
+            "denominator of the difference): a code-to-code difference below it is no difference of the codes "
+            "(the accuracy-cost study reads its sweeps the same way).\n")
     out("- Known differences of the models: YADE's `Ip2_FrictMat_FrictMat_MindlinPhys` combines two materials' "
         "shear moduli and Poisson ratios by averaging, hydem by Mindlin's series form (identical for two "
         "grains of one material, different for sand–hydrate contacts); YADE's collider is a sorted sweep with "
@@ -106,20 +118,33 @@ def main():
     flagged = []
     for c, (h, y) in runs.items():
         mh, my = metrics(h), metrics(y)
-        out(f"### {CASES[c].format(k=a.k)}\n\n| quantity | hydem | YADE | hydem − YADE |\n|---|---|---|---|\n")
+        mo = [metrics(o) for o in others[c]]
+        spread_head = f" hydem, skins {' / '.join(f'{s:g}' for s in a.skins)} / 0.5 |" if mo else ""
+        out(f"### {CASES[c].format(k=a.k)}\n\n| quantity | hydem |{spread_head} YADE | hydem − YADE |"
+            f"{' noise floor |' if mo else ''}\n|---|---|{'---|' if mo else ''}---|---|"
+            f"{'---|' if mo else ''}\n")
         for key in mh:
             if c == "clean" and key.startswith("hydrates"):
                 continue
             vh, vy = mh[key], my[key]
+            fmt = "{:.0f}" if key.startswith("hydrates") else "{:.3f}"
+            change = max((abs(m[key] - vh) for m in mo), default=float("nan"))
             if key.startswith("ε_v"):
-                diff = f"{vh - vy:+.3f} (points of %)"
+                diff, floor_cell = f"{vh - vy:+.3f} (points of %)", f"{change:.3f} (points)"
             else:
                 r = rel(vh, vy)
+                floor = change / abs(vy) if vy else float("nan")
                 diff = "–" if not np.isfinite(r) else f"{100 * r:+.1f} %"
+                floor_cell = f"{100 * floor:.1f} %"
                 if np.isfinite(r) and abs(r) > FLAG and not key.startswith("hydrates"):
-                    flagged.append((CASES[c].format(k=a.k), key, r))
-            fmt = "{:.0f}" if key.startswith("hydrates") else "{:.3f}"
-            out(f"| {key} | {fmt.format(vh)} | {fmt.format(vy)} | {diff} |\n")
+                    flagged.append((CASES[c].format(k=a.k), key, r, floor if mo else None))
+            row = f"| {key} | {fmt.format(vh)} |"
+            if mo:
+                row += f" {' / '.join(fmt.format(m[key]) for m in mo)} / {fmt.format(vh)} |"
+            row += f" {fmt.format(vy)} | {diff} |"
+            if mo:
+                row += f" {floor_cell} |"
+            out(row + "\n")
         hs, ys = a.results / c / "hydem.seconds", a.results / c / "yade.seconds"
         if hs.exists() and ys.exists():
             out(f"\nWall time (one core each, side by side): hydem {hs.read_text().strip()} s, "
@@ -128,14 +153,20 @@ def main():
     out("## Differences above 10 %\n\n")
     if not flagged:
         out("None: every stress and stiffness figure above agrees within 10 %.\n")
-    else:
-        for case, key, r in flagged:
-            out(f"- {case}, {key}: {100 * r:+.1f} %.\n")
-        notes = Path(__file__).with_name("cross_check_notes.md")
-        if notes.exists():
-            out("\n" + notes.read_text())
+    unexplained = 0
+    for case, key, r, floor in flagged:
+        if floor is not None and abs(r) <= floor:
+            out(f"- {case}, {key}: {100 * r:+.1f} %. Measured cause: the sample's own chaos; rounding-level "
+                f"perturbations of hydem alone move it by up to {100 * floor:.1f} %.\n")
         else:
-            out("\nNo measured cause recorded yet (tools/yade/cross_check_notes.md).\n")
+            unexplained += 1
+            out(f"- {case}, {key}: {100 * r:+.1f} %, above hydem's own noise floor"
+                f"{f' ({100 * floor:.1f} %)' if floor is not None else ''}: see below.\n")
+    if flagged and unexplained == 0:
+        out("\nEvery difference above 10 % is below the noise floor that hydem shows against itself.\n")
+    notes = Path(__file__).with_name("cross_check_notes.md")
+    if unexplained and notes.exists():
+        out("\n" + notes.read_text())
 
 
 if __name__ == "__main__":

@@ -74,6 +74,17 @@ JSON
   echo "cross-check: yade $c done ($((SECONDS - t0)) s)"
 }
 
+# How YADE combines the two materials at one sand-hydrate contact, against hydem's closed form.
+run_yade_probe() {
+  cat >"$OUT/probe_job.json" <<JSON
+{"probe": "$OUT/contact_probe.txt",
+ "materials": {"sand": {"shear_modulus": 3.0e10, "poisson": 0.27, "density": 2600},
+               "hydrate": {"shear_modulus": 3.3e9, "poisson": 0.317, "density": 900}}}
+JSON
+  HYDEM_YADE_JOB="$OUT/probe_job.json" yade -n -x tools/yade/contact_probe.py >"$OUT/contact_probe.log" 2>&1
+}
+run_yade_probe
+
 # hydem's runs on one core, YADE's on the other (hydem's are the shorter: its noise-floor
 # runs fit beside YADE's).
 ( for c in $CASES; do run_hydem "$c"; done

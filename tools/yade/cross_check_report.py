@@ -39,6 +39,14 @@ def metrics(d):
     return m
 
 
+def contact_probe(results):
+    """kn and ks of one sand-hydrate contact in YADE and in hydem's closed form (contact_probe.py)."""
+    p = results / "contact_probe.txt"
+    if not p.exists():
+        return None
+    return {k: float(v) for k, v in (line.split() for line in p.read_text().splitlines() if line.strip())}
+
+
 def rel(a, b):
     if not (np.isfinite(a) and np.isfinite(b)) or b == 0:
         return float("nan")
@@ -57,11 +65,15 @@ def main():
                     help="neighbor skins of hydem's extra runs (hydem_skin<S>.csv): the noise floor")
     ap.add_argument("--figure", type=Path, default=Path("docs/img/cross-code-yade.png"))
     a = ap.parse_args()
-    runs, others = {}, {}
+    runs, others, incomplete = {}, {}, []
     for c in CASES:
         h, y = a.results / c / "hydem.csv", a.results / c / "yade.csv"
         if h.exists() and y.exists():
-            runs[c] = (pd.read_csv(h), pd.read_csv(y))
+            hd, yd = pd.read_csv(h), pd.read_csv(y)
+            if yd["eps_a"].iloc[-1] < hd["eps_a"].iloc[-1] - 1e-4:  # a YADE run still going, or stopped
+                incomplete.append(c)
+                continue
+            runs[c] = (hd, yd)
             others[c] = [pd.read_csv(p) for s in a.skins if (p := a.results / c / f"hydem_skin{s:g}.csv").exists()]
     if not runs:
         sys.exit(f"cross_check_report: no case in {a.results} has both hydem.csv and yade.csv")
@@ -104,46 +116,57 @@ def main():
         out("- hydem's noise floor: each case is run again with neighbor skins "
             f"{', '.join(f'{s:g}' for s in a.skins)} (the scene's is 0.5) × the smallest radius. A skin changes "
             "nothing in the physics, only the steps at which the lists are rebuilt and positions wrapped, i.e. "
-            "perturbations at the rounding level, which a granular sample amplifies. The noise floor of a "
-            "quantity is the largest change these runs make to hydem's value (as a fraction of YADE's, the "
-            "denominator of the difference): a code-to-code difference below it is no difference of the codes "
-            "(the accuracy-cost study reads its sweeps the same way).\n")
-    out("- Known differences of the models: YADE's `Ip2_FrictMat_FrictMat_MindlinPhys` combines two materials' "
-        "shear moduli and Poisson ratios by averaging, hydem by Mindlin's series form (identical for two "
-        "grains of one material, different for sand–hydrate contacts); YADE's collider is a sorted sweep with "
-        "a Verlet distance of 10 µm, hydem's a cell list with a skin of half the smallest radius (contacts "
-        "found are the same).\n\n")
+            "perturbations at the rounding level, which a granular sample amplifies. These runs and the "
+            "scene's own are realizations of one sample; their mean and standard deviation (sd) say how far "
+            "the sample alone moves a quantity. A code-to-code difference counts as the sample's own chaos when "
+            "YADE lies within 2 sd of hydem's mean.\n")
+    probe = contact_probe(a.results)
+    if probe:
+        out("- One sand–hydrate contact probed in YADE (`tools/yade/contact_probe.py`, R = 0.1 and 0.02 mm, "
+            f"overlap 10 nm): its normal stiffness is {probe['kn_yade'] / probe['kn_hydem']:.12f} × hydem's "
+            f"closed form and its tangential stiffness {probe['ks_yade'] / probe['ks_hydem']:.12f} × (hydem: "
+            "k_n = 2E*√(R*u), k_t = 8G*√(R*u), 1/G* = (2−ν1)/G1 + (2−ν2)/G2): the two codes combine the "
+            "materials the same way.\n")
+    out("- What differs between the codes beyond that: the velocity that local damping reads (YADE's "
+        "NewtonIntegrator: the velocity predicted at the next half step; hydem: the fluctuating velocity, "
+        "docs/modelling-choices.md), the servo's stiffness "
+        "(every 500 steps in YADE's Python, every step in hydem), the tangential spring's frame update, and "
+        "the collider (YADE a sorted sweep with a Verlet distance of 10 µm, hydem a cell list with a skin of "
+        "half the smallest radius; the contacts found are the same).\n\n")
     out(f"![q, ε_v and loaded hydrates against ε_a, hydem solid, YADE dashed]({Path('img') / a.figure.name})\n\n")
     out("## Side by side\n\n")
-    flagged = []
+    flagged, systematic = [], []
     for c, (h, y) in runs.items():
         mh, my = metrics(h), metrics(y)
         mo = [metrics(o) for o in others[c]]
-        spread_head = f" hydem, skins {' / '.join(f'{s:g}' for s in a.skins)} / 0.5 |" if mo else ""
+        n = len(mo) + 1
+        spread_head = f" hydem, {n} realizations: mean ± sd |" if mo else ""
         out(f"### {CASES[c].format(k=a.k)}\n\n| quantity | hydem |{spread_head} YADE | hydem − YADE |"
-            f"{' noise floor |' if mo else ''}\n|---|---|{'---|' if mo else ''}---|---|"
+            f"{' YADE − hydem mean |' if mo else ''}\n|---|---|{'---|' if mo else ''}---|---|"
             f"{'---|' if mo else ''}\n")
         for key in mh:
             if c == "clean" and key.startswith("hydrates"):
                 continue
             vh, vy = mh[key], my[key]
             fmt = "{:.0f}" if key.startswith("hydrates") else "{:.3f}"
-            change = max((abs(m[key] - vh) for m in mo), default=float("nan"))
+            values = np.array([m[key] for m in mo] + [vh])
+            mean, sd = float(values.mean()), float(values.std(ddof=1)) if len(values) > 1 else float("nan")
+            z = (vy - mean) / sd if sd > 0 else float("nan")
             if key.startswith("ε_v"):
-                diff, floor_cell = f"{vh - vy:+.3f} (points of %)", f"{change:.3f} (points)"
+                diff = f"{vh - vy:+.3f} (points of %)"
             else:
                 r = rel(vh, vy)
-                floor = change / abs(vy) if vy else float("nan")
                 diff = "–" if not np.isfinite(r) else f"{100 * r:+.1f} %"
-                floor_cell = f"{100 * floor:.1f} %"
                 if np.isfinite(r) and abs(r) > FLAG and not key.startswith("hydrates"):
-                    flagged.append((CASES[c].format(k=a.k), key, r, floor if mo else None))
+                    flagged.append((CASES[c].format(k=a.k), key, r, (mean, sd, z, vy, n) if mo else None))
+                elif np.isfinite(r) and np.isfinite(z) and abs(z) > 2 and not key.startswith("hydrates"):
+                    systematic.append((CASES[c].format(k=a.k), key, (vy - mean) / abs(mean), z))
             row = f"| {key} | {fmt.format(vh)} |"
             if mo:
-                row += f" {' / '.join(fmt.format(m[key]) for m in mo)} / {fmt.format(vh)} |"
+                row += f" {fmt.format(mean)} ± {fmt.format(sd)} |"
             row += f" {fmt.format(vy)} | {diff} |"
             if mo:
-                row += f" {floor_cell} |"
+                row += f" {z:+.1f} sd |" if np.isfinite(z) else " – |"
             out(row + "\n")
         hs, ys = a.results / c / "hydem.seconds", a.results / c / "yade.seconds"
         if hs.exists() and ys.exists():
@@ -154,16 +177,28 @@ def main():
     if not flagged:
         out("None: every stress and stiffness figure above agrees within 10 %.\n")
     unexplained = 0
-    for case, key, r, floor in flagged:
-        if floor is not None and abs(r) <= floor:
-            out(f"- {case}, {key}: {100 * r:+.1f} %. Measured cause: the sample's own chaos; rounding-level "
-                f"perturbations of hydem alone move it by up to {100 * floor:.1f} %.\n")
+    for case, key, r, spread in flagged:
+        if spread is not None and abs(spread[2]) <= 2:
+            mean, sd, z, vy, n = spread
+            out(f"- {case}, {key}: {100 * r:+.1f} % against hydem's scene run. Measured cause: the sample's own "
+                f"chaos. hydem's {n} realizations give {mean:.3f} ± {sd:.3f} ({100 * sd / abs(mean):.1f} % sd); "
+                f"YADE's {vy:.3f} is {z:+.1f} sd from their mean ({100 * (vy - mean) / abs(mean):+.1f} %).\n")
         else:
             unexplained += 1
-            out(f"- {case}, {key}: {100 * r:+.1f} %, above hydem's own noise floor"
-                f"{f' ({100 * floor:.1f} %)' if floor is not None else ''}: see below.\n")
+            out(f"- {case}, {key}: {100 * r:+.1f} %, more than 2 sd of hydem's realizations from their mean: "
+                "see below.\n")
     if flagged and unexplained == 0:
-        out("\nEvery difference above 10 % is below the noise floor that hydem shows against itself.\n")
+        out("\nEvery difference above 10 % is within the spread that hydem shows against itself.\n")
+    if systematic:
+        out("\n## Below 10 %, but outside the sample's spread\n\n")
+        out("Where hydem's realizations agree closely, a small difference of the codes shows: these "
+            "quantities differ by less than 10 % but YADE lies more than 2 sd from hydem's mean.\n\n")
+        for case, key, d, z in systematic:
+            out(f"- {case}, {key}: YADE {100 * d:+.1f} % from hydem's mean ({z:+.1f} sd).\n")
+        out("\nThe contact law itself is the same (the probe above); the candidates are the differences of "
+            "the integration listed there. None has been isolated by a run.\n")
+    for c in incomplete:
+        out(f"\n*Case {CASES[c].format(k=a.k)}: the YADE run had not reached the end strain; not compared.*\n")
     notes = Path(__file__).with_name("cross_check_notes.md")
     if unexplained and notes.exists():
         out("\n" + notes.read_text())

@@ -26,7 +26,9 @@ if(GIT_FOUND AND EXISTS ${PROJECT_SOURCE_DIR}/.git)
     endif()
   endforeach()
 endif()
-target_compile_definitions(hydem PRIVATE HYDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HYDEM_COMMIT="${HYDEM_COMMIT}")
+# Only the file that reports them sees the paths and the commit: a new commit recompiles it alone.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/app/data_paths.cpp PROPERTIES
+  COMPILE_DEFINITIONS "HYDEM_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";HYDEM_COMMIT=\"${HYDEM_COMMIT}\"")
 install(TARGETS hydem RUNTIME DESTINATION bin)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/config/scenes/ DESTINATION share/hydem/scenes FILES_MATCHING PATTERN "*.yaml")
 install(FILES ${PROJECT_SOURCE_DIR}/data/sand1300_loose.txt ${PROJECT_SOURCE_DIR}/data/README.md

@@ -195,7 +195,7 @@ SeedingStats seed_hydrates(World& w, StateData& meta, int sand_group, int hydrat
   // free slot of the lattice theta0 + m dtheta).
   HydrateHash hash(sand.cell, Rh);
   const std::size_t first = w.particles.size();
-  const auto touches_sand = [&](const PairRing& pr, const Vec3& h) {
+  const auto overlaps_sand = [&](const PairRing& pr, const Vec3& h) {
     for (const Obstacle& t : pr.thirds) {
       const double lim = (t.r + Rh) * (1 - s.overlap_tolerance);
       if ((h - t.c).squaredNorm() < lim * lim) return true;
@@ -226,7 +226,7 @@ SeedingStats seed_hydrates(World& w, StateData& meta, int sand_group, int hydrat
     std::size_t placed = 0;
     const auto place = [&](double th) {
       const Vec3 h = hydrate_ring::point(ring, th);
-      if (touches_sand(pr, h) || hash.overlaps(h, s.overlap_tolerance)) return false;
+      if (overlaps_sand(pr, h) || hash.overlaps(h, s.overlap_tolerance)) return false;
       hash.insert(h);
       meta.hydrates.push_back(
           {static_cast<Index>(w.particles.size()), global[pr.a], global[pr.b], ring_arcs::wrap(th), ring.tan_alpha});

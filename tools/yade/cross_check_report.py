@@ -170,7 +170,8 @@ def main():
             out(row + "\n")
         hs, ys = a.results / c / "hydem.seconds", a.results / c / "yade.seconds"
         if hs.exists() and ys.exists():
-            out(f"\nWall time (one core each, side by side): hydem {hs.read_text().strip()} s, "
+            out(f"\nWall time of the scene runs (settle + shear, one core each, side by side with the other "
+                f"code's runs and whatever else the machine ran): hydem {hs.read_text().strip()} s, "
                 f"YADE {ys.read_text().strip()} s.\n")
         out("\n")
     out("## Differences above 10 %\n\n")
@@ -192,7 +193,8 @@ def main():
     if systematic:
         out("\n## Below 10 %, but outside the sample's spread\n\n")
         out("Where hydem's realizations agree closely, a small difference of the codes shows: these "
-            "quantities differ by less than 10 % but YADE lies more than 2 sd from hydem's mean.\n\n")
+            "quantities differ from hydem's scene run by less than 10 %, but YADE lies more than 2 sd from "
+            "the mean of hydem's realizations.\n\n")
         for case, key, d, z in systematic:
             out(f"- {case}, {key}: YADE {100 * d:+.1f} % from hydem's mean ({z:+.1f} sd).\n")
         out("\nThe contact law itself is the same (the probe above); the candidates are the differences of "

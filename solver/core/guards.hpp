@@ -44,9 +44,8 @@ struct DeepestOverlap {
 // The deepest overlap per kernel block (parallel::reduction_block pairs), formed by the
 // contact kernel on the step the pipeline asks for (an overlap check is due), so that the
 // check needs no pass of its own over the pairs: that pass ran on one thread and read
-// every pair slot, half of them the other core's (with the finite checks, the guards took
-// 6-7 us per step on scene (a) at either thread count; bench/log.md, 2026-12-18). Same
-// pairs, ratios and tie rule as the pass, so the same answer.
+// every pair slot, half of them the other core's (its cost: bench/log.md, 2026-12-18).
+// Same pairs, ratios and tie rule as the pass, so the same answer.
 struct KernelOverlap {
   struct Block {
     double ratio = 0;

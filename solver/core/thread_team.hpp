@@ -1,8 +1,7 @@
 // A fork-join for short parallel regions: the calling thread plus helpers that wait by
 // spinning, so that starting a region costs one cache-line hand-off between cores instead
-// of a task scheduler's wake-up and steal (TBB's parallel_for: ~1.5-3 us per region on
-// this VM, against ~100 us of work per step in the 1,300-grain scene, six regions a step;
-// bench/log.md). The helpers are loops that some thread provider runs (parallel.cpp
+// of a task scheduler's wake-up and steal, which is large against a small scene's work
+// per region (bench/log.md). The helpers are loops that some thread provider runs (parallel.cpp
 // hands them to TBB's workers); a helper that has seen no region for idle_limit leaves,
 // and the next region starts a new one.
 //

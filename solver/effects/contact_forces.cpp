@@ -18,8 +18,8 @@ constexpr std::size_t pair_cut_grain = 64;
 // How far ahead the kernel asks for the lines it will read: the positions of the pair
 // this many pairs ahead in pass 1, the velocities and spins of the touching pair this
 // many touching pairs ahead in pass 2. Those are gathers through i and j, which the
-// hardware prefetchers cannot follow. Distances 8, 24 and 48 gave the same gain in
-// pass 1, 4, 8 and 16 about the same in pass 2 (bench/log.md, 2026-12-18d).
+// hardware prefetchers cannot follow. The gain is flat around these distances
+// (bench/log.md, 2026-12-18d).
 constexpr std::size_t positions_ahead = 24;
 constexpr std::size_t motion_ahead = 8;
 
@@ -45,7 +45,7 @@ inline Vec3 rotate_between(const Vec3& v, const Vec3& a, const Vec3& b) {
 // left to carry_block_sums, which continues them from the earlier run's part in order.
 // Every constant the loop reads is this thread's own copy, taken from the world, not read
 // through references into the calling thread's stack frame, whose lines that thread keeps
-// writing (measured 1.02 at 1 thread, 1.01 at 2: bench/log.md, 2026-12-18).
+// writing (bench/log.md, 2026-12-18).
 template <bool Friction, bool Rotation, bool Stress, bool SpringRotates>
 void kernel_run(World& w, const std::vector<hertz_mindlin::PairConstants>& table, std::size_t q0, std::size_t q1,
                 bool track_overlap) {
@@ -62,8 +62,8 @@ void kernel_run(World& w, const std::vector<hertz_mindlin::PairConstants>& table
   constexpr std::size_t block = parallel::reduction_block;
   KernelStress& ks = w.kernel_stress;
   KernelOverlap& ko = w.kernel_overlap;
-  // Pass 2's motion prefetch is for 2+ threads, where a tenth of the touching pairs read
-  // lines the other core wrote; at 1 thread it cost 0.1-1.4 % (bench/log.md, 2026-12-18d).
+  // Pass 2's motion prefetch is for 2+ threads, where touching pairs read lines the other
+  // core wrote; at 1 thread it only costs (bench/log.md, 2026-12-18d).
   const bool prefetch_motion = parallel::threads() > 1;
   for (std::size_t blk = q0 / block; blk * block < q1; ++blk) {
     // Summed in memory, not registers: a 12-double accumulator held in registers across
@@ -256,8 +256,8 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
   const bool track_overlap = ko.wanted_step == w.step;  // an overlap check is due
   if (track_overlap) ko.blocks.assign(n_blocks, KernelOverlap::Block{});
   // One run of pairs per thread, cut where the last steps' times say the runs take equal
-  // time (core/run_balance.hpp), at multiples of 64 pairs (a cut at whole 512-pair blocks
-  // could not balance scene (a): bench/log.md, 2026-12-18c). 64 pairs' slots fill
+  // time (core/run_balance.hpp), at multiples of 64 pairs (finer than the 512-pair
+  // blocks, so small scenes can balance; bench/log.md, 2026-12-18c). 64 pairs' slots fill
   // whole cache lines, so the threads share none at a cut.
   parallel::for_balanced_runs(
       n_pairs, pair_cut_grain, w.pair_balance,

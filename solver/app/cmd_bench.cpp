@@ -191,7 +191,7 @@ std::function<int()> register_bench(CLI::App& app) {
         std::vector<double> ta;
         for (const auto& h : meta.hydrates) ta.push_back(h.tan_alpha);
         std::sort(ta.begin(), ta.end());
-        const double delta = ta[(ta.size() + 1) / 2 - 1];  // the empirical median: P(delta) = 50 %
+        const double delta = delta_for_participation(ta, 0.5);
         std::vector<std::string> ov = overrides;
         ov.push_back("materials.hydrate.friction=" + exact_number(delta));
         char label[160];

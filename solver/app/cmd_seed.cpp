@@ -142,14 +142,13 @@ std::function<int()> register_alpha(CLI::App& app) {
                 [&] { double s = 0; for (double v : ta) s += v; return s / ta.size(); }(), ta.back());
     if (!std::isnan(delta)) std::printf("P(%.4g) = %.4f\n", delta, P(delta));
     if (!std::isnan(participation)) {
-      // Smallest delta with P(delta) >= participation (the empirical quantile).
-      const std::size_t idx = std::min(ta.size() - 1, static_cast<std::size_t>(std::ceil(participation * ta.size())) - (participation > 0 ? 1 : 0));
-      std::printf("delta for participation %.4g: %.6f\n", participation, ta[idx]);
+      const double d = delta_for_participation(ta, participation);
+      std::printf("delta for participation %.4g: %.6f\n", participation, d);
       if (!delta_file.empty()) {
         const std::string tmp = temporary_name(delta_file);
         std::FILE* f = std::fopen(tmp.c_str(), "w");
         if (!f) throw io_error(delta_file, "cannot write");
-        std::fprintf(f, "%.6f\n", ta[idx]);
+        std::fprintf(f, "%.6f\n", d);
         if (std::fclose(f) != 0) throw io_error(delta_file, "write failed (disk full?)");
         commit_output(tmp, delta_file);
       }

@@ -265,6 +265,13 @@ SeedingStats seed_hydrates(World& w, StateData& meta, int sand_group, int hydrat
   return st;
 }
 
+double delta_for_participation(const std::vector<double>& sorted, double P) {
+  if (sorted.empty()) throw Error(ExitCode::bad_input, "participation: no hydrates");
+  const std::size_t n = sorted.size();
+  const std::size_t idx = std::min(n - 1, static_cast<std::size_t>(std::ceil(P * static_cast<double>(n))) - (P > 0 ? 1 : 0));
+  return sorted[idx];
+}
+
 std::size_t remove_pore_filling(World& w, StateData& meta, double delta) {
   std::vector<char> drop(w.particles.size(), 0);
   std::size_t removed = 0;

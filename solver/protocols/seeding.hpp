@@ -57,4 +57,8 @@ std::size_t remove_pore_filling(World& w, StateData& meta, double delta);
 
 double hydrate_saturation(const World& w, int hydrate_group);
 
+// The delta giving participation P in [0, 1]: the smallest tan(alpha) of the hydrates
+// with P(delta) >= P (the empirical quantile); `sorted` holds their tan(alpha) ascending.
+double delta_for_participation(const std::vector<double>& sorted, double P);
+
 }  // namespace hydem

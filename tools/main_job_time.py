@@ -12,12 +12,13 @@ printed apart. The accuracy-cost studies' runs are left out: they are not part o
 """
 import argparse
 import csv
-import re
 import sys
 from collections import defaultdict
 from pathlib import Path
 
-EARLIER = re.compile(r"whole run: (\d+) sittings; earlier sittings ([0-9.eE+-]+) s wall, ([0-9.eE+-]+) s CPU")  # hydem triaxial's line
+# The summary table's reader of a triaxial log (earlier sittings of a resumed run).
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "workflow" / "scripts"))
+from summary import from_log  # noqa: E402
 
 
 def jobs(root):
@@ -60,11 +61,8 @@ def main():
         per[rule][0] += 1
         per[rule][1] += wall
         per[rule][2] += cpu
-        log = path.with_name(path.name.replace(".time.tsv", ".log"))
-        if rule == "triaxial" and log.exists():
-            found = EARLIER.findall(log.read_text(errors="replace"))
-            if found:
-                earlier += float(found[-1][1])
+        if rule == "triaxial":
+            earlier += from_log(path.with_name(path.name.replace(".time.tsv", ".log")))[3]
     print(f"preset {a.preset}: {len(js)} jobs with a benchmark file")
     print(f"{'step':<12} {'jobs':>5} {'job wall [h]':>13} {'job CPU [h]':>12}")
     for rule in sorted(per):

@@ -70,9 +70,14 @@ TEST(HydrateRing, NoRingAtOrBeyondGammaAndOneHydrateOnASmallRing) {
     EXPECT_NEAR(h.norm() - (R + Rh), 0.0, 1e-12 * R);
     EXPECT_NEAR((h - Vec3(2 * R + 2 * Rh * (1 - eps), 0, 0)).norm() - (R + Rh), 0.0, 1e-12 * R);
   }
-  // Just above rho = R_hyd two hydrates fit, opposite each other.
-  const Ring two = ring(Vec3::Zero(), R, Vec3(2 * R, 0, 0), R, std::sqrt(2.0) * R * 0.999);
-  if (!two.single) EXPECT_GE(two.slots, 2);
+  // Just above rho = R_hyd two hydrates fit, nearly opposite: for equal grains
+  // rho = sqrt(Gamma^2 - N^2) / 2, so N is chosen for rho = 1.01 R_hyd.
+  const double G = 2 * R + 2 * Rh, N = std::sqrt(G * G - 4 * 1.01 * 1.01 * Rh * Rh);
+  const Ring two = ring(Vec3::Zero(), R, Vec3(N, 0, 0), R, Rh);
+  ASSERT_TRUE(two.exists);
+  EXPECT_FALSE(two.single);
+  EXPECT_NEAR(two.radius, 1.01 * Rh, 1e-12 * Rh);
+  EXPECT_EQ(two.slots, 2);
 }
 
 TEST(RingArcs, AnObstacleBlocksExactlyTheAnglesWhereItOverlaps) {

@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# The paper-scale reference run, figure by figure: for each figure target (default: all of
+# them, cheapest first) it runs the README's main job for that target, then copies what
+# the figure is made of into results/reference/paper/ (tracked by git): the figure PNGs,
+# every finished run's series CSV at its recorded resolution, the summary and
+# paper-vs-ours once `all` has run, and PROVENANCE.md (commit, date, machine, command and
+# the wall time read from the workflow's own benchmark files). No state files: they are
+# large and regenerate from the same commit bit for bit.
+#
+# Usage: bash tools/reference-run.sh [target ...]     (targets: fig04 ... fig12, all)
+# A sitting that stops is resumed by giving the command again (the main job resumes its
+# runs from their checkpoints); what is collected is whatever has finished.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || targets=(fig04 fig05 fig06 fig07 fig08 fig11 fig10 fig12 fig09 all)
+RES=results/paper
+REF=results/reference/paper
+
+collect() {
+  mkdir -p "$REF/figures" "$REF/series" "$REF/postprocess"
+  cp -p "$RES"/figures/*.png "$REF/figures/" 2> /dev/null || true
+  for csv in "$RES"/triaxial/*/*.csv; do
+    [ -e "$csv" ] || continue
+    local sample; sample=$(basename "$(dirname "$csv")")
+    mkdir -p "$REF/series/$sample"
+    cp -p "$csv" "$REF/series/$sample/"
+  done
+  for f in summary.csv summary.md paper-vs-ours.md; do
+    [ -e "$RES/postprocess/$f" ] && cp -p "$RES/postprocess/$f" "$REF/postprocess/"
+  done
+  {
+    echo "# Provenance of the reference run"
+    echo
+    echo "- commit: $(git rev-parse HEAD)$(git diff --quiet HEAD -- solver workflow config paper_figures || echo ' (with local changes)')"
+    echo "- collected: $(date -u '+%Y-%m-%d %H:%M UTC')"
+    echo "- machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(awk '/MemTotal/ {printf "%.0f GiB", $2 / 1048576}' /proc/meminfo)"
+    echo "- command: \`bash tools/reference-run.sh ${targets[*]}\` (each target through \`bash tools/run-main.sh <target>\`)"
+    echo "- figures present: $(cd "$REF/figures" && ls ./*.png 2> /dev/null | sed 's|./||; s|.png||' | tr '\n' ' ')"
+    echo
+    echo "Wall time, from the workflow's benchmark files (\`/usr/bin/python3 tools/main_job_time.py\`):"
+    echo
+    echo '```'
+    /usr/bin/python3 tools/main_job_time.py --preset paper 2>&1 || true
+    echo '```'
+  } > "$REF/PROVENANCE.md"
+}
+
+for t in "${targets[@]}"; do
+  echo "reference-run: target $t ($(date -u '+%H:%M:%S'))"
+  bash tools/run-main.sh "$t"
+  collect
+  echo "reference-run: collected after $t"
+done

@@ -27,6 +27,8 @@ std::function<int()> register_triaxial(CLI::App& app) {
   cmd->add_option("--end-strain", s.end_strain, "stop at this axial strain");
   cmd->add_option("--record-every", s.record_every, "axial strain between records");
   cmd->add_option("--checkpoint-every", s.checkpoint_every, "axial strain between checkpoints");
+  cmd->add_option("--stop-after-peak", s.stop_after_peak,
+                  "stop this far in axial strain past the record of highest q (0: run to the end strain)");
   cmd->add_flag("--resume", resume, "continue from <out>.checkpoint.h5 if it exists");
   cmd->add_option("--timing", timing, "CSV of wall time per pipeline stage, steps and particle-steps of this invocation");
   return [] {
@@ -42,6 +44,10 @@ std::function<int()> register_triaxial(CLI::App& app) {
     if (!common.quiet)
       std::printf("triaxial done: %llu steps, %.1f s wall, I = %.3g%s\n", static_cast<unsigned long long>(r.steps),
                   r.wall_seconds, r.inertial_number, r.resumed ? " (resumed)" : "");
+    if (!common.quiet && r.stopped_after_peak)
+      std::printf("stopped %.4g past the peak: q %.6g Pa at eps_a %.4g\n", s.stop_after_peak, r.peak_q, r.peak_strain);
+    if (!common.quiet && r.dt_min != r.dt_max)
+      std::printf("time step: %.4g to %.4g s over the run (stiffness estimate)\n", r.dt_min, r.dt_max);
     if (!common.quiet && r.sittings > 1)
       std::printf("whole run: %d sittings; earlier sittings %.1f s wall, %.1f s CPU (up to the checkpoint resumed from); "
                   "all sittings %.1f s wall, %.1f s CPU\n",

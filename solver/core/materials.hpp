@@ -1,6 +1,7 @@
 // Materials table (paper Table 1) and particle groups. A group names a set of particles
 // that share a material and can be addressed by effects (e.g. "hydrate").
 #pragma once
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,11 @@ struct Material {
   double density = 0;        // rho [kg/m^3]
   double friction = 0;       // mu [-]
   double young() const { return 2.0 * shear_modulus * (1.0 + poisson); }
+  // Rayleigh wave time of a sphere of this material: pi r sqrt(rho/G) / (0.1631 nu + 0.8766),
+  // with rho the inertial density (mass scaling included).
+  double rayleigh_time(double radius, double inertial_density) const {
+    return 3.141592653589793 * radius * std::sqrt(inertial_density / shear_modulus) / (0.1631 * poisson + 0.8766);
+  }
 };
 
 struct Group {

@@ -149,6 +149,7 @@ std::size_t Pipeline::run_fused(World& w, std::size_t k) {
 void Pipeline::step(World& w) {
   using clock = std::chrono::steady_clock;
   const bool part_timing = parallel::part_timing();
+  const double dt = w.dt;  // the step's own: a stage may set the next step's (stiffness time step)
   const bool overlap_due = guards.every > 0 && w.step % static_cast<std::uint64_t>(guards.every) == 0;
   // The contact kernel forms the overlap check's answer on the steps it is due.
   if (guards.enabled && overlap_due) w.kernel_overlap.wanted_step = w.step;
@@ -185,7 +186,7 @@ void Pipeline::step(World& w) {
     }
     guard_seconds_ += std::chrono::duration<double>(clock::now() - t0).count();
   }
-  w.time += w.dt;
+  w.time += dt;
   ++w.step;
 }
 

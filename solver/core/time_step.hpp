@@ -1,7 +1,7 @@
-// Stable time step. The default estimate is the smallest Rayleigh time over the spheres
-// present (inertial density includes mass scaling) times a safety factor; a fixed dt can
-// be given instead. `stiffness_limit` measures the central-difference limit
-// 2 sqrt(m / sum k) from the current contacts, for reporting and guards.
+// The time step. `rayleigh`: the smallest Rayleigh time over the spheres present
+// (inertial density includes mass scaling) times a safety factor, fixed for the run.
+// `fixed`: a given dt. `stiffness`: from the contacts the sample has, recomputed during
+// the run (effects/stiffness_time_step.hpp); chosen at assembly once the pairs exist.
 #pragma once
 #include <string>
 
@@ -10,14 +10,17 @@ namespace hydem {
 struct World;
 
 struct TimeStepSettings {
-  std::string method = "rayleigh";  // rayleigh | fixed
-  double safety = 0.3;              // fraction of the Rayleigh time, (0, 1]
+  std::string method = "rayleigh";  // rayleigh | fixed | stiffness
+  double safety = 0.3;              // rayleigh: of the Rayleigh time, (0, 1]; stiffness: of the
+                                    // contact estimate, (0, 2)
   double fixed = 0;                 // [s], method = fixed
+  int every = 10;                   // stiffness: recomputed after every this many steps
+  double max_rayleigh = 1.0;        // stiffness: never above this x the Rayleigh time (few contacts)
 };
 
 double rayleigh_time_step(const World& w);           // min Rayleigh time [s], unscaled safety
 int rayleigh_limiting_material(const World& w);     // material whose spheres set that minimum
+// The step for rayleigh and fixed; for stiffness the Rayleigh cap (the stage refines it).
 double choose_time_step(const World& w, const TimeStepSettings& s);
-double stiffness_limit(const World& w);              // [s], +inf without contacts
 
 }  // namespace hydem

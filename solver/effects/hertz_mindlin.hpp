@@ -39,9 +39,4 @@ inline double tangential_stiffness(double g_star, double r_star, double overlap)
   return overlap > 0 ? 8.0 * g_star * std::sqrt(r_star * overlap) : 0.0;
 }
 
-// Rayleigh wave time of a sphere: pi r sqrt(rho/G) / (0.1631 nu + 0.8766).
-inline double rayleigh_time(double radius, double density, double shear_modulus, double poisson) {
-  return 3.141592653589793 * radius * std::sqrt(density / shear_modulus) / (0.1631 * poisson + 0.8766);
-}
-
 }  // namespace hydem::hertz_mindlin

@@ -14,6 +14,7 @@
 #include "core/interrupt.hpp"
 #include "core/progress.hpp"
 #include "core/time_step.hpp"
+#include "effects/stiffness_time_step.hpp"
 #include "io/atomic_output.hpp"
 #include "io/csv_series.hpp"
 #include "observables/record.hpp"
@@ -36,7 +37,8 @@ std::map<std::string, double> settings_map(const TriaxialSettings& s) {
           {"end_strain", s.end_strain},
           {"record_every", s.record_every},
           {"checkpoint_every", s.checkpoint_every},
-          {"servo_rate_factor", s.servo_rate_factor}};
+          {"servo_rate_factor", s.servo_rate_factor},
+          {"stop_after_peak", s.stop_after_peak}};
 }
 
 double inertial_number(const World& w, double strain_rate, double sigma3) {
@@ -62,6 +64,8 @@ void validate(const TriaxialSettings& s) {
   if (!(s.end_strain > 0 && s.end_strain < 1)) throw bad("--end-strain", s.end_strain, "(0, 1)");
   if (!(s.record_every > 0 && s.record_every <= s.end_strain)) throw bad("--record-every", s.record_every, "(0, end strain]");
   if (!(s.checkpoint_every > 0)) throw bad("--checkpoint-every", s.checkpoint_every, "(0, inf)");
+  if (!(s.stop_after_peak >= 0 && s.stop_after_peak < s.end_strain))
+    throw bad("--stop-after-peak", s.stop_after_peak, "0 (off) or (0, end strain)");
 }
 
 }  // namespace
@@ -90,12 +94,16 @@ TriaxialSummary run_triaxial(const TriaxialFiles& f, const std::vector<std::stri
   if (from_checkpoint) {
     const auto& pm = sim.meta.protocol;
     for (const auto& [k, v] : settings_map(s))
-      if (!pm.count(k) || pm.at(k) != v)
+      if ((!pm.count(k) && !(k == "stop_after_peak" && v == 0)) || (pm.count(k) && pm.at(k) != v))
         throw Error(ExitCode::bad_input, f.checkpoint() + ": checkpoint was written with " + k + " = " +
                                              (pm.count(k) ? exact_number(pm.at(k)) : "(missing)") + ", this run asks " +
                                              exact_number(v) + "; resume with the same settings or start anew");
     next_record = static_cast<std::int64_t>(pm.at("next_record"));
     next_checkpoint = static_cast<std::int64_t>(pm.at("next_checkpoint"));
+    if (pm.count("peak_q")) {
+      sum.peak_q = pm.at("peak_q");
+      sum.peak_strain = pm.at("peak_strain");
+    }
     // Cost of the earlier sittings up to this checkpoint (work after it was lost and is redone).
     if (pm.count("elapsed_wall_seconds")) {
       sum.earlier_wall_seconds = pm.at("elapsed_wall_seconds");
@@ -119,19 +127,36 @@ TriaxialSummary run_triaxial(const TriaxialFiles& f, const std::vector<std::stri
     std::printf("triaxial  sigma3 %.4g Pa, strain rate %.4g 1/s, inertial number I = %.3g, to eps_a %.4g%s\n",
                 s.sigma3, s.strain_rate, sum.inertial_number, s.end_strain,
                 from_checkpoint ? " (resumed from checkpoint)" : "");
+    const TimeStepSettings& ts = sim.scene.timestep;
     const int lim = rayleigh_limiting_material(w);
-    std::printf("time step %.4g s = %s; limited by the Rayleigh time of '%s' spheres (%.4g s)", w.dt,
-                sim.scene.timestep.method == "fixed" ? "fixed" : ("safety " + std::to_string(sim.scene.timestep.safety).substr(0, 5)).c_str(),
-                lim >= 0 ? w.table.materials[lim].name.c_str() : "?", rayleigh_time_step(w));
+    if (ts.method == "stiffness") {
+      const StiffnessTimes st = stiffness_times(w);
+      std::printf("time step %.4g s = safety %.3g x the contacts' estimate (translational %.4g s, rotational %.4g s), "
+                  "recomputed every %d steps, at most %.3g x the Rayleigh time of '%s' spheres (%.4g s)",
+                  w.dt, ts.safety, st.translational, st.rotational, ts.every, ts.max_rayleigh,
+                  lim >= 0 ? w.table.materials[lim].name.c_str() : "?", rayleigh_time_step(w));
+    } else {
+      std::printf("time step %.4g s = %s; limited by the Rayleigh time of '%s' spheres (%.4g s)", w.dt,
+                  ts.method == "fixed" ? "fixed" : ("safety " + std::to_string(ts.safety).substr(0, 5)).c_str(),
+                  lim >= 0 ? w.table.materials[lim].name.c_str() : "?", rayleigh_time_step(w));
+    }
     for (std::size_t m = 0; m < w.mass_scale.size(); ++m)
       if (w.mass_scale[m] != 1.0) std::printf("; mass of '%s' scaled x%.4g", w.table.materials[m].name.c_str(), w.mass_scale[m]);
     std::printf("\n");
     std::fflush(stdout);
   }
 
+  const std::vector<std::string> columns = triaxial_columns(w);
+  const auto q_column = static_cast<std::size_t>(std::find(columns.begin(), columns.end(), "q") - columns.begin());
+  // Records, and the highest q among them (what stop_after_peak measures from).
   const auto emit = [&](std::int64_t index) {
-    if (!csv.open()) return;
+    if (!csv.open() && s.stop_after_peak == 0) return;
     std::vector<double> row = record_values(w);
+    if (index == 0 || row[q_column] > sum.peak_q) {
+      sum.peak_q = row[q_column];
+      sum.peak_strain = w.cell.axial_strain();
+    }
+    if (!csv.open()) return;
     row.push_back(static_cast<double>(index));
     csv.row(row);
   };
@@ -142,6 +167,8 @@ TriaxialSummary run_triaxial(const TriaxialFiles& f, const std::vector<std::stri
     sim.meta.protocol["next_record"] = static_cast<double>(next_record);
     sim.meta.protocol["next_checkpoint"] = static_cast<double>(next_checkpoint);
     sim.meta.protocol["csv_bytes"] = csv.open() ? static_cast<double>(csv.bytes()) : 0.0;
+    sim.meta.protocol["peak_q"] = sum.peak_q;
+    sim.meta.protocol["peak_strain"] = sum.peak_strain;
     // Checkpoints only (never the final state, which stays reproducible): the cost so far
     // over all sittings, so a run resumed across sessions still reports its whole time.
     sim.meta.protocol["elapsed_wall_seconds"] =
@@ -157,12 +184,18 @@ TriaxialSummary run_triaxial(const TriaxialFiles& f, const std::vector<std::stri
   while (true) {
     const double ea = w.cell.axial_strain();
     if (ea >= s.end_strain - eps_tol) break;
+    sum.dt_min = sum.steps ? std::min(sum.dt_min, w.dt) : w.dt;
+    sum.dt_max = sum.steps ? std::max(sum.dt_max, w.dt) : w.dt;
     sim.pipeline.step(w);
     ++sum.steps;
     const double e = w.cell.axial_strain();
     if (e >= next_record * s.record_every - eps_tol || e >= s.end_strain - eps_tol) {
       emit(next_record);
       while (next_record * s.record_every <= e + eps_tol) ++next_record;
+      if (s.stop_after_peak > 0 && e >= sum.peak_strain + s.stop_after_peak - eps_tol && e < s.end_strain - eps_tol) {
+        sum.stopped_after_peak = true;
+        break;
+      }
     }
     if (e >= next_checkpoint * s.checkpoint_every - eps_tol && e < s.end_strain - eps_tol) {
       while (next_checkpoint * s.checkpoint_every <= e + eps_tol) ++next_checkpoint;
@@ -194,6 +227,9 @@ TriaxialSummary run_triaxial(const TriaxialFiles& f, const std::vector<std::stri
   sim.meta.protocol = settings_map(s);
   sim.meta.protocol["inertial_number"] = sum.inertial_number;
   sim.meta.protocol["dt"] = w.dt;  // (wall time is printed, not stored: files stay reproducible)
+  sim.meta.protocol["peak_q"] = sum.peak_q;
+  sim.meta.protocol["peak_strain"] = sum.peak_strain;
+  if (sum.stopped_after_peak) sim.meta.protocol["stopped_at_strain"] = w.cell.axial_strain();
   sim.save(f.output, "triaxial", command);
   std::filesystem::remove(f.checkpoint());
   std::string ck_xmf = f.checkpoint();

@@ -19,6 +19,9 @@ struct TriaxialSettings {
   double record_every = 0.001;    // axial strain between records
   double checkpoint_every = 0.01; // axial strain between checkpoints
   double servo_rate_factor = 10;  // lateral servo may strain up to this x strain_rate
+  // > 0: stop once the axial strain is this far past the record of highest q so far (for
+  // runs that only feed peak states); 0: run to end_strain.
+  double stop_after_peak = 0;
 };
 
 struct TriaxialFiles {
@@ -31,8 +34,11 @@ struct TriaxialSummary {
   double wall_seconds = 0;
   double cpu_seconds = 0;  // CPU time of the process over the same span (all threads)
   std::uint64_t steps = 0;
-  double dt = 0;
+  double dt = 0;                 // the first step's
+  double dt_min = 0, dt_max = 0;  // over this invocation's steps (differ under the stiffness step)
   bool interrupted = false;
+  bool stopped_after_peak = false;  // ended stop_after_peak past its peak, before end_strain
+  double peak_q = 0, peak_strain = 0;  // the record of highest q [Pa] and its axial strain
   bool resumed = false;
   // Earlier sittings of a resumed run, up to the checkpoint it resumed from.
   int sittings = 1;

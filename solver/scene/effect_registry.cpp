@@ -13,6 +13,7 @@
 #include "effects/rotation.hpp"
 #include "effects/rotation_lock.hpp"
 #include "effects/servo_control.hpp"
+#include "effects/stiffness_time_step.hpp"
 #include "effects/translation.hpp"
 #include "scene/scene.hpp"
 
@@ -163,13 +164,18 @@ Pipeline assemble(const Scene& scene, World& w, const AssembleOptions& opt) {
   }
   assign_masses(w);
   w.resumed = opt.resume;
+  const bool stiffness_step = scene.timestep.method == "stiffness";
+  if (stiffness_step) pipe.add(std::make_unique<StiffnessTimeStep>(scene.timestep));  // last of the step
   if (!opt.resume) w.dt = choose_time_step(w, scene.timestep);
   pipe.setup(w);
-  if (!scene.declares("neighbor_list")) return pipe;
-  if (w.particles.size() && !w.neighbors.built)
-    rebuild_neighbors(w);
-  else
-    NeighborList::finish_pairs(w.particles.size(), w.pairs, w.rotation);
+  if (scene.declares("neighbor_list")) {
+    if (w.particles.size() && !w.neighbors.built)
+      rebuild_neighbors(w);
+    else
+      NeighborList::finish_pairs(w.particles.size(), w.pairs, w.rotation);
+  }
+  // The first step's from the contacts the state has (a resumed run keeps its stored dt).
+  if (stiffness_step && !opt.resume) w.dt = stiffness_time_step(w, scene.timestep);
   return pipe;
 }
 

@@ -124,11 +124,19 @@ Scene parse_scene(const std::string& yaml_text, const std::string& label, const 
   effects.finish();
 
   Params ts = top.child("timestep");
-  s.timestep.method = ts.text("method", "rayleigh", {"rayleigh", "fixed"});
-  s.timestep.safety = ts.number("safety", 0.3, 0, 1, true, false);
+  s.timestep.method = ts.text("method", "rayleigh", {"rayleigh", "fixed", "stiffness"});
+  const bool stiffness = s.timestep.method == "stiffness";
+  // Of the Rayleigh time at most 1; of the contact estimate below 2, the limit of a
+  // particle between immobile neighbours.
+  s.timestep.safety = ts.number("safety", stiffness ? 0.7 : 0.3, 0, stiffness ? 2 : 1, true, stiffness);
   s.timestep.fixed = ts.number("dt", 0.0, 0, inf, true, false);
   if (s.timestep.method == "fixed" && !ts.has("dt"))
     throw input_error(label, "timestep.dt", "is required when timestep.method is fixed (allowed: (0, inf))");
+  for (const char* key : {"every", "max_rayleigh"})
+    if (!stiffness && ts.has(key))
+      throw input_error(label, std::string("timestep.") + key, "applies only to method: stiffness");
+  s.timestep.every = static_cast<int>(ts.integer("every", s.timestep.every, 1, 1000000));
+  s.timestep.max_rayleigh = ts.number("max_rayleigh", s.timestep.max_rayleigh, 0, 10, true, false);
   ts.finish();
 
   Params gd = top.child("guards");

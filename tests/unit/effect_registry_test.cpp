@@ -92,6 +92,25 @@ TEST(EffectRegistry, UnknownSpringFrameNamesKeyAndChoices) {
   EXPECT_NE(msg.find("rotate, project"), std::string::npos) << msg;
 }
 
+TEST(EffectRegistry, TimeStepKeysNameTheirRangeAndMethod) {
+  const std::string fx = "  neighbor_list: {}\n  contact_forces: {}\n  translation: {}\n";
+  const std::string safety = error_of(scene_yaml(fx, 0.75, "timestep: {method: stiffness, safety: 2}\n"));
+  EXPECT_NE(safety.find("timestep.safety"), std::string::npos) << safety;
+  EXPECT_NE(safety.find("(0, 2)"), std::string::npos) << safety;
+  const std::string every = error_of(scene_yaml(fx, 0.75, "timestep: {method: rayleigh, every: 5}\n"));
+  EXPECT_NE(every.find("timestep.every: applies only to method: stiffness"), std::string::npos) << every;
+  const std::string method = error_of(scene_yaml(fx, 0.75, "timestep: {method: adaptive}\n"));
+  EXPECT_NE(method.find("rayleigh, fixed, stiffness"), std::string::npos) << method;
+}
+
+TEST(EffectRegistry, TheStiffnessStepIsAStageOnlyWhenDeclared) {
+  const std::string fx = "  neighbor_list: {}\n  contact_forces: {}\n  translation: {}\n";
+  EXPECT_FALSE(test::make_sim(two_spheres(), scene_yaml(fx)).pipeline.has("stiffness_time_step"));
+  const Simulation s = test::make_sim(two_spheres(), scene_yaml(fx, 0.75, "timestep: {method: stiffness}\n"));
+  EXPECT_EQ(s.pipeline.describe(),
+            "neighbor:neighbor_list -> force:contact_forces -> integrate:translation -> cell:stiffness_time_step");
+}
+
 TEST(EffectRegistry, MalformedYamlNamesTheLine) {
   const std::string msg = error_of("materials:\n  sand: {shear_modulus: 3e10\ngroups: [\n");
   EXPECT_NE(msg.find("scene.yaml: line"), std::string::npos) << msg;

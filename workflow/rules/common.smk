@@ -84,6 +84,18 @@ def all_runs():
     return out
 
 
+def stop_after_peak(sample, variant):
+    """A run stops `stop_after_peak` past its peak only if every figure that uses it
+    declares that distance (runs that feed only peak states, e.g. Fig. 9's), and it is
+    not an extra run; otherwise (0) it runs to the end strain."""
+    run = (sample, variant)
+    if run in [tuple(x) for x in config.get("extra_runs", [])]:
+        return 0.0
+    users = [name for name in enabled_figures() if run in runs_for(name)]
+    distances = {float(FIG[name].get("stop_after_peak", 0)) for name in users}
+    return distances.pop() if len(distances) == 1 else 0.0
+
+
 def series(run):
     return f"{RES}/triaxial/{run[0]}/{run[1]}.csv"
 

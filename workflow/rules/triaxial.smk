@@ -18,9 +18,10 @@ rule triaxial:
         record=TX["record_every"],
         checkpoint=TX["checkpoint_every"],
         sigma3=lambda w: sample_params(w.sample)[1],
+        stop=lambda w: stop_after_peak(w.sample, w.variant),
     shell:
         "{input.hydem} triaxial --scene {input.scene} --in {input.state} --sigma3 {params.sigma3} "
         "--strain-rate {params.rate} --end-strain {params.end} "
-        "--record-every {params.record} --checkpoint-every {params.checkpoint} "
+        "--record-every {params.record} --checkpoint-every {params.checkpoint} --stop-after-peak {params.stop} "
         "{params.sets} --threads {threads} --resume --overwrite --out {output.state} --series {output.series} "
         "> {log} 2>&1"

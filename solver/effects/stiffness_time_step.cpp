@@ -1,0 +1,92 @@
+#include "effects/stiffness_time_step.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/parallel.hpp"
+#include "core/world.hpp"
+#include "effects/hertz_mindlin.hpp"
+
+namespace hydem {
+namespace {
+
+// One pair's stiffnesses at the current positions: k_n, and k_t l^2 for each side.
+struct PairStiffness {
+  double kn = 0, kt_li2 = 0, kt_lj2 = 0;
+};
+
+struct Smallest {
+  double t = StiffnessTimes::none;
+  std::size_t particle = 0;
+};
+
+Smallest smaller(const Smallest& a, const Smallest& b) {
+  return b.t < a.t || (b.t == a.t && b.particle < a.particle) ? b : a;
+}
+
+}  // namespace
+
+StiffnessTimes stiffness_times(const World& w) {
+  const Particles& p = w.particles;
+  const Pairs& c = w.pairs;
+  const std::size_t n_mat = w.table.materials.size();
+  std::vector<hertz_mindlin::PairConstants> table(n_mat * n_mat);
+  for (std::size_t a = 0; a < n_mat; ++a)
+    for (std::size_t b = 0; b < n_mat; ++b)
+      table[a * n_mat + b] = hertz_mindlin::combine(w.table.materials[a], w.table.materials[b]);
+  const bool spin = w.friction && w.rotation && p.has_rotation();
+
+  std::vector<PairStiffness> pair(c.size());
+  const Mat3 H = w.cell.H;
+  parallel::for_range(c.size(), parallel::pair_grain, [&](std::size_t b, std::size_t e) {
+    for (std::size_t q = b; q < e; ++q) {
+      const Index i = c.i[q], j = c.j[q];
+      const Vec3 d = p.x[j] + H * c.shift[q].cast<double>() - p.x[i];
+      const double ri = p.radius[i], rj = p.radius[j];
+      const double overlap = ri + rj - d.norm();
+      if (!(overlap > 0)) {
+        pair[q] = {};
+        continue;
+      }
+      const auto& pc = table[p.material[i] * n_mat + p.material[j]];
+      const double r_star = hertz_mindlin::effective_radius(ri, rj);
+      const double kt = spin ? hertz_mindlin::tangential_stiffness(pc.g_star, r_star, overlap) : 0.0;
+      const double li = ri - 0.5 * overlap, lj = rj - 0.5 * overlap;  // the kernel's levers
+      pair[q] = {hertz_mindlin::normal_stiffness(pc.e_star, r_star, overlap), kt * li * li, kt * lj * lj};
+    }
+  });
+
+  // Each particle sums its own slots in ascending order; min is exact in any grouping.
+  std::vector<Smallest> translational(p.size() / parallel::particle_unit + 1), rotational(translational.size());
+  parallel::for_particles(p.size(), [&](std::size_t b, std::size_t e) {
+    Smallest tr, rot;
+    for (std::size_t k = b; k < e; ++k) {
+      double kn = 0, ktl2 = 0;
+      for (Index s = c.offset[k]; s < c.offset[k + 1]; ++s) {
+        const Index entry = c.incident[s];
+        const PairStiffness& ps = pair[entry & ~Pairs::j_side];
+        kn += ps.kn;
+        ktl2 += entry & Pairs::j_side ? ps.kt_lj2 : ps.kt_li2;
+      }
+      if (kn > 0) tr = smaller(tr, {std::sqrt(1.0 / (p.inv_mass[k] * kn)), k});
+      if (ktl2 > 0) rot = smaller(rot, {std::sqrt(1.0 / (p.inv_inertia[k] * ktl2)), k});
+    }
+    translational[b / parallel::particle_unit] = tr;
+    rotational[b / parallel::particle_unit] = rot;
+  });
+  Smallest tr, rot;
+  for (const auto& s : translational) tr = smaller(tr, s);
+  for (const auto& s : rotational) rot = smaller(rot, s);
+  return {tr.t, rot.t, tr.particle, rot.particle};
+}
+
+double stiffness_time_step(const World& w, const TimeStepSettings& s) {
+  const double cap = choose_time_step(w, s);  // max_rayleigh x the Rayleigh time
+  return std::min(cap, s.safety * stiffness_times(w).smallest());
+}
+
+void StiffnessTimeStep::run(World& w) {
+  if ((w.step + 1) % static_cast<std::uint64_t>(settings_.every) == 0) w.dt = stiffness_time_step(w, settings_);
+}
+
+}  // namespace hydem

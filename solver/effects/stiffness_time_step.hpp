@@ -1,0 +1,48 @@
+// The stiffness-based time step (timestep: {method: stiffness}), as YADE's
+// GlobalStiffnessTimeStepper and PFC's automatic step do it: each particle's
+// translational time sqrt(m / sum k_n) and rotational time sqrt(I / sum k_t l^2) over the
+// contacts it has (l: contact point to centre), the smallest over the sample times the
+// safety factor. For a particle held by immobile neighbours the central-difference limit
+// is 2 x its time; for two free equal spheres sqrt(2) x. The contacts are evaluated from
+// the current positions with the contact law's own functions, so the estimate depends on
+// the state alone: the same bits for any thread count and after a resume.
+#pragma once
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+#include "core/stage.hpp"
+#include "core/time_step.hpp"
+
+namespace hydem {
+
+struct StiffnessTimes {
+  static constexpr double none = std::numeric_limits<double>::infinity();
+  double translational = none;  // min over particles of sqrt(m / sum k_n) [s]
+  double rotational = none;     // min of sqrt(I / sum k_t l^2) [s]; none without friction and rotation
+  std::size_t translational_particle = 0, rotational_particle = 0;  // who sets each (lowest index on ties)
+  double smallest() const { return translational < rotational ? translational : rotational; }
+};
+
+// Mass and inertia are the inertial ones (mass scaling included); clump members count as
+// the spheres they are, which a rigid body only makes heavier.
+StiffnessTimes stiffness_times(const World& w);
+
+// safety x the estimate, never above max_rayleigh x the Rayleigh time.
+double stiffness_time_step(const World& w, const TimeStepSettings& s);
+
+// Runs last in the step: from the positions the next step starts from, sets the dt it
+// will use, after every `every` steps (by step number, so a resumed run recomputes on
+// the same steps as an uninterrupted one; the dt in between is stored in the state).
+class StiffnessTimeStep final : public Stage {
+ public:
+  explicit StiffnessTimeStep(const TimeStepSettings& s) : settings_(s) {}
+  std::string name() const override { return "stiffness_time_step"; }
+  Phase phase() const override { return Phase::cell; }
+  void run(World& w) override;
+
+ private:
+  TimeStepSettings settings_;
+};
+
+}  // namespace hydem

@@ -127,6 +127,38 @@ TEST_F(Triaxial, KilledRunResumesToTheSameRows) {
   EXPECT_EQ(text.find("sittings"), std::string::npos) << text;
 }
 
+// A run stopped past its peak is the full run's prefix, up to the first record at least
+// the distance past the highest q so far; killed and resumed, it stops at the same record
+// (the checkpoint carries the peak).
+TEST_F(Triaxial, StopAfterPeakIsThePrefixOfTheFullRun) {
+  const std::string common = std::string(HYDEM_BINARY) + " triaxial --scene " + scene + " --in " + sample +
+                             " --strain-rate 50 --end-strain 0.03 --record-every 0.001 --checkpoint-every 0.002 --quiet";
+  const auto full = files("full");
+  ASSERT_EQ(std::system((common + " --out " + full.output + " --series " + full.series).c_str()), 0);
+  const Table t = read_csv(full.series);
+  const double distance = 0.003;
+  std::size_t best = 0, stop = t.rows.size() - 1;
+  for (std::size_t k = 0; k < t.rows.size(); ++k) {
+    if (t.rows[k][t.col("q")] > t.rows[best][t.col("q")]) best = k;
+    if (t.rows[k][t.col("eps_a")] >= t.rows[best][t.col("eps_a")] + distance - 1e-12) {
+      stop = k;
+      break;
+    }
+  }
+  ASSERT_LT(stop + 1, t.rows.size()) << "the full run has no record the rule stops at: the test would test nothing";
+
+  const auto stopped = files("stopped");
+  const std::string run = common + " --stop-after-peak 0.003 --out " + stopped.output + " --series " + stopped.series;
+  const std::string script = run + " & pid=$!; for i in $(seq 1 6000); do " + "[ -f " + stopped.checkpoint() +
+                             " ] && break; sleep 0.01; done; kill -9 $pid; wait $pid; exit 0";
+  ASSERT_EQ(std::system(("bash -c '" + script + "'").c_str()), 0);
+  ASSERT_EQ(std::system((run + " --resume").c_str()), 0);
+  const Table u = read_csv(stopped.series);
+  ASSERT_EQ(u.lines.size(), stop + 1);
+  for (std::size_t k = 0; k <= stop; ++k) EXPECT_EQ(u.lines[k], t.lines[k]) << "row " << k;
+  EXPECT_FALSE(fs::exists(stopped.checkpoint()));
+}
+
 TEST_F(Triaxial, ResumeWithDifferentSettingsIsRefused) {
   TriaxialSettings s;
   s.strain_rate = 50;

@@ -52,8 +52,12 @@ figures:
   fig07: {density: loose, stress_mpa: 1, participation: 0.5, k: [0.15, 0.2, 0.25],
           paper_delta: [0.54, 0.63, 0.72]}
   fig08: {density: loose, stress_mpa: 1, participation: 0.5, k: [0.15, 0.2, 0.25]}
-  fig09:                   # sigma3 list not given by the paper: 0.5-4 MPa spans a decade
-    {density: loose, stress_mpa: [0.5, 1, 2, 4], delta: 0.75, k: [0.15, 0.2, 0.25, 0.3, 0.35]}
+  fig09:                   # sigma3 list not given by the paper: 0.5-4 MPa spans a decade.
+                           # Fig. 9 draws peak states only: its hydrate runs at 0.5, 2 and 4 MPa
+                           # stop 3 % past their peak (the 1 MPa runs also feed Figs. 5-6 and
+                           # run to 15 %; docs/performance.md measures what the stop keeps)
+    {density: loose, stress_mpa: [0.5, 1, 2, 4], delta: 0.75, k: [0.15, 0.2, 0.25, 0.3, 0.35],
+     stop_after_peak: 0.03}
   fig10:                   # Fig. 8 on clumped sand, plus clean clumped sand
     {density: clumped, stress_mpa: 1, participation: 0.5, k: [0.15, 0.2, 0.25]}
   fig11:                   # rotation free vs locked; the paper finds relaxation largest for

@@ -22,7 +22,7 @@ figures:
   fig06: {density: loose, stress_mpa: 1, delta: 0.75, k: [0.2, 0.3]}
   fig07: {density: loose, stress_mpa: 1, participation: 0.5, k: [0.2, 0.3], paper_delta: [0.63]}
   fig08: {density: loose, stress_mpa: 1, participation: 0.5, k: [0.2, 0.3]}
-  fig09: {density: loose, stress_mpa: [0.5, 1, 2], delta: 0.75, k: [0.2]}
+  fig09: {density: loose, stress_mpa: [0.5, 1, 2], delta: 0.75, k: [0.2], stop_after_peak: 0.004}
   fig10:                   # Fig. 8 on clumped sand, plus clean clumped sand
     {density: clumped, stress_mpa: 1, participation: 0.5, k: [0.2, 0.3]}
   fig11:                   # rotation free vs locked; the paper finds relaxation largest for

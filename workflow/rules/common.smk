@@ -85,11 +85,13 @@ def all_runs():
 
 
 def stop_after_peak(sample, variant):
-    """A run stops `stop_after_peak` past its peak only if every figure that uses it
-    declares that distance (runs that feed only peak states, e.g. Fig. 9's), and it is
-    not an extra run; otherwise (0) it runs to the end strain."""
+    """A hydrate run stops `stop_after_peak` past its peak only if every figure that uses
+    it declares that distance (runs that feed only peak states, e.g. Fig. 9's), and it is
+    not an extra run; otherwise (0) it runs to the end strain. Clean sand is never
+    stopped: loose clean sand hardens to its critical state, so its highest q comes late
+    (docs/performance.md)."""
     run = (sample, variant)
-    if run in [tuple(x) for x in config.get("extra_runs", [])]:
+    if variant == "clean" or run in [tuple(x) for x in config.get("extra_runs", [])]:
         return 0.0
     users = [name for name in enabled_figures() if run in runs_for(name)]
     distances = {float(FIG[name].get("stop_after_peak", 0)) for name in users}

@@ -189,6 +189,9 @@ properties:
           stress_mpa: {type: array, items: {$ref: "#/definitions/pos"}, minItems: 2}
           k: {$ref: "#/definitions/klist"}
           delta: {type: number, minimum: 0}
+          # axial strain past the peak at which the hydrate runs used by this figure alone
+          # stop (0 or absent: run to the end strain)
+          stop_after_peak: {type: number, minimum: 0, exclusiveMaximum: 1}
       fig10: *participation
       fig11:
         type: object

@@ -7,7 +7,7 @@ from pathlib import Path
 import pandas as pd
 
 COLUMNS = ["sample", "variant", "k", "delta", "participation", "S_h", "hydrates", "peak_q", "phi_peak_deg",
-           "strain_at_peak", "stiffness_E01", "max_dilatancy", "eps_v_end", "porosity_end", "inertial_number"]
+           "strain_at_peak", "stiffness_E01", "max_dilatancy", "eps_a_end", "eps_v_end", "porosity_end", "inertial_number"]
 
 
 DEEPEST = re.compile(r"deepest overlap: ([0-9.eE+-]+) of the smaller radius.*watchdog limit ([0-9.eE+-]+)\)")

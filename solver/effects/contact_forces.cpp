@@ -7,6 +7,7 @@
 #include "core/clumps.hpp"
 #include "core/parallel.hpp"
 #include "core/world.hpp"
+#include "effects/coulomb_friction.hpp"
 #include "observables/stress.hpp"
 
 namespace hydem {
@@ -28,16 +29,6 @@ inline void prefetch([[maybe_unused]] const void* line) {
 #if defined(__GNUC__)
   __builtin_prefetch(line, 0, 3);
 #endif
-}
-
-// Rotates v by the smallest rotation taking unit vector a onto unit vector b
-// (Rodrigues with c = a x b: R = I + [c]x + [c]x^2 / (1 + a.b)).
-inline Vec3 rotate_between(const Vec3& v, const Vec3& a, const Vec3& b) {
-  const Vec3 c = a.cross(b);
-  const double cosang = a.dot(b);
-  if (cosang <= -1.0 + 1e-12) return v;  // degenerate flip: keep, projection follows
-  const Vec3 cv = c.cross(v);
-  return v + cv + c.cross(cv) / (1.0 + cosang);
 }
 
 // The pairs [q0, q1) of pair_kernel, on the thread that runs them, walked by reduction
@@ -101,8 +92,8 @@ void kernel_run(World& w, const std::vector<hertz_mindlin::PairConstants>& table
       if (apart & (c.fn[q] != 0)) {
         if constexpr (Friction)
           if (spring && c.kn[q] > 0)  // the opening contact drops its spring energy
-            spring[q] = -0.5 * c.ft[q].squaredNorm() * table[p.material[i] * n_mat + p.material[j]].e_star /
-                        (4.0 * table[p.material[i] * n_mat + p.material[j]].g_star * c.kn[q]);
+            spring[q] = -hertz_mindlin::tangential_energy_from_kn(table[p.material[i] * n_mat + p.material[j]],
+                                                                  c.ft[q].squaredNorm(), c.kn[q]);
         c.force[q].setZero();
         c.fn[q] = 0;
         c.kn[q] = 0;
@@ -140,64 +131,42 @@ void kernel_run(World& w, const std::vector<hertz_mindlin::PairConstants>& table
       const double dist = std::sqrt(dist2);
       const Vec3 nrm = d / dist;
       const double overlap = sum_r - dist;
-      const double r_star = ri * rj / sum_r;
       const auto& pc = table[p.material[i] * n_mat + p.material[j]];
-      const double a = std::sqrt(r_star * overlap);
-      const double fn = 4.0 / 3.0 * pc.e_star * a * overlap;
+      const hertz_mindlin::Normal hz = hertz_mindlin::normal(pc, hertz_mindlin::effective_radius(ri, rj), overlap);
       const double kn_old = c.kn[q];
-      const double kn = 2.0 * pc.e_star * a;
-      c.fn[q] = fn;
-      c.kn[q] = kn;
-      Vec3 force = -fn * nrm;
+      c.fn[q] = hz.fn;
+      c.kn[q] = hz.kn;
+      Vec3 force = -hz.fn * nrm;
       if constexpr (Friction) {
         Vec3 ft = c.ft[q];
         const Vec3& n_old = c.normal[q];
-        const double li = ri - 0.5 * overlap, lj = rj - 0.5 * overlap;
+        const double li = hertz_mindlin::lever(ri, overlap), lj = hertz_mindlin::lever(rj, overlap);
         if (n_old.squaredNorm() > 0) {
-          if constexpr (SpringRotates) {
-            ft = rotate_between(ft, n_old, nrm);
-            if constexpr (Rotation) {
-              // Twist of the contact plane about the normal with the pair's mean spin.
-              const double s = 0.5 * dt * (p.omega[i] + p.omega[j]).dot(nrm);
-              const Vec3 cv = s * nrm.cross(ft);
-              ft = ft + cv + s * nrm.cross(cv) / (1.0 + std::sqrt(std::max(0.0, 1.0 - s * s)));
-            }
-            ft -= ft.dot(nrm) * nrm;
-          } else {
-            // spring_frame: project. Drop the part along the new normal, keep the length.
-            const double before2 = ft.squaredNorm();
-            ft -= ft.dot(nrm) * nrm;
-            const double after2 = ft.squaredNorm();
-            if (after2 > 0) ft *= std::sqrt(before2 / after2);
-          }
+          if constexpr (SpringRotates)
+            ft = coulomb_friction::carry_rotated(ft, n_old, nrm, Rotation,
+                                                 Rotation ? 0.5 * dt * (p.omega[i] + p.omega[j]).dot(nrm) : 0.0);
+          else
+            ft = coulomb_friction::carry_projected(ft, nrm);
         }
         // Velocity of j relative to i at the contact point, affine part of the image
         // pair included (of the clump centres for clump members).
         Vec3 vrel = p.v[j] - p.v[i] + L * carried_branch(d, i, j, carriers.clump_of, carriers.arm);
         if constexpr (Rotation) vrel -= (li * p.omega[i] + lj * p.omega[j]).cross(nrm);
         const Vec3 vt = vrel - vrel.dot(nrm) * nrm;
-        const double kt = 8.0 * pc.g_star * a;
-        if (spring) {  // spring energy before this step's increment minus last step's
-          const double e_old = kn_old > 0 ? 0.5 * c.ft[q].squaredNorm() * pc.e_star / (4.0 * pc.g_star * kn_old) : 0.0;
-          spring[q] = 0.5 * ft.squaredNorm() / kt - e_old;
-        }
-        ft += (kt * dt) * vt;
-        const double cap = pc.friction * fn;
-        const double ft2 = ft.squaredNorm();
-        std::uint8_t slide = 0;
-        if (ft2 > cap * cap) {
-          if (loss) loss[q] = (std::sqrt(ft2) - cap) * cap / kt;  // energy ledger: work lost to sliding
-          ft *= ft2 > 0 ? cap / std::sqrt(ft2) : 0.0;
-          slide = 1;
-        }
-        c.sliding[q] = slide;
-        c.ft[q] = ft;
+        const double kt = hertz_mindlin::tangential_stiffness(pc, hz.a);
+        if (spring)  // spring energy before this step's increment minus last step's
+          spring[q] = hertz_mindlin::tangential_energy(ft.squaredNorm(), kt) -
+                      (kn_old > 0 ? hertz_mindlin::tangential_energy_from_kn(pc, c.ft[q].squaredNorm(), kn_old) : 0.0);
+        const coulomb_friction::Spring sp = coulomb_friction::increment_and_cap(ft, vt, kt, dt, pc.friction * hz.fn);
+        if (loss && sp.sliding) loss[q] = sp.loss;  // energy ledger: work lost to sliding
+        c.sliding[q] = sp.sliding;
+        c.ft[q] = sp.ft;
         c.normal[q] = nrm;
-        force += ft;
+        force += sp.ft;
         if constexpr (Rotation) {
-          const Vec3 nxft = nrm.cross(ft);
-          c.torque_i[q] = li * nxft;
-          c.torque_j[q] = lj * nxft;
+          const coulomb_friction::Torques tq = coulomb_friction::torques(nrm, sp.ft, li, lj);
+          c.torque_i[q] = tq.on_i;
+          c.torque_j[q] = tq.on_j;
         }
       } else {
         c.sliding[q] = 0;
@@ -209,7 +178,7 @@ void kernel_run(World& w, const std::vector<hertz_mindlin::PairConstants>& table
       c.force[q] = force;
       // The full pass skips fn <= 0 (a touching pair whose force rounds to zero).
       if constexpr (Stress)
-        if (!(fn <= 0)) add_pair_stress(*stress, force, d, d, kn);
+        if (!(hz.fn <= 0)) add_pair_stress(*stress, force, d, d, hz.kn);
     }
     if (continued) continue;  // its sums: carry_block_sums
     if constexpr (Stress) ks.blocks[blk] = block_sum;

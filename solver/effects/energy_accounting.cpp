@@ -58,11 +58,11 @@ double contact_elastic_energy(const World& w, const std::vector<hertz_mindlin::P
           const Index i = c.i[q], j = c.j[q];
           const double ri = p.radius[i], rj = p.radius[j];
           const double overlap = ri + rj - c.branch[q].norm();
-          s += 0.4 * c.fn[q] * overlap;  // Hertz: integral of (4/3) E* sqrt(R*) u^1.5 du
+          s += hertz_mindlin::normal_energy(c.fn[q], overlap);
           if (tangential) {
-            const double a = std::sqrt(ri * rj / (ri + rj) * overlap);
-            const double kt = 8.0 * table[p.material[i] * n_mat + p.material[j]].g_star * a;
-            if (kt > 0) s += 0.5 * c.ft[q].squaredNorm() / kt;
+            const auto& pc = table[p.material[i] * n_mat + p.material[j]];
+            const double kt = hertz_mindlin::tangential_stiffness(pc, std::sqrt(hertz_mindlin::effective_radius(ri, rj) * overlap));
+            if (kt > 0) s += hertz_mindlin::tangential_energy(c.ft[q].squaredNorm(), kt);
           }
         }
         return s;

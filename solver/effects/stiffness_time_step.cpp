@@ -5,6 +5,7 @@
 
 #include "core/parallel.hpp"
 #include "core/world.hpp"
+#include "effects/contact_forces.hpp"
 #include "effects/hertz_mindlin.hpp"
 
 namespace hydem {
@@ -30,10 +31,7 @@ StiffnessTimes stiffness_times(const World& w) {
   const Particles& p = w.particles;
   const Pairs& c = w.pairs;
   const std::size_t n_mat = w.table.materials.size();
-  std::vector<hertz_mindlin::PairConstants> table(n_mat * n_mat);
-  for (std::size_t a = 0; a < n_mat; ++a)
-    for (std::size_t b = 0; b < n_mat; ++b)
-      table[a * n_mat + b] = hertz_mindlin::combine(w.table.materials[a], w.table.materials[b]);
+  const std::vector<hertz_mindlin::PairConstants> table = ContactForces::pair_table(w);
   const bool spin = w.friction && w.rotation && p.has_rotation();
 
   std::vector<PairStiffness> pair(c.size());
@@ -49,10 +47,10 @@ StiffnessTimes stiffness_times(const World& w) {
         continue;
       }
       const auto& pc = table[p.material[i] * n_mat + p.material[j]];
-      const double r_star = hertz_mindlin::effective_radius(ri, rj);
-      const double kt = spin ? hertz_mindlin::tangential_stiffness(pc.g_star, r_star, overlap) : 0.0;
-      const double li = ri - 0.5 * overlap, lj = rj - 0.5 * overlap;  // the kernel's levers
-      pair[q] = {hertz_mindlin::normal_stiffness(pc.e_star, r_star, overlap), kt * li * li, kt * lj * lj};
+      const hertz_mindlin::Normal hz = hertz_mindlin::normal(pc, hertz_mindlin::effective_radius(ri, rj), overlap);
+      const double kt = spin ? hertz_mindlin::tangential_stiffness(pc, hz.a) : 0.0;
+      const double li = hertz_mindlin::lever(ri, overlap), lj = hertz_mindlin::lever(rj, overlap);
+      pair[q] = {hz.kn, kt * li * li, kt * lj * lj};
     }
   });
 

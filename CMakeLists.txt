@@ -24,16 +24,13 @@ endif()
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
   add_compile_options(-O3)
   # Every function starts on a cache line, so a hot loop's placement depends only on its
-  # own function's code: with GCC's 16-byte default, a change elsewhere moved the contact
-  # kernel by 32 bytes and scene (a) ran 5-6 % slower at 1 thread (bench/README.md,
-  # 2026-12-18b). Measures changes, not layout luck; alters no result.
+  # own function's code, not on changes elsewhere: A/B rounds then measure changes, not
+  # layout luck (bench/log.md). Alters no result.
   add_compile_options(-falign-functions=64)
   # Intel's JCC erratum microcode makes a jump that crosses or ends on a 32-byte boundary
-  # slow to decode, so a hot loop's speed also depends on where its jumps fall: after the
-  # pair kernel's runs changed (2026-12-18c) scene (a) ran 7 % slower at 1 thread until the
-  # assembler kept jumps inside 32-byte blocks (1.08 at 1 thread, 1.05 at 2 against the
-  # same code without; the code before the change, built both ways: 1.015 / 1.002, within
-  # the noise). Changes only padding, never a result.
+  # slow to decode, so a hot loop's speed also depends on where its jumps fall; the
+  # assembler keeps jumps inside 32-byte blocks (measured: bench/log.md). Changes only
+  # padding, never a result.
   include(CheckCXXCompilerFlag)
   check_cxx_compiler_flag("-Wa,-mbranches-within-32B-boundaries" HYDEM_HAS_JCC_PADDING)
   if(HYDEM_HAS_JCC_PADDING)

@@ -16,8 +16,8 @@ namespace {
 
 // True when every double of [d, d + m) is finite: x - x is +0 (all bits clear) for a
 // finite x and NaN for an infinite or NaN one, so the OR of those bit patterns is zero
-// exactly when all are finite. Without branches, and vectorised by the compiler (a loop of
-// per-element isfinite tests took 2.6 us for the 3,900 force components of scene (a)).
+// exactly when all are finite. Without branches, so the compiler vectorises it, which a
+// loop of per-element isfinite tests defeats.
 bool all_finite(const double* d, std::size_t m) {
   std::uint64_t bits = 0;
   for (std::size_t k = 0; k < m; ++k) {

@@ -44,7 +44,7 @@ struct DeepestOverlap {
 // The deepest overlap per kernel block (parallel::reduction_block pairs), formed by the
 // contact kernel on the step the pipeline asks for (an overlap check is due), so that the
 // check needs no pass of its own over the pairs: that pass ran on one thread and read
-// every pair slot, half of them the other core's (its cost: bench/log.md, 2026-12-18).
+// every pair slot, half of them the other core's.
 // Same pairs, ratios and tie rule as the pass, so the same answer.
 struct KernelOverlap {
   struct Block {

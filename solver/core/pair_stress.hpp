@@ -22,8 +22,8 @@ struct PairStressSum {
 inline void add_pair_stress(PairStressSum& a, const Vec3& force, const Vec3& d, const Vec3& carried, double kn) {
   // a.s -= force * carried^T (force on j is -force), written out element by element:
   // Eigen's outer product went through a stack temporary whose 8- and 16-byte stores the
-  // subtraction read back as 16-byte loads, a failed store-to-load forward per pair (13 %
-  // of the contact kernel's samples). Same operations, same bits.
+  // subtraction read back as 16-byte loads, a failed store-to-load forward per pair. Same
+  // operations, same bits.
   for (int col = 0; col < 3; ++col)
     for (int row = 0; row < 3; ++row) a.s(row, col) -= force[row] * carried[col];
   const double d2 = d.squaredNorm();

@@ -45,9 +45,7 @@ ThreadTeam& team() {
 
 // More threads than CPUs this process may use (TBB reads the affinity mask): the team's
 // spinning helpers would hold the CPUs the others need, so such regions go to TBB's
-// parallel_for instead. Same pieces, same bits. 4 threads on this 2-CPU machine, scene (a)
-// (`hydem bench --threads 1,2,4`): 7.7 M particle-steps/s with the spinning team, 10.1 M
-// with this fallback (a throw-away variant whose helpers yielded instead: 8.8 M).
+// parallel_for instead. Same pieces, same bits.
 bool oversubscribed() {
   static const int cpus = static_cast<int>(tbb::info::default_concurrency());
   return threads() > cpus;

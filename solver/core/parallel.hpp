@@ -55,8 +55,8 @@ inline constexpr std::size_t particle_unit = 64;
 // Chunk sizes of per-particle and per-pair loops. Chunks are handed to threads by a
 // static partitioner, so the same particles (and, as pairs are sorted by i, their
 // pairs) stay on the same core step after step. Results never depend on chunking.
-// 512: the 1,300-grain clean sample splits its particle loops across the threads the way
-// its pairs are split; larger scenes split the same either way (bench/log.md).
+// 512: small samples still split their particle loops across the threads the way their
+// pairs are split.
 inline constexpr std::size_t particle_grain = 512;
 inline constexpr std::size_t pair_grain = 512;
 static_assert(particle_grain % particle_unit == 0, "particle chunks are whole units");
@@ -96,9 +96,9 @@ T reduce(std::size_t n, T identity, Partial partial, Combine combine) {
 // (max, min, first index): run over the chunks of the per-particle loops (for_particles), so that each
 // thread reads only the particles it wrote in those loops. Run on the calling thread
 // instead (as `reduce` does for small n), it would pull every line the other core wrote
-// this step across, and that core would pull them back on its next write
-// (bench/log.md). Chunks of for_particles
-// start at multiples of particle_unit, so begin / particle_unit gives each its own slot.
+// this step across, and that core would pull them back on its next write. Chunks of
+// for_particles start at multiples of particle_unit, so begin / particle_unit gives each
+// its own slot.
 template <class T, class Partial, class Combine>
 T reduce_exact_over_particles(std::size_t n, T identity, Partial partial, Combine combine) {
   std::vector<T> parts(n / particle_unit + 1, identity);

@@ -43,8 +43,8 @@ bool guard_after(const std::vector<std::unique_ptr<Stage>>& stages, std::size_t 
 }
 
 // The shortest interval two back-to-back clock reads show, over a thousand tries: the
-// part of a timed interval that is the clock itself (steady_clock on this VM: ~20 ns,
-// against ~50 ns for the cell deformation of a 64-particle unit). Measured once.
+// part of a timed interval that is the clock itself, which is not small against a small
+// stage's work on one 64-particle unit. Measured once per process.
 double shortest_clock_interval() {
   static const double seconds = [] {
     using clock = std::chrono::steady_clock;
@@ -106,13 +106,12 @@ std::size_t Pipeline::run_fused(World& w, std::size_t k) {
   }
   if (part_timing) parallel::part_busy_seconds(busy_before_);
   const auto t0 = clock::now();
-  // Unit by unit (64 particles: a unit's arrays stay in L1 from one stage to the next;
-  // whole 512-particle chunks per stage made the 24,300-sphere bench scene 3 % slower).
+  // Unit by unit (64 particles: a unit's arrays stay in L1 from one stage to the next).
   // Each stage's share of the region's wall time is read off one unit, so that timing
   // costs a few clock reads per step, not a few per unit. The unit changes from step to
   // step, so over a run the shares are those of all units on both threads, and each
-  // stage's sample drops the clock read it contains. (Read off the first unit alone, with
-  // the read, the small stages read 20-50 % high against running the stages unfused.)
+  // stage's sample drops the clock read it contains (read off the first unit alone, with
+  // the read, the small stages would read high).
   fused_share_.assign(end - k, 0.0);
   const std::size_t sampled = (w.step % units) * parallel::particle_unit;
   const double clock_read = shortest_clock_interval();

@@ -1,9 +1,8 @@
 // How a parallel loop over items of uneven cost is cut into one contiguous run per
 // thread, learnt from the times the runs took. The pair kernel's cost per pair differs
 // between threads in ways no count predicts: the pairs that join two threads' particles
-// read lines the other core wrote (scene (a): the calling thread was busy 79 us against
-// the helper's 71 with a cut by listed and touching pairs, and that cut could only fall
-// between 512-pair blocks, a twelfth of the work). A cut never changes a result (every
+// read lines the other core wrote, so a cut by listed and touching pairs leaves one thread
+// waiting for the other. A cut never changes a result (every
 // loop that uses one gives the same bits for any cut), so it may follow the clock.
 #pragma once
 #include <cstddef>

@@ -27,8 +27,8 @@ class Stage {
 // prepare() filled). Consecutive particle stages then give the same bits
 // whether each runs over all particles in turn or all of them run unit by unit, and the
 // pipeline runs them in one parallel region (one fork-join instead of one each, and a
-// unit's arrays stay in cache from one stage to the next: bench (a) +2-9 % and (b)
-// +6-7 % at 2 threads). Alone, run() is prepare() then run_particles() in parallel chunks.
+// unit's arrays stay in cache from one stage to the next). Alone, run() is prepare() then
+// run_particles() in parallel chunks.
 // In a fused region every stage's prepare() runs, in stage order, before the units of any
 // of them: a prepare() must not read what the run_particles() of an earlier stage writes.
 class ParticleStage : public Stage {

@@ -1,7 +1,7 @@
 // A fork-join for short parallel regions: the calling thread plus helpers that wait by
 // spinning, so that starting a region costs one cache-line hand-off between cores instead
 // of a task scheduler's wake-up and steal, which is large against a small scene's work
-// per region (bench/log.md). The helpers are loops that some thread provider runs (parallel.cpp
+// per region. The helpers are loops that some thread provider runs (parallel.cpp
 // hands them to TBB's workers); a helper that has seen no region for idle_limit leaves,
 // and the next region starts a new one.
 //

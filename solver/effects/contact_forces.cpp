@@ -19,8 +19,7 @@ constexpr std::size_t pair_cut_grain = 64;
 // How far ahead the kernel asks for the lines it will read: the positions of the pair
 // this many pairs ahead in pass 1, the velocities and spins of the touching pair this
 // many touching pairs ahead in pass 2. Those are gathers through i and j, which the
-// hardware prefetchers cannot follow. The gain is flat around these distances
-// (bench/log.md, 2026-12-18d).
+// hardware prefetchers cannot follow (how the distances were chosen: bench/log.md).
 constexpr std::size_t positions_ahead = 24;
 constexpr std::size_t motion_ahead = 8;
 
@@ -36,7 +35,7 @@ inline void prefetch([[maybe_unused]] const void* line) {
 // left to carry_block_sums, which continues them from the earlier run's part in order.
 // Every constant the loop reads is this thread's own copy, taken from the world, not read
 // through references into the calling thread's stack frame, whose lines that thread keeps
-// writing (bench/log.md, 2026-12-18).
+// writing.
 template <bool Friction, bool Rotation, bool Stress, bool SpringRotates>
 void kernel_run(World& w, const std::vector<hertz_mindlin::PairConstants>& table, std::size_t q0, std::size_t q1,
                 bool track_overlap) {
@@ -54,11 +53,11 @@ void kernel_run(World& w, const std::vector<hertz_mindlin::PairConstants>& table
   KernelStress& ks = w.kernel_stress;
   KernelOverlap& ko = w.kernel_overlap;
   // Pass 2's motion prefetch is for 2+ threads, where touching pairs read lines the other
-  // core wrote; at 1 thread it only costs (bench/log.md, 2026-12-18d).
+  // core wrote; at 1 thread there is nothing for it to hide.
   const bool prefetch_motion = parallel::threads() > 1;
   for (std::size_t blk = q0 / block; blk * block < q1; ++blk) {
     // Summed in memory, not registers: a 12-double accumulator held in registers across
-    // the pair loop would crowd out the kernel's own values (measured slower). In this
+    // the pair loop would crowd out the kernel's own values. In this
     // thread's stack, not in ks.blocks: two 96-byte block sums share a cache line, so
     // the threads' neighbouring blocks would pull that line back and forth on every
     // touching pair.
@@ -184,7 +183,7 @@ void kernel_run(World& w, const std::vector<hertz_mindlin::PairConstants>& table
     if constexpr (Stress) ks.blocks[blk] = block_sum;
     // On a step with an overlap check: the guard's own loop over the block's slots, just
     // written and still in L1 (the branch stored is the d above). Kept out of the loop
-    // above, whose code it slowed by 5-10 % even on the steps without a check.
+    // above, whose code it would weigh on even on the steps without a check.
     if (track_overlap) {
       KernelOverlap::Block deepest;
       deepen_over_slots(w, q_begin, q_end, deepest);
@@ -226,8 +225,8 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
   if (track_overlap) ko.blocks.assign(n_blocks, KernelOverlap::Block{});
   // One run of pairs per thread, cut where the last steps' times say the runs take equal
   // time (core/run_balance.hpp), at multiples of 64 pairs (finer than the 512-pair
-  // blocks, so small scenes can balance; bench/log.md, 2026-12-18c). 64 pairs' slots fill
-  // whole cache lines, so the threads share none at a cut.
+  // blocks, so small scenes can balance). 64 pairs' slots fill whole cache lines, so the
+  // threads share none at a cut.
   parallel::for_balanced_runs(
       n_pairs, pair_cut_grain, w.pair_balance,
       [&](std::size_t q0, std::size_t q1) {

@@ -1,4 +1,4 @@
-#include "effects/energy_accounting.hpp"
+#include "effects/energy_ledger.hpp"
 
 #include <cmath>
 

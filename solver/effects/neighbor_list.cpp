@@ -1,4 +1,4 @@
-#include "effects/neighbor_update.hpp"
+#include "effects/neighbor_list.hpp"
 
 #include <algorithm>
 

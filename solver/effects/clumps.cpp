@@ -1,4 +1,4 @@
-#include "effects/clump_dynamics.hpp"
+#include "effects/clumps.hpp"
 
 #include <cmath>
 

@@ -94,13 +94,4 @@ void assign_masses(World& w);
 // the wrapped member positions.
 void rebuild_neighbors(World& w);
 
-// Sums the pair results into particle forces (and torques), each particle adding its
-// incident slots in ascending order: thread-count independent by construction.
-void gather_pair_forces(World& w);
-// The same in two parts, for a pipeline that runs the gather unit by unit with the
-// per-particle stages after it: prepare_gather sizes the units' loop flags (serial), then
-// gather_pair_forces_of sums particles [b, e), b a multiple of parallel::particle_unit.
-void prepare_gather(World& w);
-void gather_pair_forces_of(World& w, std::size_t b, std::size_t e);
-
 }  // namespace hydem

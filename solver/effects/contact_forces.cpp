@@ -8,6 +8,7 @@
 #include "core/parallel.hpp"
 #include "core/world.hpp"
 #include "effects/coulomb_friction.hpp"
+#include "effects/force_gather.hpp"
 #include "observables/stress.hpp"
 
 namespace hydem {

@@ -8,6 +8,10 @@
 # large and regenerate from the same commit bit for bit.
 #
 # Usage: bash tools/reference-run.sh [target ...]     (targets: fig04 ... fig12, all)
+# A target may join several with '+' (fig11+fig10+fig12): they run in one invocation, so a
+# long job of one keeps no core idle while the other's jobs wait. REFERENCE_SNAKEMAKE_ARGS
+# go to each invocation (e.g. "--rerun-triggers mtime" when the checkout moved to a later
+# commit whose workflow passes new parameters to jobs that already finished).
 # A sitting that stops is resumed by giving the command again (the main job resumes its
 # runs from their checkpoints); what is collected is whatever has finished.
 set -euo pipefail
@@ -32,11 +36,17 @@ collect() {
   {
     echo "# Provenance of the reference run"
     echo
-    echo "- commit: $(git rev-parse HEAD)$(git diff --quiet HEAD -- solver workflow config paper_figures || echo ' (with local changes)')"
+    echo "- checkout when collected: $(git rev-parse HEAD)$(git diff --quiet HEAD -- solver workflow config paper_figures || echo ' (with local changes)')"
     echo "- collected: $(date -u '+%Y-%m-%d %H:%M UTC')"
     echo "- machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(awk '/MemTotal/ {printf "%.0f GiB", $2 / 1048576}' /proc/meminfo)"
-    echo "- command: \`bash tools/reference-run.sh ${targets[*]}\` (each target through \`bash tools/run-main.sh <target>\`)"
+    echo "- command: \`bash tools/reference-run.sh ${targets[*]}\` (each target through \`bash tools/run-main.sh <target>\`)${REFERENCE_SNAKEMAKE_ARGS:+, with snakemake arguments \`$REFERENCE_SNAKEMAKE_ARGS\`}"
     echo "- figures present: $(cd "$REF/figures" && ls ./*.png 2> /dev/null | sed 's|./||; s|.png||' | tr '\n' ' ')"
+    echo
+    echo "Each target, the commit that made it and when it finished:"
+    echo
+    echo "| target | commit | finished |"
+    echo "|---|---|---|"
+    cat "$REF/targets.txt"
     echo
     echo "Wall time, from the workflow's benchmark files (\`/usr/bin/python3 tools/main_job_time.py\`):"
     echo
@@ -48,7 +58,10 @@ collect() {
 
 for t in "${targets[@]}"; do
   echo "reference-run: target $t ($(date -u '+%H:%M:%S'))"
-  bash tools/run-main.sh "$t"
+  # shellcheck disable=SC2086  # both split on purpose: '+' joins targets, the args are words
+  bash tools/run-main.sh ${t//+/ } ${REFERENCE_SNAKEMAKE_ARGS:-}
+  mkdir -p "$REF"
+  echo "| $t | $(git rev-parse --short HEAD) | $(date -u '+%Y-%m-%d %H:%M UTC') |" >> "$REF/targets.txt"
   collect
   echo "reference-run: collected after $t"
 done

@@ -77,9 +77,11 @@ accuracy_cost:             # `snakemake --cores 2 accuracy_cost` (docs/accuracy-
     hydrate: {variant: k0.2_d0.63}   # the issue's hydrate case (delta = the paper's 50 % value)
   defaults:                # the paper preset's triaxial settings (inertial 2.5e-4 = 24.5 /s,
                            # hydrate mass x10 = triaxial.hydrate_mass_scaling above)
-    {safety: 0.3, mass_scaling: 10, inertial: 2.5e-4, damping: 0.7, skin: 0.5, grains: 1300, threads: 2, seed: 1}
+    {safety: 0.3, stiffness: 0, mass_scaling: 10, inertial: 2.5e-4, damping: 0.7, skin: 0.5, grains: 1300,
+     threads: 2, seed: 1}    # stiffness 0: the Rayleigh rule (its sweep: config/accuracy-timestep.yaml)
   sweeps:
     safety: [0.05, 0.1, 0.2, 0.3, 0.5, 0.7]
+    stiffness: []
     mass_scaling: [1, 3, 10, 30, 100]
     inertial: [1.0e-5, 3.0e-5, 1.0e-4, 2.5e-4, 1.0e-3, 3.0e-3, 1.0e-2]
     damping: [0.1, 0.3, 0.5, 0.7, 0.9]

@@ -42,6 +42,7 @@ accuracy_cost:             # two-point mini sweeps so CI runs the study's rules 
   defaults: {safety: 0.3, mass_scaling: 1, inertial: 1.0e-3, damping: 0.7, skin: 0.5, grains: 200, threads: 1, seed: 3}
   sweeps:                  # every knob named: this file is merged over config/paper.yaml
     safety: [0.15, 0.3]
+    stiffness: []
     mass_scaling: [1, 10]
     inertial: []
     damping: []

@@ -57,9 +57,11 @@ def test_paper_sweeps_expand_one_knob_at_a_time_with_shared_defaults():
         ids = [r for c, r in runs if c == case]
         assert ids.count("default") == 1 and len(ids) == len(set(ids))
         knobs_with_default = {p.knob for p in pts if p.case == case and p.run == "default"}
-        assert knobs_with_default == {k for k in accuracy_plan.KNOBS if k != "mass_scaling" or case != "clean"}
-    # the defaults appear in every sweep of a case (6 knobs for clean, 7 with hydrates)
-    assert len(runs) == len(pts) - (6 - 1) - (7 - 1)
+        swept = {k for k in accuracy_plan.KNOBS if sw.get(k)}
+        assert knobs_with_default == {k for k in swept if k != "mass_scaling" or case != "clean"}
+    # the defaults appear in every non-empty sweep of a case (one knob fewer for clean sand)
+    n = sum(1 for k in accuracy_plan.KNOBS if sw.get(k))
+    assert len(runs) == len(pts) - (n - 1 - 1) - (n - 1)
 
 
 def test_run_ids_round_trip_to_the_settings():
@@ -211,3 +213,24 @@ def test_the_first_size_pass_drops_only_the_largest_samples():
     assert len(runs) == 3 * len(PAPER["seeds"]) and not [r for _, r in runs if r.startswith("n5200")]
     assert first["reference"]["grains"] == 2600 and first["reference"]["safety"] == PAPER["reference"]["safety"]
     assert accuracy_plan.study_name(accuracy_plan.selected(first)) == "accuracy_size"
+
+
+TIMESTEP = merged(PAPER_ALL, yaml.safe_load((ROOT / "config/accuracy-timestep.yaml").read_text()))["accuracy_cost"]
+
+
+def test_the_time_step_study_sweeps_the_stiffness_rule_against_the_smallest_rayleigh_step():
+    assert accuracy_plan.validate(TIMESTEP) == []
+    sel = accuracy_plan.selected(TIMESTEP)
+    assert set(sel["cases"]) == {"clean", "hydrate"}
+    runs = {c: sorted(r for cc, r in accuracy_plan.runs(sel) if cc == c) for c in sel["cases"]}
+    assert [r for r in runs["hydrate"] if r.startswith("st")] == ["st0.7", "st1", "st1.4"]
+    assert "sf0.05" in runs["clean"] and "sf0.05" in runs["hydrate"] and "default" in runs["hydrate"]
+    assert accuracy_plan.reference(sel, "hydrate", "stiffness") == ("safety", 0.05)
+    s = accuracy_plan.parse_run_id("st1", accuracy_plan.case_defaults(sel, "hydrate"))
+    assert s["stiffness"] == 1.0 and s["safety"] == 0.3
+    r = subprocess.run(["snakemake", "-n", "-p", "--cores", "2", "--configfile", "config/paper.yaml",
+                        "config/accuracy-timestep.yaml", "--config", "preset=plan-test", "--", "accuracy_cost"],
+                       cwd=ROOT, capture_output=True, text=True)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "--set timestep.method=stiffness --set timestep.safety=1.0 " in r.stdout
+    assert r.stdout.count("timestep.method=stiffness") == 6  # three safeties, two cases

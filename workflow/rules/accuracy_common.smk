@@ -53,8 +53,9 @@ def ac_strain_rate(settings, scene):
 def ac_command_sets(w, input):
     s = ac_settings(w)
     variant = accuracy_plan.case_variant(AC["cases"][w.case])
-    sets = [f"timestep.safety={s['safety']}", f"effects.local_damping.coefficient={s['damping']}",
-            f"effects.neighbor_list.skin={s['skin']}"]
+    step = ([f"timestep.method=stiffness", f"timestep.safety={s['stiffness']}"] if s["stiffness"] > 0
+            else [f"timestep.safety={s['safety']}"])
+    sets = step + [f"effects.local_damping.coefficient={s['damping']}", f"effects.neighbor_list.skin={s['skin']}"]
     if variant != "clean":
         m = VARIANT.match(variant)
         delta = m.group("d") if m.group("d") is not None else f"$(cat {input.delta})"

@@ -10,6 +10,7 @@ definitions:
     additionalProperties: false
     properties:
       safety: {type: number, exclusiveMinimum: 0, maximum: 1}
+      stiffness: {type: number, minimum: 0, exclusiveMaximum: 2}
       mass_scaling: {type: number, minimum: 1}
       inertial: {type: number, exclusiveMinimum: 0}
       damping: {type: number, minimum: 0, exclusiveMaximum: 1}
@@ -24,6 +25,7 @@ definitions:
     additionalProperties: false
     properties:
       safety: {type: [number, string]}
+      stiffness: {type: [number, string]}
       mass_scaling: {type: [number, string]}
       inertial: {type: [number, string]}
       damping: {type: [number, string]}
@@ -35,6 +37,7 @@ definitions:
     additionalProperties: false
     properties:
       safety: {type: array, items: {type: number, exclusiveMinimum: 0, maximum: 1}}
+      stiffness: {type: array, items: {type: number, minimum: 0, exclusiveMaximum: 2}}
       mass_scaling: {type: array, items: {type: number, minimum: 1}}
       inertial: {type: array, items: {type: number, exclusiveMinimum: 0}}
       damping: {type: array, items: {type: number, minimum: 0, exclusiveMaximum: 1}}
@@ -126,7 +129,7 @@ properties:
       defaults:
         allOf:
           - {$ref: "#/definitions/ac_settings"}
-          - required: [safety, mass_scaling, inertial, damping, skin, grains, threads, seed]
+          - required: [safety, stiffness, mass_scaling, inertial, damping, skin, grains, threads, seed]
       sweeps: {$ref: "#/definitions/sweeps"}
       seeds: {type: array, items: {type: integer, minimum: 0}, minItems: 1}
       reference: {$ref: "#/definitions/reference"}

@@ -172,6 +172,7 @@ def markdown(agg, section, preset):
     study = accuracy_plan.study_name(section)
     knob_text = {
         "safety": "time-step safety factor (x Rayleigh time)",
+        "stiffness": "stiffness-based step's safety (x the contacts' estimate)",
         "mass_scaling": "hydrate mass scaling factor",
         "inertial": "inertial number I (sets the strain rate)",
         "damping": "local damping coefficient",

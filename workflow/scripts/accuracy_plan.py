@@ -2,6 +2,9 @@
 
 The `accuracy_cost` config section sweeps one knob at a time around `defaults`:
   safety        time-step safety factor on the Rayleigh time
+  stiffness     safety of the stiffness-based step (x the contact estimate); 0 = the
+                Rayleigh rule with `safety` (the default: a run with stiffness > 0 ignores
+                safety)
   mass_scaling  hydrate mass scaling factor (cases with hydrates only; 1 = off)
   inertial      inertial number I; the strain rate is I / (d_mean sqrt(rho / sigma3))
   damping       local damping coefficient
@@ -16,12 +19,12 @@ as a case of its own; its run ids are relative to its own defaults.
 import re
 from dataclasses import dataclass
 
-KNOBS = ("safety", "mass_scaling", "inertial", "damping", "skin", "grains", "threads")
+KNOBS = ("safety", "stiffness", "mass_scaling", "inertial", "damping", "skin", "grains", "threads")
 SETTINGS = KNOBS + ("seed",)
 # What each knob changes in the run's command line (documented in config/README.md).
 HYDRATE_ONLY = {"mass_scaling"}
 # Short tokens of run ids (letters only, so "I1e-05" splits into token and number).
-TOKEN = {"safety": "sf", "mass_scaling": "ms", "inertial": "I", "damping": "damp", "skin": "skin",
+TOKEN = {"safety": "sf", "stiffness": "st", "mass_scaling": "ms", "inertial": "I", "damping": "damp", "skin": "skin",
          "grains": "n", "threads": "t", "seed": "seed"}
 SETTING_OF = {t: k for k, t in TOKEN.items()}
 
@@ -67,7 +70,7 @@ def case_defaults(section, case):
     """The defaults of one case: the study's, with the case's own overrides."""
     spec = section["cases"][case]
     own = spec.get("defaults", {}) if isinstance(spec, dict) else {}
-    return dict(section["defaults"], **own)
+    return {"stiffness": 0.0, **section["defaults"], **own}  # stiffness 0: the Rayleigh rule
 
 
 def sweep_values(section, case, knob):

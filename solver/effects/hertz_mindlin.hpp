@@ -60,15 +60,4 @@ inline double tangential_energy_from_kn(const PairConstants& c, double ft2, doub
   return 0.5 * ft2 * c.e_star / (4.0 * c.g_star * kn);
 }
 
-// Convenience forms at an overlap (u <= 0: zero), for tests and estimates.
-inline double normal_force(double e_star, double r_star, double overlap) {
-  return overlap > 0 ? normal({e_star, 0, 0}, r_star, overlap).fn : 0.0;
-}
-inline double normal_stiffness(double e_star, double r_star, double overlap) {
-  return overlap > 0 ? normal({e_star, 0, 0}, r_star, overlap).kn : 0.0;
-}
-inline double tangential_stiffness(double g_star, double r_star, double overlap) {
-  return overlap > 0 ? tangential_stiffness({0, g_star, 0}, std::sqrt(r_star * overlap)) : 0.0;
-}
-
 }  // namespace hydem::hertz_mindlin

@@ -55,26 +55,29 @@ StiffnessTimes stiffness_times(const World& w) {
   });
 
   // Each particle sums its own slots in ascending order; min is exact in any grouping.
-  std::vector<Smallest> translational(p.size() / parallel::particle_unit + 1), rotational(translational.size());
-  parallel::for_particles(p.size(), [&](std::size_t b, std::size_t e) {
+  struct Both {
     Smallest tr, rot;
-    for (std::size_t k = b; k < e; ++k) {
-      double kn = 0, ktl2 = 0;
-      for (Index s = c.offset[k]; s < c.offset[k + 1]; ++s) {
-        const Index entry = c.incident[s];
-        const PairStiffness& ps = pair[entry & ~Pairs::j_side];
-        kn += ps.kn;
-        ktl2 += entry & Pairs::j_side ? ps.kt_lj2 : ps.kt_li2;
-      }
-      if (kn > 0) tr = smaller(tr, {std::sqrt(1.0 / (p.inv_mass[k] * kn)), k});
-      if (ktl2 > 0) rot = smaller(rot, {std::sqrt(1.0 / (p.inv_inertia[k] * ktl2)), k});
-    }
-    translational[b / parallel::particle_unit] = tr;
-    rotational[b / parallel::particle_unit] = rot;
-  });
-  Smallest tr, rot;
-  for (const auto& s : translational) tr = smaller(tr, s);
-  for (const auto& s : rotational) rot = smaller(rot, s);
+  };
+  const Both both = parallel::reduce_exact_over_particles(
+      p.size(), Both{},
+      [&](std::size_t b, std::size_t e) {
+        Both out;
+        for (std::size_t k = b; k < e; ++k) {
+          double kn = 0, ktl2 = 0;
+          for (Index s = c.offset[k]; s < c.offset[k + 1]; ++s) {
+            const Index entry = c.incident[s];
+            const PairStiffness& ps = pair[entry & ~Pairs::j_side];
+            kn += ps.kn;
+            ktl2 += entry & Pairs::j_side ? ps.kt_lj2 : ps.kt_li2;
+          }
+          if (kn > 0) out.tr = smaller(out.tr, {std::sqrt(1.0 / (p.inv_mass[k] * kn)), k});
+          if (ktl2 > 0) out.rot = smaller(out.rot, {std::sqrt(1.0 / (p.inv_inertia[k] * ktl2)), k});
+        }
+        return out;
+      },
+      [](const Both& a, const Both& b) { return Both{smaller(a.tr, b.tr), smaller(a.rot, b.rot)}; });
+  const Smallest& tr = both.tr;
+  const Smallest& rot = both.rot;
   return {tr.t, rot.t, tr.particle, rot.particle};
 }
 

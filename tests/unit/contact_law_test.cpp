@@ -41,8 +41,8 @@ TEST(ContactLaw, NormalForceStiffnessAndEnergyAreHertz) {
     EXPECT_NEAR(hertz_mindlin::tangential_energy_from_kn(c, 4e-6, n.kn) / hertz_mindlin::tangential_energy(4e-6, kt),
                 1.0, 1e-14);
   }
-  EXPECT_EQ(hertz_mindlin::normal_force(c.e_star, rs, -1e-9), 0.0);
-  EXPECT_EQ(hertz_mindlin::tangential_stiffness(c.g_star, rs, 0.0), 0.0);
+  EXPECT_EQ(hertz_mindlin::normal(c, rs, 0.0).fn, 0.0);
+  EXPECT_EQ(hertz_mindlin::tangential_stiffness(c, hertz_mindlin::normal(c, rs, 0.0).a), 0.0);
   EXPECT_DOUBLE_EQ(hertz_mindlin::lever(1e-4, 2e-6), 0.99e-4);
 }
 

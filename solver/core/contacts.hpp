@@ -6,24 +6,43 @@
 #pragma once
 #include <cstdint>
 
+#include "core/pair_history.hpp"
 #include "core/types.hpp"
 
 namespace hydem {
+
+enum class HistoryStorage { stored, zeros_if_absent, when_used };
+
+template <class T>
+struct PerPair;
+template <>
+struct PerPair<Vec3> {
+  using array = Vec3Array;
+  static Vec3 zero() { return Vec3::Zero(); }
+};
+template <>
+struct PerPair<Vec4> {
+  using array = Vec4Array;
+  static Vec4 zero() { return Vec4::Zero(); }
+};
+template <>
+struct PerPair<double> {
+  using array = std::vector<double>;
+  static double zero() { return 0.0; }
+};
 
 struct Pairs {
   // Identity, set at neighbor rebuild.
   std::vector<Index> i, j;
   std::vector<Vec3i> shift;
 
-  // History that must survive rebuilds and restarts.
-  Vec3Array ft;      // tangential force acting on i [N]
-  Vec3Array normal;  // contact normal (i -> j) at the last step; zero when not touching
+  // History that survives steps, rebuilds and restarts (core/pair_history.hpp).
+#define HYDEM_HISTORY_MEMBER(T, name, storage) PerPair<T>::array name;
+  HYDEM_PAIR_HISTORY(HYDEM_HISTORY_MEMBER)
+#undef HYDEM_HISTORY_MEMBER
 
   // Per-step results, written by the force kernel.
-  Vec3Array force;             // total force on i (on j: the negative) [N]
   Vec3Array branch;            // x_j + H n - x_i [m]; current only where fn > 0
-  std::vector<double> fn;      // normal force magnitude [N], 0 when not touching
-  std::vector<double> kn;      // normal tangent stiffness dF_n/du_n [N/m]
   std::vector<std::uint8_t> sliding;  // 1 when |F_t| was capped at mu F_n
   Vec3Array torque_i, torque_j;       // allocated only when rotation is declared
 
@@ -35,5 +54,43 @@ struct Pairs {
 
   std::size_t size() const { return i.size(); }
 };
+
+// Calls f(name, array, storage) for every history field of the pair store, in the
+// table's order.
+template <class PairsT, class F>
+void for_each_history(PairsT& c, F&& f) {
+#define HYDEM_HISTORY_VISIT(T, name, storage) f(#name, c.name, HistoryStorage::storage);
+  HYDEM_PAIR_HISTORY(HYDEM_HISTORY_VISIT)
+#undef HYDEM_HISTORY_VISIT
+}
+
+// Sizes the history of a store with m slots: the always-allocated fields and the
+// when_used fields that `like` has in use, new slots zero.
+inline void size_history(Pairs& c, std::size_t m, const Pairs& like) {
+#define HYDEM_HISTORY_SIZE(T, name, storage)                                              \
+  if (HistoryStorage::storage != HistoryStorage::when_used || !like.name.empty())            \
+    c.name.resize(m, PerPair<T>::zero());
+  HYDEM_PAIR_HISTORY(HYDEM_HISTORY_SIZE)
+#undef HYDEM_HISTORY_SIZE
+}
+
+// Copies slot a of `from` into slot q of `to` (sized by size_history), every field
+// `from` holds for all its slots.
+inline void carry_history(const Pairs& from, std::size_t a, Pairs& to, std::size_t q) {
+#define HYDEM_HISTORY_CARRY(T, name, storage) \
+  if (from.name.size() == from.size() && q < to.name.size()) to.name[q] = from.name[a];
+  HYDEM_PAIR_HISTORY(HYDEM_HISTORY_CARRY)
+#undef HYDEM_HISTORY_CARRY
+}
+
+// A pair that opens forgets its history: the contact kernel zeroes the always-allocated
+// fields at slot q. A when_used field is reset by its own effect, which sees the pair
+// open (fn = 0) and may book what its spring held (energy ledger).
+inline void forget_history(Pairs& c, std::size_t q) {
+#define HYDEM_HISTORY_FORGET(T, name, storage) \
+  if constexpr (HistoryStorage::storage != HistoryStorage::when_used) c.name[q] = PerPair<T>::zero();
+  HYDEM_PAIR_HISTORY(HYDEM_HISTORY_FORGET)
+#undef HYDEM_HISTORY_FORGET
+}
 
 }  // namespace hydem

@@ -6,10 +6,12 @@
 //  * W: per step, sum over touching pairs of force_i . (F - I) d, with F = H_new H_old^-1
 //    the step's affine map (the fluctuating part of the motion does work on the
 //    particles, which shows up in K);
-//  * E_el: Hertz 2/5 F_n delta plus the Mindlin spring |F_t|^2 / (2 k_t);
+//  * E_el: Hertz 2/5 F_n delta plus the Mindlin spring |F_t|^2 / (2 k_t), plus what the
+//    springs of other contact effects hold (rolling resistance: effect_elastic);
 //  * K: 1/2 m v(n-1/2).v(n+1/2) (and the spin analogue) with the inertial (scaled) mass:
 //    the leapfrog's own energy at whole steps;
-//  * D_f: per sliding contact (|F_t trial| - mu F_n) mu F_n / k_t;
+//  * D_f: per sliding contact (|F_t trial| - mu F_n) mu F_n / k_t, plus what other contact
+//    effects lose at their caps and in their viscous parts (booked per pair, like it);
 //  * D_d: the work of the local-damping force over the step's mid-step velocity;
 //  * clumps: K and D_d of a clump from its centre velocity and angular momentum (members
 //    are skipped), and W moves each branch with the affine map of the bodies' centres:
@@ -38,9 +40,11 @@ struct EnergyLedger {
   double elastic = 0, kinetic = 0, residual = 0;
   Mat3 H_prev = Mat3::Identity();
 
-  // Per-step scratch, sized only while active.
+  // Per-step scratch, sized only while active. The contact kernel writes the per-pair
+  // entries first; a contact effect that runs after it in the force phase adds its own.
   std::vector<double> friction_loss;  // per pair: energy lost to sliding this step [J]
-  std::vector<double> pair_spring_change;  // per pair: change of |F_t|^2/(2 k_t) not done by work [J]
+  std::vector<double> pair_spring_change;  // per pair: change of spring energy not done by work [J]
+  double effect_elastic = 0;  // elastic energy the other contact effects' springs hold this step [J]
   Vec3Array damping_force;            // per particle: local-damping force this step [N]
   Vec3Array damping_torque;           // per particle: local-damping torque this step [N m]
   Vec3Array clump_damping_force;      // per clump: damping force on the centre this step [N]

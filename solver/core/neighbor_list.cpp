@@ -212,11 +212,7 @@ void NeighborList::rebuild(Particles& p, const PeriodicCell& cell, Pairs& pairs,
     next.j.insert(next.j.end(), blk_j[b].begin(), blk_j[b].end());
     next.shift.insert(next.shift.end(), blk_shift[b].begin(), blk_shift[b].end());
   }
-  next.ft.assign(total, Vec3::Zero());
-  next.normal.assign(total, Vec3::Zero());
-  next.fn.assign(total, 0.0);
-  next.kn.assign(total, 0.0);
-  next.force.assign(total, Vec3::Zero());
+  size_history(next, total, pairs);
   {
     std::size_t a = 0;
     const std::size_t na = pairs.size();
@@ -224,13 +220,7 @@ void NeighborList::rebuild(Particles& p, const PeriodicCell& cell, Pairs& pairs,
       const auto key = [](Index x, Index y) { return (static_cast<std::uint64_t>(x) << 32) | y; };
       const std::uint64_t kq = key(next.i[q], next.j[q]);
       while (a < na && key(pairs.i[a], pairs.j[a]) < kq) ++a;
-      if (a < na && key(pairs.i[a], pairs.j[a]) == kq) {
-        next.ft[q] = pairs.ft[a];
-        next.normal[q] = pairs.normal[a];
-        next.fn[q] = pairs.fn[a];  // the kernel's "touched last step" marker
-        next.kn[q] = a < pairs.kn.size() ? pairs.kn[a] : 0.0;  // a loaded list may have no kn yet
-        next.force[q] = pairs.force[a];  // last forces: observables of a fresh list stay valid
-      }
+      if (a < na && key(pairs.i[a], pairs.j[a]) == kq) carry_history(pairs, a, next, q);
     }
   }
   // Branch vectors of the new list (observables may be read before the next force step).
@@ -251,12 +241,8 @@ void NeighborList::rebuild(Particles& p, const PeriodicCell& cell, Pairs& pairs,
 void NeighborList::finish_pairs(std::size_t n_particles, Pairs& pairs, bool with_torques) {
   // Arrays already filled (history, fn) keep their values; new ones start at zero.
   const std::size_t m = pairs.size();
-  pairs.ft.resize(m, Vec3::Zero());
-  pairs.normal.resize(m, Vec3::Zero());
-  pairs.fn.resize(m, 0.0);
-  pairs.force.resize(m, Vec3::Zero());
+  size_history(pairs, m, pairs);
   pairs.branch.resize(m, Vec3::Zero());
-  pairs.kn.resize(m, 0.0);
   pairs.sliding.resize(m, 0);
   if (with_torques) {
     pairs.torque_i.resize(m, Vec3::Zero());

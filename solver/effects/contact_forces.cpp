@@ -94,14 +94,8 @@ void kernel_run(World& w, const std::vector<hertz_mindlin::PairConstants>& table
           if (spring && c.kn[q] > 0)  // the opening contact drops its spring energy
             spring[q] = -hertz_mindlin::tangential_energy_from_kn(table[p.material[i] * n_mat + p.material[j]],
                                                                   c.ft[q].squaredNorm(), c.kn[q]);
-        c.force[q].setZero();
-        c.fn[q] = 0;
-        c.kn[q] = 0;
+        forget_history(c, q);
         c.sliding[q] = 0;
-        if constexpr (Friction) {
-          c.ft[q].setZero();
-          c.normal[q].setZero();
-        }
         if constexpr (Rotation) {
           c.torque_i[q].setZero();
           c.torque_j[q].setZero();

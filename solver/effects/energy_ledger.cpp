@@ -133,7 +133,7 @@ void EnergyAccounting::run(World& w) {
   const KD kd_clumps = clump_kinetic_and_damping(w);
   const KD kd{kd_particles.k + kd_clumps.k, kd_particles.d + kd_clumps.d};
 
-  const double elastic = contact_elastic_energy(w, table_);
+  const double elastic = contact_elastic_energy(w, table_) + L.effect_elastic;
   if (!L.started) {
     L.started = true;
     L.start_energy = elastic + kd.k;

@@ -52,6 +52,31 @@ std::vector<std::string> split_lines(const std::string& s) {
   return v;
 }
 
+// One per-pair history field as a dataset of n rows (N columns for an N-vector); a field
+// shorter than n (never filled yet) is written as zeros.
+template <int N>
+void write_per_pair(h5::File& f, const std::string& name, const std::vector<Eigen::Matrix<double, N, 1>>& v,
+                    std::size_t n) {
+  std::vector<double> flat(N * n, 0.0);
+  if (v.size() == n)
+    for (std::size_t q = 0; q < n; ++q)
+      for (int a = 0; a < N; ++a) flat[N * q + a] = v[q][a];
+  f.write(name, flat, N);
+}
+void write_per_pair(h5::File& f, const std::string& name, const std::vector<double>& v, std::size_t n) {
+  f.write(name, v.size() == n ? v : std::vector<double>(n, 0.0));
+}
+template <int N>
+void read_per_pair(h5::File& f, const std::string& name, std::vector<Eigen::Matrix<double, N, 1>>& v, std::size_t n) {
+  const std::vector<double> flat = f.read_f64(name, n, N);
+  v.resize(n);
+  for (std::size_t q = 0; q < n; ++q)
+    for (int a = 0; a < N; ++a) v[q][a] = flat[N * q + a];
+}
+void read_per_pair(h5::File& f, const std::string& name, std::vector<double>& v, std::size_t n) {
+  v = f.read_f64(name, n);
+}
+
 void check_finite(const std::vector<double>& v, const std::string& file, const std::string& name) {
   for (std::size_t k = 0; k < v.size(); ++k)
     if (!std::isfinite(v[k]))
@@ -93,14 +118,12 @@ void save_state(const std::string& path, const World& w, const StateData& meta) 
     f.write("/contacts/i", c.i);
     f.write("/contacts/j", c.j);
     f.write("/contacts/shift", shift, 3);
-    f.write("/contacts/ft", flatten(c.ft), 3);
-    f.write("/contacts/normal", flatten(c.normal), 3);
-    f.write("/contacts/fn", c.fn);  // > 0: touching at save (the kernel relies on it)
-    // Last normal stiffness (the energy ledger's spring booking needs it); zeros for a
-    // list no force step has seen yet.
-    f.write("/contacts/kn", c.kn.size() == c.size() ? c.kn : std::vector<double>(c.size(), 0.0));
-    // Derived (not needed to resume; convenient for analysis).
-    f.write("/contacts/force", flatten(c.force), 3);
+    // The per-pair history (core/pair_history.hpp), each field under its own name; an
+    // always-allocated field no force step has filled yet is stored as zeros.
+    for_each_history(c, [&](const char* name, const auto& v, HistoryStorage storage) {
+      if (storage == HistoryStorage::when_used && v.size() != c.size()) return;
+      write_per_pair(f, std::string("/contacts/") + name, v, c.size());
+    });
 
     f.group("/neighbor");
     f.attr("/neighbor", "built", static_cast<std::int64_t>(w.neighbors.built ? 1 : 0));
@@ -249,13 +272,15 @@ StateData load_state(const std::string& path, World& w, const std::vector<std::s
     if (c.i[q] >= n || c.j[q] >= n || c.i[q] >= c.j[q])
       throw Error(ExitCode::bad_input, path + ": /contacts row " + std::to_string(q) + " has invalid particle ids");
   }
-  c.ft = unflatten(f.read_f64("/contacts/ft", m, 3));
-  c.normal = unflatten(f.read_f64("/contacts/normal", m, 3));
-  c.fn = f.read_f64("/contacts/fn", m);
-  if (f.exists("/contacts/kn")) c.kn = f.read_f64("/contacts/kn", m);  // absent in older files: zeros
-  // Last step's forces and branch vectors, so observables of a loaded state are those
-  // of the saved step (the kernel recomputes both before they are used for motion).
-  c.force = unflatten(f.read_f64("/contacts/force", m, 3));
+  for_each_history(c, [&](const char* name, auto& v, HistoryStorage storage) {
+    const std::string dataset = std::string("/contacts/") + name;
+    if (storage == HistoryStorage::stored || f.exists(dataset))
+      read_per_pair(f, dataset, v, m);
+    else
+      v.clear();  // sized below (zeros_if_absent) or left to its effect (when_used)
+  });
+  // Branch vectors, so observables of a loaded state are those of the saved step (the
+  // kernel recomputes them, and the forces, before they are used for motion).
   c.branch.resize(m);
   for (std::size_t q = 0; q < m; ++q)
     c.branch[q] = p.x[c.j[q]] + w.cell.H * c.shift[q].cast<double>() - p.x[c.i[q]];

@@ -300,16 +300,17 @@ std::size_t remove_pore_filling(World& w, StateData& meta, double delta) {
   filter(p.material), filter(p.group), filter(p.omega), filter(p.torque), filter(p.inv_inertia);
   filter(w.clump_of), filter(w.body_offset);  // only hydrates (never clump members) are removed
   Pairs& c = w.pairs;
+  std::vector<std::size_t> kept_pairs;
+  for (std::size_t q = 0; q < c.size(); ++q)
+    if (!drop[c.i[q]] && !drop[c.j[q]]) kept_pairs.push_back(q);
   Pairs next;
-  for (std::size_t q = 0; q < c.size(); ++q) {
-    if (drop[c.i[q]] || drop[c.j[q]]) continue;
+  for (std::size_t q : kept_pairs) {
     next.i.push_back(map[c.i[q]]);
     next.j.push_back(map[c.j[q]]);
     next.shift.push_back(c.shift[q]);
-    next.ft.push_back(c.ft[q]);
-    next.normal.push_back(c.normal[q]);
-    next.fn.push_back(c.fn[q]);
   }
+  size_history(next, kept_pairs.size(), c);
+  for (std::size_t k = 0; k < kept_pairs.size(); ++k) carry_history(c, kept_pairs[k], next, k);
   c = std::move(next);
   NeighborList::finish_pairs(keep.size(), c, p.has_rotation());
   std::vector<HydrateRecord> kept;

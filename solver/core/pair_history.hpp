@@ -20,4 +20,5 @@
   X(Vec3, normal, stored)          /* contact normal (i -> j) at the last step; 0 when apart */ \
   X(double, fn, stored)            /* normal force [N]; > 0 marks a pair that touched last step */ \
   X(double, kn, zeros_if_absent)   /* last normal stiffness [N/m], for the spring's energy */  \
-  X(Vec3, force, stored)           /* last total force on i [N]: observables of a loaded state */
+  X(Vec3, force, stored)           /* last total force on i [N]: observables of a loaded state */ \
+  X(Vec4, rolling_spring, when_used) /* rolling_resistance: moment on i [N m], its stiffness [N m] */

@@ -10,6 +10,7 @@
 #include "effects/energy_ledger.hpp"
 #include "effects/local_damping.hpp"
 #include "effects/neighbor_list.hpp"
+#include "effects/rolling_resistance.hpp"
 #include "effects/rotation.hpp"
 #include "effects/rotation_lock.hpp"
 #include "effects/servo_control.hpp"
@@ -50,6 +51,23 @@ std::unique_ptr<Stage> make_servo(Params& p, World&) {
   return std::make_unique<ServoControl>(s);
 }
 
+std::unique_ptr<Stage> make_rolling_resistance(Params& p, World& w) {
+  // Every material's coefficient, so that no contact's is left to a silent default.
+  RollingSettings s;
+  Params mu = p.child("coefficient");
+  for (const auto& key : mu.keys())
+    if (w.table.material_index(key) < 0) throw input_error(p.file(), mu.key_path(key), "not a material of this scene");
+  for (const auto& m : w.table.materials) {
+    if (!mu.has(m.name))
+      throw input_error(p.file(), mu.key_path(m.name), "give the rolling friction coefficient of every material (allowed: [0, 1])");
+    s.coefficient.push_back(mu.number(m.name, 0, 0, 1));
+  }
+  mu.finish();
+  s.damping_ratio = p.number("damping_ratio", 0, 0, 1);
+  s.shear_stiffness = p.text("stiffness", "normal", {"normal", "shear"}) == "shear";
+  return std::make_unique<RollingResistance>(s);
+}
+
 std::unique_ptr<Stage> make_cell_deformation(Params& p, World&) {
   const auto m = p.matrix("velocity_gradient", 3, 3);
   Mat3 L = Mat3::Zero();
@@ -76,6 +94,11 @@ const std::vector<EffectRow>& effect_table() {
          w.spring_rotates = p.text("spring_frame", "rotate", {"rotate", "project"}) == "rotate";
          return std::unique_ptr<Stage>();
        }},
+      {"rolling_resistance", "force", {"coulomb_friction", "rotation"}, "per-pair rolling spring (moment, stiffness)",
+       "EPSD rolling spring, moment capped at mu_r R* F_n (mu_r: the smaller of the two materials'): coefficient "
+       "{material: mu_r} for every material; stiffness: normal (k_r = 2.25 k_n mu_r^2 R*^2, default) or shear "
+       "(k_t R*^2); damping_ratio of the optional viscous part (default 0)",
+       make_rolling_resistance},
       {"mass_scaling", "setup", {"translation"}, "nothing (scales inverse inertial mass per material)",
        "inertial mass x factor per material, e.g. {hydrate: 100}; reported, never silent", make_mass_scaling},
       {"local_damping", "post_force", {"translation"}, "nothing",

@@ -51,6 +51,23 @@ def test_ledger_closes_within_one_percent_over_a_hydrate_triaxial(tmp_path, seed
     assert rel < 0.01
 
 
+def test_ledger_books_rolling_resistance_and_still_closes_within_one_percent(tmp_path, seeded):
+    """The rolling springs' energy, their changes without work and their losses at the cap
+    (effect rolling_resistance, mu_r = 0.1 on every contact) enter the same books."""
+    _, plain = hydrate_triaxial(tmp_path, seeded, "plain")
+    out, csv = tmp_path / "rolling.h5", tmp_path / "rolling.csv"
+    hydem(*hydrate_args(seeded, out, csv), "--set", "effects.rolling_resistance={coefficient: {sand: 0.1, hydrate: 0.1}}")
+    s, p = pd.read_csv(csv), pd.read_csv(plain)
+    later = s[s["eps_a"] >= 0.001]
+    W = later["boundary_work"]
+    rel = (later["ledger_residual"].abs() / W).max()
+    print(f"hydrate triaxial with rolling resistance: max |residual| / W = {rel:.3g}; q at 1 %: "
+          f"{s['q'].iloc[-1] / 1e6:.3f} MPa against {p['q'].iloc[-1] / 1e6:.3f} without")
+    assert rel < 0.01
+    assert s["q"].iloc[-1] > p["q"].iloc[-1]  # the rolling springs stiffen the sample
+    assert s["friction_dissipation"].iloc[-1] != p["friction_dissipation"].iloc[-1]
+
+
 def test_ledger_closes_to_1e6_in_an_undamped_frictionless_elastic_box(tmp_path):
     if not Path(SAMPLE).is_file():
         pytest.skip("no sample")

@@ -1,0 +1,120 @@
+#include "effects/rolling_resistance.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/parallel.hpp"
+#include "core/world.hpp"
+#include "effects/contact_forces.hpp"
+#include "effects/coulomb_friction.hpp"
+
+namespace hydem {
+namespace {
+
+// Energy of a stored rolling spring: |M|^2 / (2 k_r), the stiffness it was stored with in w.
+inline double spring_energy(const Vec4& s) { return s[3] > 0 ? 0.5 * s.head<3>().squaredNorm() / s[3] : 0.0; }
+
+}  // namespace
+
+void RollingResistance::setup(World& w) {
+  table_ = ContactForces::pair_table(w);
+  const std::size_t n_mat = w.table.materials.size();
+  mu_r_.assign(n_mat * n_mat, 0.0);
+  for (std::size_t a = 0; a < n_mat; ++a)
+    for (std::size_t b = 0; b < n_mat; ++b) mu_r_[a * n_mat + b] = std::min(s_.coefficient[a], s_.coefficient[b]);
+}
+
+void RollingResistance::prepare(World& w) {
+  Pairs& c = w.pairs;
+  const Particles& p = w.particles;
+  const std::size_t m = c.size();
+  // Sized here, not in setup: setup runs before the first neighbor build. Once sized,
+  // the rebuilds carry it (a when_used history field).
+  if (c.rolling_spring.size() != m) c.rolling_spring.assign(m, Vec4::Zero());
+  moment_.resize(m);
+  const std::size_t n_mat = w.table.materials.size();
+  const double dt = w.dt;
+  const double eta = s_.damping_ratio;
+  EnergyLedger& L = w.ledger;
+  double* const loss = L.active && L.friction_loss.size() == m ? L.friction_loss.data() : nullptr;
+  double* const change = L.active && L.pair_spring_change.size() == m ? L.pair_spring_change.data() : nullptr;
+  parallel::for_range(m, parallel::pair_grain, [&](std::size_t b, std::size_t e) {
+    for (std::size_t q = b; q < e; ++q) {
+      Vec4& s = c.rolling_spring[q];
+      const Index i = c.i[q], j = c.j[q];
+      const double mu_r = mu_r_[p.material[i] * n_mat + p.material[j]];
+      if (!(c.fn[q] > 0) || mu_r == 0) {  // apart, or no rolling resistance between these materials
+        if (s[3] > 0) {  // the spring of a contact that opened goes, without work
+          if (change) change[q] -= spring_energy(s);
+          s.setZero();
+        }
+        moment_[q].setZero();
+        continue;
+      }
+      const Vec3& n = c.normal[q];  // this step's, written by the contact kernel
+      const double ri = p.radius[i], rj = p.radius[j];
+      const double r_star = hertz_mindlin::effective_radius(ri, rj);
+      const double overlap = ri + rj - c.branch[q].norm();
+      const double k = s_.shear_stiffness ? hertz_mindlin::tangential_stiffness(
+                                                  table_[p.material[i] * n_mat + p.material[j]],
+                                                  std::sqrt(r_star * std::max(0.0, overlap)))
+                                            : 2.25 * mu_r * mu_r * c.kn[q];  // k_n: the kernel's, this step
+      const double kr = k * r_star * r_star;
+      const Vec3 w_rel = p.omega[i] - p.omega[j];
+      const Vec3 w_roll = w_rel - w_rel.dot(n) * n;
+      Vec3 moment = coulomb_friction::carry_projected(s.head<3>(), n);
+      if (change) change[q] += 0.5 * moment.squaredNorm() / kr - spring_energy(s);
+      moment -= (kr * dt) * w_roll;
+      const double cap = mu_r * r_star * c.fn[q];
+      const double m2 = moment.squaredNorm();
+      double lost = 0;
+      const bool capped = m2 > cap * cap;
+      if (capped) {
+        const double magnitude = std::sqrt(m2);
+        lost = (magnitude - cap) * cap / kr;
+        moment *= cap / magnitude;
+      }
+      s.head<3>() = moment;
+      s[3] = kr;
+      Vec3 total = moment;
+      if (eta > 0 && !capped) {  // the viscous part, while the spring holds
+        const double Ii = 1.0 / p.inv_inertia[i] + ri * ri / p.inv_mass[i];
+        const double Ij = 1.0 / p.inv_inertia[j] + rj * rj / p.inv_mass[j];
+        const double c_r = 2.0 * eta * std::sqrt(kr * Ii * Ij / (Ii + Ij));
+        total -= c_r * w_roll;
+        lost += c_r * w_roll.squaredNorm() * dt;
+      }
+      if (loss) loss[q] += lost;
+      moment_[q] = total;
+    }
+  });
+  if (L.active)
+    L.effect_elastic = parallel::reduce(
+        m, 0.0,
+        [&](std::size_t b, std::size_t e) {
+          double sum = 0;
+          for (std::size_t q = b; q < e; ++q) sum += spring_energy(c.rolling_spring[q]);
+          return sum;
+        },
+        [](double a, double b) { return a + b; });
+}
+
+void RollingResistance::run_particles(World& w, std::size_t b, std::size_t e) {
+  Particles& p = w.particles;
+  const Pairs& c = w.pairs;
+  for (std::size_t k = b; k < e; ++k) {
+    Vec3 t = Vec3::Zero();
+    for (Index s = c.offset[k]; s < c.offset[k + 1]; ++s) {
+      const Index entry = c.incident[s];
+      const Index q = entry & ~Pairs::j_side;
+      if (!(c.fn[q] > 0)) continue;
+      if (entry & Pairs::j_side)
+        t -= moment_[q];
+      else
+        t += moment_[q];
+    }
+    p.torque[k] += t;
+  }
+}
+
+}  // namespace hydem

@@ -11,7 +11,7 @@
 namespace hydem {
 namespace {
 
-// One pair's stiffnesses at the current positions: k_n, and k_t l^2 for each side.
+// One pair's stiffnesses at the current positions: k_n, and k_t l^2 (+ k_r) for each side.
 struct PairStiffness {
   double kn = 0, kt_li2 = 0, kt_lj2 = 0;
 };
@@ -33,6 +33,9 @@ StiffnessTimes stiffness_times(const World& w) {
   const std::size_t n_mat = w.table.materials.size();
   const std::vector<hertz_mindlin::PairConstants> table = ContactForces::pair_table(w);
   const bool spin = w.friction && w.rotation && p.has_rotation();
+  // Rolling springs (rolling_resistance) stiffen both spheres' spin by the k_r they were
+  // last stored with.
+  const bool rolling = spin && c.rolling_spring.size() == c.size();
 
   std::vector<PairStiffness> pair(c.size());
   const Mat3 H = w.cell.H;
@@ -50,7 +53,8 @@ StiffnessTimes stiffness_times(const World& w) {
       const hertz_mindlin::Normal hz = hertz_mindlin::normal(pc, hertz_mindlin::effective_radius(ri, rj), overlap);
       const double kt = spin ? hertz_mindlin::tangential_stiffness(pc, hz.a) : 0.0;
       const double li = hertz_mindlin::lever(ri, overlap), lj = hertz_mindlin::lever(rj, overlap);
-      pair[q] = {hz.kn, kt * li * li, kt * lj * lj};
+      const double kr = rolling ? c.rolling_spring[q][3] : 0.0;
+      pair[q] = {hz.kn, kt * li * li + kr, kt * lj * lj + kr};
     }
   });
 

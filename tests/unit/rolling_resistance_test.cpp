@@ -10,6 +10,7 @@
 
 #include "core/parallel.hpp"
 #include "effects/contact_forces.hpp"
+#include "effects/stiffness_time_step.hpp"
 #include "support/random_gas.hpp"
 
 namespace hydem {
@@ -87,6 +88,23 @@ TEST_P(RollingStiffness, ElasticSpringHasTheDeclaredStiffness) {
 
 INSTANTIATE_TEST_SUITE_P(RollingResistance, RollingStiffness, ::testing::Values(false, true),
                          [](const auto& info) { return info.param ? "Shear" : "Normal"; });
+
+TEST(RollingResistance, TheStiffnessTimeStepCountsTheRollingSpring) {
+  // One contact: the rotational estimate is sqrt(I / (k_t l^2 + k_r)), with the k_r the
+  // spring was stored with (shear stiffness, the larger, so that the change is clear).
+  Simulation s = touching_pair(rolling(0.1, 0.1, 0, "shear"));
+  Simulation none = touching_pair(rolling(0.0, 0.0));
+  Stage& stage = *s.pipeline.find("rolling_resistance");
+  Stage& no_stage = *none.pipeline.find("rolling_resistance");
+  force_step(s, stage, Vec3(0, 0, 1e-3), Vec3::Zero());
+  force_step(none, no_stage, Vec3(0, 0, 1e-3), Vec3::Zero());
+  const double kr = rolling_stiffness(s.world, 0, 0.1, true);
+  const double I = 1.0 / s.world.particles.inv_inertia[0];
+  const double without = stiffness_times(none.world).rotational;
+  const double ktl2 = I / (without * without);
+  EXPECT_NEAR(stiffness_times(s.world).rotational / std::sqrt(I / (ktl2 + kr)), 1.0, 1e-12);
+  EXPECT_LT(stiffness_times(s.world).rotational, without);
+}
 
 TEST(RollingResistance, TwistIsNotRolling) {
   Simulation s = touching_pair(rolling(0.1, 0.1));

@@ -5,3 +5,7 @@ if(benchmark_FOUND)
   add_executable(parallel_region_bench parallel_region_bench.cpp)
   target_link_libraries(parallel_region_bench PRIVATE solver benchmark::benchmark)
 endif()
+# The cross-core cache-line hand-off probe the bench scripts print next to `hydem bench`.
+find_package(Threads REQUIRED)
+add_executable(core_handoff core_handoff.cpp)
+target_link_libraries(core_handoff PRIVATE Threads::Threads)

@@ -61,7 +61,8 @@ lig_contacts() {  # log -> mean contacts over the last run's thermo lines (conta
 }
 hyd_rate() { bench_field "$1" "$2" 2; }      # log threads -> particle-steps/s of scene (a)
 hyd_contacts() { bench_field "$1" "$2" 4; }  # log threads -> its mean contacts
-handoff() { bench_handoff "$1" before; }
+PROBE=$(dirname "$HYDEM")/bench/core_handoff  # the cross-core hand-off before each sequential bench
+[ -x "$PROBE" ] || { echo "liggghts_side_by_side: $PROBE not built (bash tools/build.sh)" >&2; exit 1; }
 
 deck "$STEPS" "$tmp/seq"
 LSTEPS=$STEPS
@@ -78,13 +79,14 @@ for r in $(seq 1 "$ROUNDS"); do
   LSTEPS=$(awk -v s="$STEPS" -v l="$l1" -v h="$h1" 'BEGIN { printf "%d\n", s * l / h }')
   (cd "$tmp/seq" && liggghts -in in.bench > lig1.log 2>&1)
   (cd "$tmp/seq" && mpirun --allow-run-as-root -np 2 --bind-to core liggghts -in in.bench > lig2.log 2>&1)
+  "$PROBE" > "$tmp/handoff.txt"
   "$HYDEM" bench --scene "$SCENE" --skip-seeded --hydrates 0 --steps "$STEPS" --threads 1,2 > "$tmp/hyd_seq.txt"
   s1=$(lig_rate "$tmp/seq/lig1.log"); s2=$(lig_rate "$tmp/seq/lig2.log")
   t1=$(hyd_rate "$tmp/hyd_seq.txt" 1); t2=$(hyd_rate "$tmp/hyd_seq.txt" 2)
   [ -n "$lc" ] && [ -n "$hc" ] || { echo "liggghts_side_by_side: no contact count in the logs" >&2; exit 1; }
-  echo "$r $cl/$ch $l1 $h1 $s1 $s2 $t1 $t2 $(handoff "$tmp/hyd_seq.txt") $lc $hc" >> "$tmp/rows"
+  echo "$r $cl/$ch $l1 $h1 $s1 $s2 $t1 $t2 $(bench_handoff "$tmp/handoff.txt") $lc $hc" >> "$tmp/rows"
   awk -v r="$r" -v c="L$cl/h$ch" -v l1="$l1" -v h1="$h1" -v s1="$s1" -v s2="$s2" -v t1="$t1" -v t2="$t2" \
-    -v lc="$lc" -v hc="$hc" -v ho="$(handoff "$tmp/hyd_seq.txt")" 'BEGIN {
+    -v lc="$lc" -v hc="$hc" -v ho="$(bench_handoff "$tmp/handoff.txt")" 'BEGIN {
     printf "%5d  %5s  %7.4g [%4d]  %6.4g [%4d]  %14.3f  %11.3f | %12s  %7.4g  %8.4g  %10.2f  %6.4g  %6.4g  %10.2f\n",
       r, c, l1, lc, h1, hc, h1 / l1, (h1 * hc) / (l1 * lc), ho, s1, s2, s2 / s1, t1, t2, t2 / t1 }'
 done

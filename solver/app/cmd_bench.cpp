@@ -15,7 +15,6 @@
 
 #include "app/commands.hpp"
 #include "app/data_paths.hpp"
-#include "app/core_handoff.hpp"
 #include "core/error.hpp"
 #include "core/format.hpp"
 #include "core/parallel.hpp"
@@ -107,18 +106,6 @@ BenchResult measure(const World& start, const Scene& scene, int threads, std::ui
   r.skin = sim.world.neighbors.skin;
   r.rebuilds = sim.world.neighbors.stats.builds - builds0;
   return r;
-}
-
-// The 2-thread speed-up of a small scene follows this latency, which a VM can change
-// between runs: it is measured and printed next to the scenes it explains.
-void print_core_handoff(const char* when) {
-  const HandoffLatency h = measure_core_handoff();
-  if (!h.measured) {
-    std::printf("cross-core line hand-off %s: not measured (fewer than two CPUs allowed)\n", when);
-    return;
-  }
-  std::printf("cross-core line hand-off %s (CPUs %d and %d): %.0f ns median, %.0f-%.0f ns over rounds\n", when,
-              h.cpu_a, h.cpu_b, h.median_ns, h.min_ns, h.max_ns);
 }
 
 }  // namespace
@@ -215,7 +202,6 @@ std::function<int()> register_bench(CLI::App& app) {
                 skip_seeded ? "" : ", seeded samples ", skip_seeded ? "" : seeded_scene_path.c_str());
     for (const auto& o : overrides) std::printf("scene override: %s\n", o.c_str());
     std::vector<std::pair<std::string, double>> per_core_rate;  // case tag, particle-steps/s per thread
-    print_core_handoff("before the scenes");
     for (const auto& [label, world, case_scene] : cases) {
       std::printf("\n%s: %zu particles\n", label.c_str(), world.particles.size());
       std::printf("%8s %14s %14s %10s %12s %10s %s\n", "threads", "particle-st/s", "contacts/s", "contacts",
@@ -292,7 +278,6 @@ std::function<int()> register_bench(CLI::App& app) {
       std::printf("peak memory so far: %.1f MiB\n", peak_rss_kib() / 1024.0);
       if (!identical) return static_cast<int>(ExitCode::runtime);
     }
-    print_core_handoff("after the scenes");
     // Cost per particle-step of each scene against the bare packing (a), at the first thread count.
     const auto a_rate = std::find_if(per_core_rate.begin(), per_core_rate.end(), [](const auto& c) { return c.first == "(a)"; });
     if (a_rate != per_core_rate.end()) {

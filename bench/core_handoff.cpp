@@ -1,16 +1,29 @@
-#include "app/core_handoff.hpp"
-
+// How long one core takes to see a cache line the other core has just written: two
+// threads pinned to the first two allowed CPUs pass a counter back and forth. On a VM the
+// two virtual CPUs can sit on physical cores that share a cache or not, and that can change
+// from hour to hour; a 2-thread speed-up follows it, because every step hands particle and
+// pair data between the cores (bench/log.md). A machine probe, not part of the product:
+// the bench scripts run it next to `hydem bench`.
+//   build/bench/core_handoff [rounds] [round trips per round]
 #include <pthread.h>
 #include <sched.h>
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <thread>
 #include <vector>
 
-namespace hydem::app {
 namespace {
+
+struct HandoffLatency {
+  bool measured = false;  // false when fewer than two CPUs are allowed
+  int cpu_a = -1, cpu_b = -1;
+  double median_ns = 0;   // one-way hand-off: half a round trip, median over rounds
+  double min_ns = 0, max_ns = 0;
+};
 
 bool pin_to(int cpu) {
   cpu_set_t set;
@@ -60,8 +73,6 @@ double one_round_ns(int cpu_b, long round_trips, double limit) {
   return 1e9 * s / (2.0 * static_cast<double>(done));  // done >= 1: the loop ran once
 }
 
-}  // namespace
-
 HandoffLatency measure_core_handoff(int rounds, int round_trips) {
   HandoffLatency out;
   cpu_set_t allowed;
@@ -88,4 +99,21 @@ HandoffLatency measure_core_handoff(int rounds, int round_trips) {
   return out;
 }
 
-}  // namespace hydem::app
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int rounds = argc > 1 ? std::atoi(argv[1]) : 9;
+  const int round_trips = argc > 2 ? std::atoi(argv[2]) : 20000;
+  if (rounds < 1 || round_trips < 1) {
+    std::fprintf(stderr, "core_handoff: rounds and round trips must be positive integers\n");
+    return 2;
+  }
+  const HandoffLatency h = measure_core_handoff(rounds, round_trips);
+  if (!h.measured) {
+    std::printf("cross-core line hand-off: not measured (fewer than two CPUs allowed)\n");
+    return 0;
+  }
+  std::printf("cross-core line hand-off (CPUs %d and %d): %.0f ns median, %.0f-%.0f ns over rounds\n", h.cpu_a,
+              h.cpu_b, h.median_ns, h.min_ns, h.max_ns);
+  return 0;
+}

@@ -65,6 +65,16 @@ figures:
     {density: loose, stress_mpa: 1, k: 0.15, delta: 0.75}
   fig12:                   # Rowe plots of the Fig. 10 hydrate runs (50 % and 0 % pore filling)
     {density: clumped, stress_mpa: 1, participation: 0.5}
+rolling_study:             # `snakemake --cores 2 rolling_study` (docs/rolling-resistance.md); not in `all`
+  sample: loose_1MPa       # the accuracy-rate study's hydrate case (docs/accuracy-rate.md)
+  variant: k0.2_d0.63
+  end_strain: 0.05         # past every peak of that study
+  record_every: 0.001
+  checkpoint_every: 0.01
+  inertial: [2.5e-4, 1.0e-4, 3.0e-5]
+  rolling_friction: [0, 0.05, 0.1]   # mu_r of both materials; 0 = not declared (the paper's model)
+  damping: [0.2, 0.7]
+  lock: true               # the rotation lock of Fig. 11 at every rate and damping, beside them
 accuracy_cost:             # `snakemake --cores 2 accuracy_cost` (docs/accuracy-cost.md); not in `all`
   sample: loose_1MPa       # loose sand at 1 MPa, the sample of Figs. 5-8
   end_strain: 0.05         # the metrics need q up to 5 %; the paper's 15 % would triple every cost

@@ -30,6 +30,16 @@ figures:
     {density: loose, stress_mpa: 1, k: 0.2, delta: 0.75}
   fig12:                   # Rowe plots of the Fig. 10 hydrate runs (50 % and 0 % pore filling)
     {density: clumped, stress_mpa: 1, participation: 0.5}
+rolling_study:             # the study's rules end to end at smoke scale (two rates, one mu_r)
+  sample: loose_1MPa
+  variant: k0.2_d0.63
+  end_strain: 0.006
+  record_every: 0.001
+  checkpoint_every: 0.003
+  inertial: [3.0e-3, 1.0e-3]
+  rolling_friction: [0, 0.1]
+  damping: [0.2, 0.7]
+  lock: true
 accuracy_cost:             # two-point mini sweeps so CI runs the study's rules end to end
   sample: loose_1MPa
   end_strain: 0.006

@@ -43,6 +43,7 @@ endfunction()
 add_workflow_pytest(plan test_workflow_plan.py 600)
 add_workflow_pytest(paper_analyses test_paper_analyses.py 300)
 add_workflow_pytest(accuracy_cost test_accuracy_cost.py 600)
+add_workflow_pytest(rolling_study test_rolling_study.py 300)
 add_workflow_pytest(smoke_end_to_end test_smoke_workflow.py 1500 RUN_SERIAL TRUE)
 
 # Table-driven bad-input sweep (issue 8): pytest over the hydem binary.

@@ -41,14 +41,17 @@ void RollingResistance::prepare(World& w) {
   parallel::for_range(m, parallel::pair_grain, [&](std::size_t b, std::size_t e) {
     for (std::size_t q = b; q < e; ++q) {
       Vec4& s = c.rolling_spring[q];
+      // Apart pairs (most listed pairs in hydrate scenes) read only fn and the spring; the
+      // gather reads moment_ only where fn > 0.
+      const bool touching = c.fn[q] > 0;
       const Index i = c.i[q], j = c.j[q];
-      const double mu_r = mu_r_[p.material[i] * n_mat + p.material[j]];
-      if (!(c.fn[q] > 0) || mu_r == 0) {  // apart, or no rolling resistance between these materials
+      const double mu_r = touching ? mu_r_[p.material[i] * n_mat + p.material[j]] : 0.0;
+      if (mu_r == 0) {  // apart, or no rolling resistance between these materials
         if (s[3] > 0) {  // the spring of a contact that opened goes, without work
           if (change) change[q] -= spring_energy(s);
           s.setZero();
         }
-        moment_[q].setZero();
+        if (touching) moment_[q].setZero();
         continue;
       }
       const Vec3& n = c.normal[q];  // this step's, written by the contact kernel

@@ -2,8 +2,6 @@
 # config, its results folder, and the settings of each run.
 import sys
 
-import yaml
-
 sys.path.insert(0, os.path.join(workflow.basedir, "scripts"))
 import accuracy_plan  # noqa: E402
 
@@ -43,11 +41,7 @@ def ac_inputs(w):
 
 
 def ac_strain_rate(settings, scene):
-    """I = rate d_mean sqrt(rho / sigma3) with d_mean of the configured distribution."""
-    rho = yaml.safe_load(open(scene))["materials"]["sand"]["density"]
-    d_mean = 0.5 * (config["sand"]["d_min"] + config["sand"]["d_max"])
-    sigma3 = sample_params(AC["sample"])[1]
-    return settings["inertial"] / (d_mean * (rho / sigma3) ** 0.5)
+    return strain_rate_for(settings["inertial"], AC["sample"], scene)
 
 
 def ac_command_sets(w, input):

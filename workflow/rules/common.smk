@@ -116,6 +116,16 @@ def sample_params(sample):
     return config["densities"][density], float(stress[:-3]) * 1e6
 
 
+def strain_rate_for(inertial, sample, scene):
+    """The axial strain rate of an inertial number I = rate d_mean sqrt(rho / sigma3), with
+    d_mean of the configured size distribution and rho the scene's sand density."""
+    import yaml
+
+    rho = yaml.safe_load(open(scene))["materials"]["sand"]["density"]
+    d_mean = 0.5 * (config["sand"]["d_min"] + config["sand"]["d_max"])
+    return inertial / (d_mean * (rho / sample_params(sample)[1]) ** 0.5)
+
+
 # ---- triaxial runs: inputs and command settings of a (sample, variant)
 # clean | k<K>_d<DELTA>[_lock] | k<K>_p<P>[_pf0][_lock]; _lock: hydrates translate only
 VARIANT = re.compile(r"^(clean|k(?P<k>[0-9.]+)_(d(?P<d>[0-9.]+)|p(?P<p>[0-9.]+)(?P<pf0>_pf0)?)(?P<lock>_lock)?)$")

@@ -133,6 +133,20 @@ properties:
       sweeps: {$ref: "#/definitions/sweeps"}
       seeds: {type: array, items: {type: integer, minimum: 0}, minItems: 1}
       reference: {$ref: "#/definitions/reference"}
+  rolling_study:            # workflow/rules/rolling_study.smk (docs/rolling-resistance.md)
+    type: object
+    additionalProperties: false
+    required: [sample, variant, end_strain, record_every, checkpoint_every, inertial, rolling_friction, damping]
+    properties:
+      sample: {type: string, pattern: "^[a-z]+_[0-9.]+MPa$"}
+      variant: {type: string, pattern: "^k[0-9.]+_d[0-9.]+$"}
+      end_strain: {type: number, exclusiveMinimum: 0, maximum: 1}
+      record_every: {type: number, exclusiveMinimum: 0, maximum: 1}
+      checkpoint_every: {type: number, exclusiveMinimum: 0, maximum: 1}
+      inertial: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0, maximum: 1}}
+      rolling_friction: {type: array, minItems: 1, items: {type: number, minimum: 0, maximum: 1}}
+      damping: {type: array, minItems: 1, items: {type: number, minimum: 0, exclusiveMaximum: 1}}
+      lock: {type: boolean}
   extra_runs:
     type: array
     items: {type: array, items: {type: string}, minItems: 2, maxItems: 2}

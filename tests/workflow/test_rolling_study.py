@@ -1,0 +1,97 @@
+"""The rolling-resistance study: its config expands to the intended runs, the page's numbers
+and sentences come out right on synthetic curves, and the workflow plans one job per run
+with the rolling resistance declared only where mu_r > 0."""
+import math
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import yaml
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
+import rolling_plan  # noqa: E402
+import rolling_study  # noqa: E402
+
+PAPER = yaml.safe_load((ROOT / "config/paper.yaml").read_text())["rolling_study"]
+
+
+def test_the_paper_study_runs_every_rate_rolling_friction_and_damping_plus_the_lock():
+    runs = rolling_plan.runs(PAPER)
+    assert len(runs) == 3 * 2 * (3 + 1) and len(set(runs)) == len(runs)
+    settings = [rolling_plan.parse(r) for r in runs]
+    assert {s["inertial"] for s in settings} == {2.5e-4, 1e-4, 3e-5}
+    assert {s["mu_r"] for s in settings if not s["lock"]} == {0, 0.05, 0.1}
+    assert {s["damping"] for s in settings} == {0.2, 0.7}
+    assert sum(s["lock"] for s in settings) == 6
+
+
+def test_run_ids_round_trip():
+    for inertial, damping, mu in [(3e-5, 0.2, 0.05), (2.5e-4, 0.7, None), (1e-4, 0.7, 0.0)]:
+        s = rolling_plan.parse(rolling_plan.run_id(inertial, damping, mu))
+        assert s["inertial"] == inertial and s["damping"] == damping and s["mu_r"] == mu and s["lock"] == (mu is None)
+
+
+def test_validation_names_the_key_and_the_allowed_range():
+    bad = dict(PAPER, damping=[0.2, 1.0], rolling_friction=[], variant="clean")
+    errs = " | ".join(rolling_plan.validate(bad))
+    assert "rolling_study.damping: 1.0 outside [0, 1)" in errs
+    assert "rolling_study.rolling_friction: give a non-empty list" in errs
+    assert "rolling_study.variant" in errs
+
+
+def synthetic(tmp, peaks):
+    """One series per run: q rises to its peak at 2 % and falls; eps_v dilates."""
+    ea = np.linspace(0, 0.05, 51)
+    series, runs = [], []
+    for run, peak in peaks.items():
+        q = peak * 1e6 * np.minimum(ea / 0.02, 1.0 - 0.5 * np.maximum(ea - 0.02, 0) / 0.03)
+        path = tmp / f"{run}.csv"
+        pd.DataFrame({"eps_a": ea, "eps_v": -0.5 * ea, "q": q}).to_csv(path, index=False)
+        series.append(str(path))
+        runs.append(run)
+    return runs, series
+
+
+def test_gaps_trends_and_sentences_follow_the_numbers(tmp_path):
+    # mu_r = 0: the damping gap stays 40 %, peak falls 10 % per 3x slower.
+    # mu_r = 0.1: the gap closes (20 % -> 2 %), the peak at damping 0.7 stops falling.
+    peaks = {"I0.0003_mur0_c0.2": 1.2, "I0.0003_mur0_c0.7": 1.8, "I0.0001_mur0_c0.2": 1.08, "I0.0001_mur0_c0.7": 1.62,
+             "I0.0003_mur0.1_c0.2": 1.8, "I0.0003_mur0.1_c0.7": 2.2, "I0.0001_mur0.1_c0.2": 2.15,
+             "I0.0001_mur0.1_c0.7": 2.19}
+    runs, series = synthetic(tmp_path, peaks)
+    df = rolling_study.table(runs, series, [None] * len(runs))
+    assert df["peak_q_MPa"].tolist() == [peaks[r] for r in runs]
+    groups = dict(rolling_study.groups(df))
+    gaps = rolling_study.damping_gaps(groups["mu_r = 0"])
+    assert [g[0] for g in gaps] == [3e-4, 1e-4]
+    assert math.isclose(gaps[0][1], 0.6 / 1.5) and math.isclose(gaps[1][1], 0.54 / 1.35)
+    trend = rolling_study.rate_trends(groups["mu_r = 0"], 0.7)
+    assert len(trend) == 1 and math.isclose(trend[0][2], 0.9 ** (math.log(3) / math.log(3)) - 1)
+    text = "\n".join(rolling_study.findings(df))
+    assert "**mu_r = 0**: the damping gap" in text and "does not narrow" in text
+    assert re.search(r"\*\*mu_r = 0.1\*\*: the damping gap .* narrows", text)
+    assert "-10.0 % per 3x slower" in text and "it has stopped falling" in text
+    assert "still harden" not in text  # every synthetic peak is at 2 %, before the end
+    page = rolling_study.page(df, "test", PAPER)
+    assert "| 0.0003 | 0.2 | mu_r = 0.1 | 1.800 |" in page
+
+
+def test_the_workflow_declares_rolling_resistance_only_where_mu_r_is_positive():
+    r = subprocess.run(["snakemake", "-n", "-p", "--cores", "2", "--config", "preset=plan-test", "--", "rolling_study"],
+                       cwd=ROOT, capture_output=True, text=True)
+    assert r.returncode == 0, r.stdout + r.stderr
+    commands = [line for line in r.stdout.splitlines() if "hydem triaxial" in line]
+    assert len(commands) == len(rolling_plan.runs(PAPER))
+    for c in commands:
+        run = re.search(r"rolling_study/([^ ]+)\.csv", c).group(1)
+        s = rolling_plan.parse(run)
+        declared = re.search(r"rolling_resistance=\{coefficient: \{sand: ([0-9.]+), hydrate: ([0-9.]+)\}\}", c)
+        assert bool(declared) == bool(s["mu_r"]), c
+        if declared:
+            assert float(declared.group(1)) == float(declared.group(2)) == s["mu_r"]
+        assert ("triaxial_hydrate_locked.yaml" in c) == s["lock"]
+        assert f"local_damping.coefficient={s['damping']:g}" in c

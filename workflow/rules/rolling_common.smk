@@ -1,0 +1,32 @@
+# The rolling-resistance study's plan (rules in rolling_study.smk): its config section,
+# results folder and the command settings of each run.
+import rolling_plan  # noqa: E402  (workflow/scripts is on sys.path: accuracy_common.smk)
+
+RS = config.get("rolling_study")
+if RS is not None:
+    _rs_errs = rolling_plan.validate(RS)
+    if _rs_errs:
+        raise ValueError(f"config: {'; '.join(_rs_errs)}")
+RSRES = f"{RES}/rolling_study"
+
+
+def rs_inputs(w):
+    run = rolling_plan.parse(w.run)
+    variant = RS["variant"] + ("_lock" if run["lock"] else "")
+    return triaxial_inputs(_Wild(RS["sample"], variant))
+
+
+def rs_sets(w):
+    run = rolling_plan.parse(w.run)
+    delta = VARIANT.match(RS["variant"]).group("d")
+    sets = [f"timestep.safety={TX['safety']}", f"effects.local_damping.coefficient={fmt(run['damping'])}",
+            f"materials.hydrate.friction={delta}"]
+    lim = watchdog_limit(RS["sample"])
+    if lim is not None:
+        sets.append(f"guards.max_overlap={lim}")
+    if TX["hydrate_mass_scaling"] != 1:
+        sets.append(f"'effects.mass_scaling={{hydrate: {TX['hydrate_mass_scaling']}}}'")
+    if run["mu_r"]:  # mu_r = 0 is the scene as it is: no rolling resistance declared
+        mu = fmt(run["mu_r"])
+        sets.append(f"'effects.rolling_resistance={{coefficient: {{sand: {mu}, hydrate: {mu}}}}}'")
+    return " ".join(f"--set {s}" for s in sets)

@@ -1,0 +1,73 @@
+# The rolling-resistance study (config key rolling_study; docs/rolling-resistance.md): the
+# hydrate case at each loading rate, rolling friction and local damping of the config,
+# with the rotation lock of Fig. 11 beside them.
+#   snakemake --cores 2 rolling_study                      (paper scale; not part of `all`)
+#   snakemake --cores 2 rolling_study --configfile config/smoke.yaml
+
+rule rolling_run:
+    """One point of the rolling-resistance study: a triaxial test to the study's end strain."""
+    input:
+        unpack(rs_inputs),
+    output:
+        series=f"{RSRES}/{{run}}.csv",
+        state=f"{RSRES}/{{run}}.h5",
+    log:
+        f"{RES}/logs/rolling_study/{{run}}.log",
+    benchmark:
+        f"{RES}/logs/rolling_study/{{run}}.time.tsv"
+    wildcard_constraints:
+        run=r"I[0-9.e+-]+_(mur[0-9.]+|lock)_c[0-9.]+",
+    threads: THREADS
+    params:
+        sets=lambda w: rs_sets(w),
+        rate=lambda w, input: strain_rate_for(rolling_plan.parse(w.run)["inertial"], RS["sample"], input.scene),
+        sigma3=lambda w: sample_params(RS["sample"])[1],
+        end=RS["end_strain"] if RS else 0,
+        record=RS["record_every"] if RS else 0,
+        checkpoint=RS["checkpoint_every"] if RS else 0,
+    shell:
+        "{input.hydem} triaxial --scene {input.scene} --in {input.state} --sigma3 {params.sigma3} "
+        "--strain-rate {params.rate} --end-strain {params.end} --record-every {params.record} "
+        "--checkpoint-every {params.checkpoint} {params.sets} --threads {threads} --resume --overwrite "
+        "--out {output.state} --series {output.series} > {log} 2>&1"
+
+
+rule rolling_page:
+    """Peak q of every run, the damping gap per rate, the figure and the page."""
+    input:
+        series=[f"{RSRES}/{r}.csv" for r in (rolling_plan.runs(RS) if RS else [])],
+        times=[f"{RES}/logs/rolling_study/{r}.time.tsv" for r in (rolling_plan.runs(RS) if RS else [])],
+    output:
+        csv=f"{RSRES}/rolling_study.csv",
+        md=f"{RSRES}/rolling-resistance.md",
+        png=f"{RES}/figures/rolling_study.png",
+    params:
+        section=RS,
+        preset=PRESET,
+        runs=rolling_plan.runs(RS) if RS else [],
+    log:
+        f"{RES}/logs/rolling_study/page.log",
+    script:
+        "../scripts/rolling_study.py"
+
+
+rule rolling_doc:
+    """The paper preset's page becomes docs/rolling-resistance.md (generated, never typed)."""
+    input:
+        page="results/paper/rolling_study/rolling-resistance.md",
+        png="results/paper/figures/rolling_study.png",
+    output:
+        page="docs/rolling-resistance.md",
+        png="docs/img/rolling_study.png",
+    log:
+        f"{RES}/logs/rolling_study/doc.log",
+    shell:
+        "cp {input.page} {output.page} 2> {log} && cp {input.png} {output.png} 2>> {log}"
+
+
+rule rolling_study:
+    input:
+        f"{RSRES}/rolling_study.csv",
+        f"{RSRES}/rolling-resistance.md",
+        f"{RES}/figures/rolling_study.png",
+        ["docs/rolling-resistance.md"] if PRESET == "paper" else [],

@@ -9,3 +9,7 @@ default-resources:
 latency-wait: 60
 rerun-incomplete: true        # a job killed by the scheduler is rerun (triaxial resumes from its checkpoint)
 printshellcmds: true
+# Snakemake 7 turns any rate above 1 into 0.03 checks/s for SLURM, so with many jobs queued
+# a finished one is noticed only many minutes later (and, on a cluster without accounting,
+# after scontrol has forgotten it); one check a second is light for any controller.
+max-status-checks-per-second: 1

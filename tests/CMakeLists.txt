@@ -33,7 +33,8 @@ set_tests_properties(fixture.pack_sample200 PROPERTIES FIXTURES_SETUP sample200)
 gtest_discover_tests(hydem_protocol_tests DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED sample200)
 
 # Workflow tests (pytest under Debian's interpreter): the DAG plan, the analyses, the
-# accuracy-cost study, the job-time reader, and the smoke run end to end.
+# accuracy-cost study, the job-time reader, the smoke run end to end, and the README's
+# cluster command through Snakemake's SLURM executor (stand-in scheduler commands).
 function(add_workflow_pytest name file timeout)
   add_test(NAME workflow.${name}
     COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/workflow/${file}
@@ -44,6 +45,7 @@ add_workflow_pytest(plan test_workflow_plan.py 600)
 add_workflow_pytest(paper_analyses test_paper_analyses.py 300)
 add_workflow_pytest(accuracy_cost test_accuracy_cost.py 600)
 add_workflow_pytest(smoke_end_to_end test_smoke_workflow.py 1500 RUN_SERIAL TRUE)
+add_workflow_pytest(slurm_profile test_slurm_profile.py 600)
 
 # Table-driven bad-input sweep (issue 8): pytest over the hydem binary.
 add_test(NAME stability.bad_input

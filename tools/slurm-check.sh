@@ -21,9 +21,13 @@ say() { echo "slurm-check: $*"; }
 fail() { echo "slurm-check: FAILED: $*" >&2; exit 1; }
 stamp() { date +%s; }
 
+# Whole functions, so that bash has read all of this before it runs any of it (an edit
+# during the long run cannot change what runs).
+
 # ---- inside the cluster (SLURM_CONF set by tools/slurm-local.sh run)
-if [ "${1:-}" = --inside ]; then
-  cd "$2"
+inside() {
+  cd "$1"
+  local t0 t1 t2 smk cancelled target sample variant ck id rc log rule_log slurm_log
   t0=$(stamp)
   "${SLURM_CMD[@]}" "${SMOKE[@]}" > slurm-1.log 2>&1 &
   smk=$!
@@ -33,8 +37,13 @@ if [ "${1:-}" = --inside ]; then
     for ck in results/smoke/triaxial/*/*.h5.checkpoint.h5; do
       [ -e "$ck" ] || continue
       target=${ck%.checkpoint.h5}
+      # The job's script names it as Snakemake's target job, rule:wildcards.
+      sample=${target#results/smoke/triaxial/}
+      sample=${sample%%/*}
+      variant=$(basename "$target" .h5)
       for id in $(squeue -h -t running -o %i); do
-        if scontrol write batch_script "$id" - 2>/dev/null | grep -qF -- "$target"; then
+        if scontrol write batch_script "$id" - 2>/dev/null |
+            grep -qF -- "'triaxial:sample=$sample,variant=$variant'"; then
           scancel "$id" && cancelled=$id
           break
         fi
@@ -61,66 +70,72 @@ if [ "${1:-}" = --inside ]; then
   # A failing job: Snakemake must name the rule's log and the Slurm log.
   # (Targets before the options: with a profile, Snakemake 7 appends the profile's options
   # after the command line, so a `--` would turn them into targets.)
-  "${SLURM_CMD[@]}" results/slurm-fail/packing/loose_1MPa.h5 "${SMOKE[@]}" \
-    --config preset=slurm-fail 'packing={initial_porosity: 0.3}' > slurm-fail.log 2>&1 &&
-    fail "the impossible packing succeeded"
+  echo "packing: {initial_porosity: 0.3}" > impossible.yaml   # too dense a start for 200 grains
+  "${SLURM_CMD[@]}" results/slurm-fail/packing/loose_1MPa.h5 "${SMOKE[@]}" impossible.yaml \
+    --config preset=slurm-fail > slurm-fail.log 2>&1 && fail "the impossible packing succeeded"
   rule_log=results/slurm-fail/logs/packing/loose_1MPa.log
-  grep -qF "log: $rule_log (check log file(s) for error details)" slurm-fail.log ||
-    fail "the error message does not name $rule_log (slurm-fail.log)"
-  slurm_log=$(grep -o "\.snakemake/slurm_logs/rule_pack/[0-9]*\.log" slurm-fail.log | head -n1)
-  [ -n "$slurm_log" ] && [ -s "$slurm_log" ] || fail "the error message names no Slurm log (slurm-fail.log)"
+  # Snakemake names the rule's log and the Slurm job's log on one line.
+  slurm_log=$(grep -oE "log: $rule_log, \.snakemake/slurm_logs/rule_pack/[0-9]+\.log \(check log file" slurm-fail.log |
+    head -n1 | cut -d' ' -f3)
+  [ -n "$slurm_log" ] || fail "the error message does not name $rule_log and the Slurm log (slurm-fail.log)"
+  [ -s "$slurm_log" ] || fail "$slurm_log is empty"
   grep -q "could place only" "$rule_log" || fail "$rule_log does not hold the solver's error"
   say "failed job reported with its logs: $rule_log ($(grep -o 'could place only.*' "$rule_log" | head -c 60)...), $slurm_log"
-  exit 0
-fi
+}
 
 # ---- outside: scratch copy, local reference run, the cluster, comparison, leftovers
-[ "$(id -u)" -eq 0 ] || fail "run as root (tools/slurm-local.sh starts daemons)"
-[ -x "$ROOT/build/hydem" ] || bash "$ROOT/tools/build.sh"
-bash "$ROOT/tools/slurm-local.sh" install
-WORK=$(mktemp -d /tmp/hydem-slurm-check.XXXXXX)
-chmod 755 "$WORK"
-mkdir "$WORK/repo" "$WORK/repo/build"
-(cd "$ROOT" && git ls-files -z -co --exclude-standard | tar -c --null -T - -f -) | tar -x -C "$WORK/repo"
-cp "$ROOT/build/hydem" "$WORK/repo/build/"
-cd "$WORK/repo"
-say "scratch copy in $WORK/repo"
+outside() {
+  local WORK t0 t1 t2 marker n differ extra left new f rel
+  [ "$(id -u)" -eq 0 ] || fail "run as root (tools/slurm-local.sh starts daemons)"
+  [ -x "$ROOT/build/hydem" ] || bash "$ROOT/tools/build.sh"
+  bash "$ROOT/tools/slurm-local.sh" install
+  WORK=$(mktemp -d /tmp/hydem-slurm-check.XXXXXX)
+  chmod 755 "$WORK"
+  mkdir "$WORK/repo" "$WORK/repo/build"
+  (cd "$ROOT" && git ls-files -z -co --exclude-standard | tar -c --null -T - -f -) | tar -x -C "$WORK/repo"
+  cp "$ROOT/build/hydem" "$WORK/repo/build/"
+  cd "$WORK/repo"
+  say "scratch copy in $WORK/repo"
 
-t0=$(stamp)
-"${LOCAL_CMD[@]}" "${SMOKE[@]}" > "$WORK/local.log" 2>&1 || fail "the local smoke run failed (see $WORK/local.log)"
-t1=$(stamp)
-say "local run: $((t1 - t0)) s"
-mv results/smoke "$WORK/local-smoke"
-rm -rf .snakemake
+  t0=$(stamp)
+  "${LOCAL_CMD[@]}" "${SMOKE[@]}" > "$WORK/local.log" 2>&1 || fail "the local smoke run failed (see $WORK/local.log)"
+  t1=$(stamp)
+  say "local run: $((t1 - t0)) s"
+  mv results/smoke "$WORK/local-smoke"
+  rm -rf .snakemake
 
-marker=$WORK/marker
-touch "$marker"
-t1=$(stamp)
-bash "$ROOT/tools/slurm-local.sh" run bash "$ROOT/tools/slurm-check.sh" --inside "$WORK/repo"
-t2=$(stamp)
-say "cluster check (start, both attempts, failing job, stop): $((t2 - t1)) s"
+  marker=$WORK/marker
+  touch "$marker"
+  t1=$(stamp)
+  bash "$ROOT/tools/slurm-local.sh" run bash "$ROOT/tools/slurm-check.sh" --inside "$WORK/repo"
+  t2=$(stamp)
+  say "cluster check (start, both attempts, failing job, stop): $((t2 - t1)) s"
 
-# Every result file byte for byte; wall times and logs differ by nature.
-n=0 differ=()
-while IFS= read -r -d '' f; do
-  rel=${f#"$WORK/local-smoke/"}
-  case "$rel" in logs/*|*timing.csv|postprocess/summary.md) continue ;; esac
-  n=$((n + 1))
-  cmp -s "$f" "results/smoke/$rel" || differ+=("$rel")
-done < <(find "$WORK/local-smoke" -type f -print0)
-extra=$(cd results/smoke && find . -type f ! -path './logs/*' | sed 's|^\./||' | while read -r rel; do
-  [ -e "$WORK/local-smoke/$rel" ] || echo "$rel"; done)
-[ ${#differ[@]} -eq 0 ] || fail "differ from the local run: ${differ[*]}"
-[ -z "$extra" ] || fail "only in the Slurm run: $extra"
-[ -s results/smoke/postprocess/summary.csv ] && ls results/smoke/figures/fig12.png >/dev/null
-say "identical to the local run: $n files ($(ls results/smoke/figures/*.png | wc -l) PNG figures, $(ls results/smoke/figures/*.pdf | wc -l) PDF, postprocess/summary.csv)"
+  # Every result file byte for byte; wall times and logs differ by nature.
+  n=0 differ=()
+  while IFS= read -r -d '' f; do
+    rel=${f#"$WORK/local-smoke/"}
+    case "$rel" in logs/*|*timing.csv|postprocess/summary.md) continue ;; esac
+    n=$((n + 1))
+    cmp -s "$f" "results/smoke/$rel" || differ+=("$rel")
+  done < <(find "$WORK/local-smoke" -type f -print0)
+  extra=$(cd results/smoke && find . -type f ! -path './logs/*' | sed 's|^\./||' | while read -r rel; do
+    [ -e "$WORK/local-smoke/$rel" ] || echo "$rel"; done)
+  [ ${#differ[@]} -eq 0 ] || fail "differ from the local run: ${differ[*]}"
+  [ -z "$extra" ] || fail "only in the Slurm run: $extra"
+  [ -s results/smoke/postprocess/summary.csv ] && ls results/smoke/figures/fig12.png >/dev/null
+  say "identical to the local run: $n files ($(ls results/smoke/figures/*.png | wc -l) PNG figures, $(ls results/smoke/figures/*.pdf | wc -l) PDF, postprocess/summary.csv)"
 
-# Nothing left behind by the cluster.
-left=$(ps -eo pid=,comm= | awk '$2 ~ /^(munged|slurmctld|slurmd|slurmstepd|slurmscriptd)$/')
-[ -z "$left" ] || fail "processes left: $left"
-new=$(find /etc /run /var -newer "$marker" 2>/dev/null | grep -iE 'slurm|munge' || true)
-[ -z "$new" ] || fail "files left outside the cluster directory: $new"
-say "no slurm or munge process left, no new slurm or munge file under /etc, /run, /var"
-cd /
-rm -rf "$WORK"
-say "all checks passed"
+  # Nothing left behind by the cluster.
+  left=$(ps -eo pid=,comm= | awk '$2 ~ /^(munged|slurmctld|slurmd|slurmstepd|slurmscriptd)$/')
+  [ -z "$left" ] || fail "processes left: $left"
+  new=$(find /etc /run /var -newer "$marker" 2>/dev/null | grep -iE 'slurm|munge' || true)
+  [ -z "$new" ] || fail "files left outside the cluster directory: $new"
+  say "no slurm or munge process left, no new slurm or munge file under /etc, /run, /var"
+  cd /
+  rm -rf "$WORK"
+  say "all checks passed"
+}
+
+if [ "${1:-}" = --inside ]; then inside "$2"; else outside; fi
+exit

@@ -31,9 +31,10 @@ install_missing() {
     printf '#!/bin/sh\nexit 101\n' > /usr/sbin/policy-rc.d && chmod +x /usr/sbin/policy-rc.d
     made_policy=1
   fi
-  apt-get update -q
-  DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${missing[@]}"
+  local rc=0
+  { apt-get update -q && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${missing[@]}"; } || rc=$?
   [ -z "$made_policy" ] || rm -f /usr/sbin/policy-rc.d
+  return $rc
 }
 
 # Processes that belong to the cluster in DIR: the daemons, slurmstepd and every job

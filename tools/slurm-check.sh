@@ -25,47 +25,65 @@ stamp() { date +%s; }
 # during the long run cannot change what runs).
 
 # ---- inside the cluster (SLURM_CONF set by tools/slurm-local.sh run)
-inside() {
-  cd "$1"
-  local t0 t1 t2 smk cancelled target sample variant ck id rc log rule_log slurm_log
-  t0=$(stamp)
-  "${SLURM_CMD[@]}" "${SMOKE[@]}" > slurm-1.log 2>&1 &
+
+# One attempt of the README's command (log slurm-$1.log) in which the first hydrate
+# triaxial test seen past a checkpoint has its Slurm job cancelled while it runs. Sets
+# CANCELLED and TARGET; fails unless Snakemake reports the cancelled job and exits non-zero.
+attempt_with_cancel() {
+  local n=$1 smk ck id sample variant rc=0
+  CANCELLED= TARGET=
+  "${SLURM_CMD[@]}" "${SMOKE[@]}" > "slurm-$n.log" 2>&1 &
   smk=$!
-  # Cancel the first triaxial test seen past a checkpoint, while it still runs.
-  cancelled= target=
-  while kill -0 $smk 2>/dev/null && [ -z "$cancelled" ]; do
-    for ck in results/smoke/triaxial/*/*.h5.checkpoint.h5; do
+  while kill -0 $smk 2>/dev/null && [ -z "$CANCELLED" ]; do
+    # Hydrate tests only: the clean ones can finish within the second between polls.
+    for ck in results/smoke/triaxial/*/k*.h5.checkpoint.h5; do
       [ -e "$ck" ] || continue
-      target=${ck%.checkpoint.h5}
+      TARGET=${ck%.checkpoint.h5}
       # The job's script names it as Snakemake's target job, rule:wildcards.
-      sample=${target#results/smoke/triaxial/}
+      sample=${TARGET#results/smoke/triaxial/}
       sample=${sample%%/*}
-      variant=$(basename "$target" .h5)
+      variant=$(basename "$TARGET" .h5)
       for id in $(squeue -h -t running -o %i); do
         if scontrol write batch_script "$id" - 2>/dev/null |
             grep -qF -- "'triaxial:sample=$sample,variant=$variant'"; then
-          scancel "$id" && cancelled=$id
+          scancel "$id" && CANCELLED=$id
           break
         fi
       done
-      [ -n "$cancelled" ] && break
+      [ -n "$CANCELLED" ] && break
     done
     sleep 1
   done
-  [ -n "$cancelled" ] || fail "no triaxial job was caught past a checkpoint (see $PWD/slurm-1.log)"
-  say "cancelled Slurm job $cancelled (triaxial ${target#results/smoke/triaxial/}) past its checkpoint"
-  rc=0; wait $smk || rc=$?
-  [ $rc -ne 0 ] || fail "snakemake exited 0 although job $cancelled was cancelled"
-  grep -q "SLURM-job '$cancelled' failed, SLURM status is: 'CANCELLED'" slurm-1.log ||
-    fail "snakemake did not report job $cancelled as cancelled (slurm-1.log)"
+  [ -n "$CANCELLED" ] || fail "no triaxial job was caught past a checkpoint (see $PWD/slurm-$n.log)"
+  wait $smk || rc=$?
+  [ $rc -ne 0 ] || fail "snakemake exited 0 although job $CANCELLED was cancelled"
+  grep -q "SLURM-job '$CANCELLED' failed, SLURM status is: 'CANCELLED'" "slurm-$n.log" ||
+    fail "snakemake did not report job $CANCELLED as cancelled (slurm-$n.log)"
+}
+
+inside() {
+  cd "$1"
+  local t0 t1 t2 n log rule_log slurm_log
+  t0=$(stamp)
+  # The solver must have been stopped mid-run (SIGTERM: checkpoint kept, "interrupted" in
+  # its log). If the cancel came after it had finished, Snakemake still fails the job, but
+  # there is nothing to resume: try again with another test.
+  for n in 1 2 3; do
+    attempt_with_cancel $n
+    log=results/smoke/logs/triaxial/${TARGET#results/smoke/triaxial/}
+    log=${log%.h5}.log
+    if grep -q "interrupted; checkpoint" "$log" && [ -e "$TARGET.checkpoint.h5" ]; then break; fi
+    say "attempt $n: job $CANCELLED was cancelled after its solver had finished; again"
+    [ $n -lt 3 ] || fail "three cancels came too late to interrupt a triaxial test"
+  done
+  say "cancelled Slurm job $CANCELLED (triaxial ${TARGET#results/smoke/triaxial/}) mid-run: $(grep -o 'interrupted; checkpoint.*' "$log")"
+  n=$((n + 1))
   t1=$(stamp)
-  "${SLURM_CMD[@]}" "${SMOKE[@]}" > slurm-2.log 2>&1 || fail "the second attempt failed (see $PWD/slurm-2.log)"
+  "${SLURM_CMD[@]}" "${SMOKE[@]}" > "slurm-$n.log" 2>&1 || fail "the last attempt failed (see $PWD/slurm-$n.log)"
   t2=$(stamp)
-  log=results/smoke/logs/triaxial/${target#results/smoke/triaxial/}
-  log=${log%.h5}.log
   grep -q "(resumed from checkpoint)" "$log" || fail "$log does not show a resume from the checkpoint"
-  say "resumed: $log: $(grep -m1 -o 'whole run: [0-9]* sittings' "$log" || grep -m1 'resumed' "$log")"
-  say "slurm run: first attempt $((t1 - t0)) s (until the cancelled job failed it), second $((t2 - t1)) s"
+  say "resumed: $log: $(grep -m1 -o 'whole run: [0-9]* sittings' "$log")"
+  say "slurm run: $((n - 1)) attempt(s) with a cancel $((t1 - t0)) s, the last attempt $((t2 - t1)) s"
 
   # A failing job: Snakemake must name the rule's log and the Slurm log.
   # (Targets before the options: with a profile, Snakemake 7 appends the profile's options

@@ -13,7 +13,6 @@
 #include "core/pair_stress.hpp"
 #include "core/particles.hpp"
 #include "core/periodic_cell.hpp"
-#include "core/run_balance.hpp"
 
 namespace hydem {
 
@@ -61,10 +60,6 @@ struct World {
     return {clump_of.data(), body_offset.data()};
   }
 
-  // Local damping coefficient in force (set by the local_damping effect; rigid bodies
-  // apply it to their gathered force and torque).
-  double local_damping = 0;
-
   // Per-material inertial mass factor (mass scaling effect; 1 = none).
   std::vector<double> mass_scale;
 
@@ -75,15 +70,6 @@ struct World {
   KernelStress kernel_stress;
   // The deepest overlap per block the kernel formed, for the guards' overlap check.
   KernelOverlap kernel_overlap;
-
-  // Per unit of parallel::particle_unit particles: 1 when more than an eighth of the
-  // unit's incident entries touched at the last gather, which then sums them without
-  // branches (gather_pair_forces). Chooses a loop, never a result.
-  std::vector<std::uint8_t> gather_dense;
-
-  // Where the contact kernel cuts the pairs into the threads' runs, learnt from their
-  // times. Chooses a cut, never a result.
-  parallel::RunBalance pair_balance;
 };
 
 // Fills mass from radius and material density, and inverse inertial mass with the

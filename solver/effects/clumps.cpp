@@ -41,7 +41,7 @@ void ClumpDynamics::setup(World& w) {
 void ClumpDynamics::run(World& w) {
   Particles& p = w.particles;
   Clumps& c = w.clumps;
-  const double dt = w.dt, damping = w.local_damping;
+  const double dt = w.dt, damping = local_damping_;
   const bool torques = w.rotation;
   const Mat3 H = w.cell.H;
   // The energy ledger books the damping force and torque of each clump.

@@ -17,6 +17,12 @@ class ClumpDynamics final : public Stage {
   Phase phase() const override { return Phase::integrate; }
   void setup(World& w) override;
   void run(World& w) override;
+  // The scene's local-damping coefficient, which a rigid body applies to its gathered
+  // force and torque (set at assembly; 0 without local_damping).
+  void set_local_damping(double coefficient) { local_damping_ = coefficient; }
+
+ private:
+  double local_damping_ = 0;
 };
 
 }  // namespace hydem

@@ -209,7 +209,7 @@ void carry_block_sums(World& w, std::size_t q0, std::size_t q1, bool track_overl
 // reduction blocks for that reason (any cut gives the same forces, and carry_block_sums
 // makes any cut give the same sums).
 template <bool Friction, bool Rotation, bool Stress, bool SpringRotates>
-void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& table) {
+void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& table, parallel::RunBalance& balance) {
   const std::size_t n_pairs = w.pairs.size();
   constexpr std::size_t block = parallel::reduction_block;
   const std::size_t n_blocks = (n_pairs + block - 1) / block;
@@ -223,7 +223,7 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
   // blocks, so small scenes can balance). 64 pairs' slots fill whole cache lines, so the
   // threads share none at a cut.
   parallel::for_balanced_runs(
-      n_pairs, pair_cut_grain, w.pair_balance,
+      n_pairs, pair_cut_grain, balance,
       [&](std::size_t q0, std::size_t q1) {
         kernel_run<Friction, Rotation, Stress, SpringRotates>(w, table, q0, q1, track_overlap);
       },
@@ -239,14 +239,14 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
 }
 
 template <bool Friction, bool Rotation, bool SpringRotates>
-void pair_kernel_for(World& w, const std::vector<hertz_mindlin::PairConstants>& table) {
+void pair_kernel_for(World& w, const std::vector<hertz_mindlin::PairConstants>& table, parallel::RunBalance& balance) {
   // Clump members' carried branches move before the servo reads the sums: full pass then.
   const bool stress = w.kernel_stress.requested && !w.has_clumps();
   w.kernel_stress.filled = false;
   if (stress)
-    pair_kernel<Friction, Rotation, true, SpringRotates>(w, table);
+    pair_kernel<Friction, Rotation, true, SpringRotates>(w, table, balance);
   else
-    pair_kernel<Friction, Rotation, false, SpringRotates>(w, table);
+    pair_kernel<Friction, Rotation, false, SpringRotates>(w, table, balance);
 }
 
 }  // namespace
@@ -261,36 +261,44 @@ std::vector<hertz_mindlin::PairConstants> ContactForces::pair_table(const World&
 
 void ContactForces::setup(World& w) { table_ = pair_table(w); }
 
-void ContactForces::evaluate_pairs(World& w, const std::vector<hertz_mindlin::PairConstants>& table) {
+void ContactForces::evaluate_pairs(World& w, const std::vector<hertz_mindlin::PairConstants>& table,
+                                   parallel::RunBalance& balance) {
   if (w.ledger.active && w.friction) {
     w.ledger.friction_loss.resize(w.pairs.size(), 0.0);
     w.ledger.pair_spring_change.resize(w.pairs.size(), 0.0);
   }
   // The spring's frame matters only with friction (no spring otherwise).
   if (w.friction && w.rotation && w.spring_rotates)
-    pair_kernel_for<true, true, true>(w, table);
+    pair_kernel_for<true, true, true>(w, table, balance);
   else if (w.friction && w.rotation)
-    pair_kernel_for<true, true, false>(w, table);
+    pair_kernel_for<true, true, false>(w, table, balance);
   else if (w.friction && w.spring_rotates)
-    pair_kernel_for<true, false, true>(w, table);
+    pair_kernel_for<true, false, true>(w, table, balance);
   else if (w.friction)
-    pair_kernel_for<true, false, false>(w, table);
+    pair_kernel_for<true, false, false>(w, table, balance);
   else if (w.rotation)
-    pair_kernel_for<false, true, true>(w, table);
+    pair_kernel_for<false, true, true>(w, table, balance);
   else
-    pair_kernel_for<false, false, true>(w, table);
+    pair_kernel_for<false, false, true>(w, table, balance);
+}
+
+void ContactForces::evaluate(World& w, const std::vector<hertz_mindlin::PairConstants>& table, ContactCaches& caches) {
+  evaluate_pairs(w, table, caches.pair_balance);
+  gather_pair_forces(w, caches.gather_dense);
 }
 
 void ContactForces::evaluate(World& w, const std::vector<hertz_mindlin::PairConstants>& table) {
-  evaluate_pairs(w, table);
-  gather_pair_forces(w);
+  ContactCaches caches;
+  evaluate(w, table, caches);
 }
 
 void ContactForces::prepare(World& w) {
-  evaluate_pairs(w, table_);
-  prepare_gather(w);
+  evaluate_pairs(w, table_, caches_.pair_balance);
+  prepare_gather(w, caches_.gather_dense);
 }
 
-void ContactForces::run_particles(World& w, std::size_t b, std::size_t e) { gather_pair_forces_of(w, b, e); }
+void ContactForces::run_particles(World& w, std::size_t b, std::size_t e) {
+  gather_pair_forces_of(w, caches_.gather_dense, b, e);
+}
 
 }  // namespace hydem

@@ -6,14 +6,28 @@
 // part, so the pipeline runs the gather unit by unit in one region with the damping and
 // integration that read the forces next.
 #pragma once
+#include <cstdint>
 #include <vector>
 
+#include "core/run_balance.hpp"
 #include "core/stage.hpp"
 #include "effects/hertz_mindlin.hpp"
 
 namespace hydem {
 
 struct World;
+
+// What the contact stage learns from step to step to choose its loops and cuts; neither
+// ever changes a result.
+struct ContactCaches {
+  // Per unit of parallel::particle_unit particles: 1 when more than an eighth of the
+  // unit's incident entries touched at the last gather, which then sums them without
+  // branches (effects/force_gather.cpp).
+  std::vector<std::uint8_t> gather_dense;
+  // Where the pair loop cuts the pairs into the threads' runs, learnt from their times
+  // (core/run_balance.hpp).
+  parallel::RunBalance pair_balance;
+};
 
 class ContactForces final : public ParticleStage {
  public:
@@ -23,14 +37,18 @@ class ContactForces final : public ParticleStage {
   void prepare(World& w) override;
   void run_particles(World& w, std::size_t begin, std::size_t end) override;
 
-  // Exposed for tests: evaluate all pairs and gather, using the world's flags.
+  // Exposed for tests: evaluate all pairs and gather, using the world's flags (with
+  // caches of their own unless given).
   static void evaluate(World& w, const std::vector<hertz_mindlin::PairConstants>& table);
+  static void evaluate(World& w, const std::vector<hertz_mindlin::PairConstants>& table, ContactCaches& caches);
   // The pair loop alone: every pair's slot, no gather.
-  static void evaluate_pairs(World& w, const std::vector<hertz_mindlin::PairConstants>& table);
+  static void evaluate_pairs(World& w, const std::vector<hertz_mindlin::PairConstants>& table,
+                             parallel::RunBalance& balance);
   static std::vector<hertz_mindlin::PairConstants> pair_table(const World& w);
 
  private:
   std::vector<hertz_mindlin::PairConstants> table_;
+  ContactCaches caches_;
 };
 
 }  // namespace hydem

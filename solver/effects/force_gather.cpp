@@ -81,9 +81,11 @@ void gather_unit(Particles& p, const Pairs& c, std::uint8_t& unit_dense, bool on
 
 }  // namespace
 
-void prepare_gather(World& w) { w.gather_dense.resize(w.particles.size() / parallel::particle_unit + 1, 0); }
+void prepare_gather(const World& w, std::vector<std::uint8_t>& dense) {
+  dense.resize(w.particles.size() / parallel::particle_unit + 1, 0);
+}
 
-void gather_pair_forces_of(World& w, std::size_t b, std::size_t e) {
+void gather_pair_forces_of(World& w, std::vector<std::uint8_t>& dense, std::size_t b, std::size_t e) {
   Particles& p = w.particles;
   const Pairs& c = w.pairs;
   const bool torques = w.rotation && !c.torque_i.empty();
@@ -92,7 +94,7 @@ void gather_pair_forces_of(World& w, std::size_t b, std::size_t e) {
   const bool one_thread = parallel::threads() == 1;
   for (std::size_t u0 = b; u0 < e; u0 += parallel::particle_unit) {
     const std::size_t u1 = std::min(e, u0 + parallel::particle_unit);
-    std::uint8_t& unit_dense = w.gather_dense[u0 / parallel::particle_unit];
+    std::uint8_t& unit_dense = dense[u0 / parallel::particle_unit];
     if (torques)
       gather_unit<true>(p, c, unit_dense, one_thread, u0, u1);
     else
@@ -100,9 +102,9 @@ void gather_pair_forces_of(World& w, std::size_t b, std::size_t e) {
   }
 }
 
-void gather_pair_forces(World& w) {
-  prepare_gather(w);
-  parallel::for_particles(w.particles.size(), [&](std::size_t b, std::size_t e) { gather_pair_forces_of(w, b, e); });
+void gather_pair_forces(World& w, std::vector<std::uint8_t>& dense) {
+  prepare_gather(w, dense);
+  parallel::for_particles(w.particles.size(), [&](std::size_t b, std::size_t e) { gather_pair_forces_of(w, dense, b, e); });
 }
 
 }  // namespace hydem

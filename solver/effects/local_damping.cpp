@@ -13,8 +13,6 @@ inline void damp(Vec3& f, const Vec3& v, double c) {
 }
 }  // namespace
 
-void LocalDamping::setup(World& w) { w.local_damping = c_; }
-
 void LocalDamping::prepare(World& w) {
   // The energy ledger books the damping force and torque of each particle. Zeroed once:
   // clump members are never written, every other entry every step.

@@ -11,7 +11,6 @@ class LocalDamping final : public ParticleStage {
   explicit LocalDamping(double coefficient) : c_(coefficient) {}
   std::string name() const override { return "local_damping"; }
   Phase phase() const override { return Phase::post_force; }
-  void setup(World& w) override;
   void prepare(World& w) override;
   void run_particles(World& w, std::size_t begin, std::size_t end) override;
   double coefficient() const { return c_; }

@@ -180,6 +180,11 @@ Pipeline assemble(const Scene& scene, World& w, const AssembleOptions& opt) {
     else pipe.add_setup_effect(row.name);
   }
 
+  // Rigid bodies damp their gathered force and torque with the scene's local damping.
+  if (auto* clumps = dynamic_cast<ClumpDynamics*>(pipe.find("clumps"))) {
+    const auto* damping = dynamic_cast<const LocalDamping*>(pipe.find("local_damping"));
+    clumps->set_local_damping(damping ? damping->coefficient() : 0.0);
+  }
   if (w.rotation) {
     if (!w.particles.has_rotation()) w.particles.allocate_rotation();
   } else {

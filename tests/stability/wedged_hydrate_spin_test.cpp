@@ -31,24 +31,32 @@ World chain() { return test::sand_hydrate_chain(R, r, {wedge, wedge, wedge, wedg
 // squirts out, which is mechanics, not the integrator). The paper preset's hydrate mass
 // scaling x10 is its density x10 here (mass scaling needs translation); the Rayleigh step
 // then sees the same inertial density.
-std::string scene(double safety) {
+std::string scene(double safety, const std::string& extra_effects = "") {
   return "materials:\n"
          "  sand: {shear_modulus: 3.0e10, poisson: 0.27, density: 2600, friction: 0.75}\n"
          "  hydrate: {shear_modulus: 3.3e9, poisson: 0.317, density: 9000, friction: 0.75}\n"
          "groups:\n  sand: {material: sand}\n  hydrate: {material: hydrate}\n"
-         "effects:\n  neighbor_list: {skin: 0.5}\n  contact_forces: {}\n  coulomb_friction: {}\n  rotation: {}\n"
-         "timestep: {method: rayleigh, safety: " + std::to_string(safety) + "}\n";
+         "effects:\n  neighbor_list: {skin: 0.5}\n  contact_forces: {}\n  coulomb_friction: {}\n  rotation: {}\n" +
+         extra_effects + "timestep: {method: rayleigh, safety: " + std::to_string(safety) + "}\n";
 }
 
-// Closed-form limit of the spin mode (Table 1 moduli, mass x10).
-double spin_mode_step_limit() {
+// Closed-form limit of the spin mode (Table 1 moduli, mass x10), with a rolling spring of
+// stiffness k_r per contact added to each tangential spring's k_t lever^2 (the grains,
+// 300 times heavier in spin, barely turn).
+enum class Rolling { none, normal, shear };
+double spin_mode_step_limit(Rolling rolling = Rolling::none, double mu_r = 0) {
   const double g_star = 1.0 / ((2 - 0.317) / 3.3e9 + (2 - 0.27) / 3.0e10);
+  const double e_star = 1.0 / ((1 - 0.317 * 0.317) / (2 * 3.3e9 * 1.317) + (1 - 0.27 * 0.27) / (2 * 3.0e10 * 1.27));
   const double r_star = R * r / (R + r);
-  const double kt = 8 * g_star * std::sqrt(r_star * wedge * r);
+  const double a = std::sqrt(r_star * wedge * r);
+  const double kt = 8 * g_star * a, kn = 2 * e_star * a;
   const double m = 10 * 900 * 4.0 / 3.0 * 3.141592653589793 * r * r * r;
   const double lever = r - 0.5 * wedge * r;  // contact point to centre, as the kernel takes it
-  // Two springs k_t lever^2 against the spin inertia 0.4 m r^2.
-  return 2.0 / std::sqrt(2 * kt * lever * lever / (0.4 * m * r * r));
+  const double kr = rolling == Rolling::shear    ? kt * r_star * r_star
+                    : rolling == Rolling::normal ? 2.25 * kn * mu_r * mu_r * r_star * r_star
+                                                 : 0.0;
+  // Two springs k_t lever^2 (+ k_r) against the spin inertia 0.4 m r^2.
+  return 2.0 / std::sqrt(2 * (kt * lever * lever + kr) / (0.4 * m * r * r));
 }
 
 struct SpinRun {
@@ -61,8 +69,8 @@ struct SpinRun {
 // sliding (mu F_n needs ~0.08 rad).
 constexpr double omega0 = 6.8e4;
 
-SpinRun spin(double safety, int steps) {
-  Simulation sim = test::make_sim(chain(), scene(safety));
+SpinRun spin(double safety, int steps, const std::string& extra_effects = "") {
+  Simulation sim = test::make_sim(chain(), scene(safety, extra_effects));
   sim.world.particles.omega[1] = Vec3(omega0, 0, 0);
   SpinRun out;
   out.dt = sim.world.dt;
@@ -101,6 +109,34 @@ TEST(WedgedHydrateSpin, TheClosedFormLimitIsWhereTheSpinTurnsUnstable) {
   EXPECT_GT(above.dt / spin_mode_step_limit(), 1.0);
   EXPECT_TRUE(above.stopped || above.largest_spin > 100 * omega0)
       << "largest spin " << above.largest_spin << " rad/s, dt " << above.dt;
+}
+
+// Rolling resistance (rolling_resistance) stiffens the same spin. Its default stiffness,
+// 2.25 k_n mu_r^2 R*^2, adds a few per cent and the paper's step stays below the limit;
+// k_t R*^2 (stiffness: shear) about doubles it, R* being nearly the hydrate's radius, and
+// the same step is past the limit: the ledger's failure on a hydrate triaxial
+// (docs/modelling-choices.md) is this mode.
+TEST(WedgedHydrateSpin, RollingResistanceAtItsDefaultStiffnessKeepsTheDefaultStepStable) {
+  const std::string rolling = "  rolling_resistance: {coefficient: {sand: 0.1, hydrate: 0.1}}\n";
+  const SpinRun run = spin(0.3, 4000, rolling);
+  const double ratio = run.dt / spin_mode_step_limit(Rolling::normal, 0.1);
+  EXPECT_LT(ratio, 0.75);
+  EXPECT_FALSE(run.stopped);
+  EXPECT_LT(run.largest_spin, 1.05 * omega0 / std::sqrt(1 - ratio * ratio));
+}
+
+TEST(WedgedHydrateSpin, RollingResistanceWithShearStiffnessNeedsASmallerStep) {
+  const std::string rolling = "  rolling_resistance: {coefficient: {sand: 0.1, hydrate: 0.1}, stiffness: shear}\n";
+  const SpinRun unstable = spin(0.3, 4000, rolling);
+  EXPECT_GT(unstable.dt / spin_mode_step_limit(Rolling::shear), 1.0);
+  // Amplified until the rolling springs reach their cap (mu_r R* F_n), where they stop
+  // adding stiffness: an order of magnitude, not the friction-only mode's two.
+  EXPECT_TRUE(unstable.stopped || unstable.largest_spin > 10 * omega0)
+      << "largest spin " << unstable.largest_spin << " rad/s";
+  const SpinRun stable = spin(0.15, 4000, rolling);
+  EXPECT_LT(stable.dt / spin_mode_step_limit(Rolling::shear), 0.6);
+  EXPECT_FALSE(stable.stopped);
+  EXPECT_LT(stable.largest_spin, 2 * omega0);
 }
 
 }  // namespace

@@ -3,7 +3,7 @@
 // against that sum written out plainly (torque on j formed from the pair's stored normal
 // and tangential force), in a frictional, rotating gas after rebuilds and wrapping, at 1
 // and 2 threads, with each of the gather's two loops (the one that skips separated pairs
-// and the one that adds their zero slots without branching, World::gather_dense).
+// and the one that adds their zero slots without branching, ContactCaches::gather_dense).
 #include <gtest/gtest.h>
 
 #include "core/parallel.hpp"
@@ -21,8 +21,9 @@ TEST(Gather, EqualsTheAscendingSlotSumBitForBit) {
     for (int round = 0; round < 6; ++round) {
       s.run_steps(40);  // rebuilds, wrapping, contacts opening and closing
       const std::uint8_t dense = round % 2;
-      s.world.gather_dense.assign(s.world.particles.size() / parallel::particle_unit + 1, dense);
-      ContactForces::evaluate(s.world, table);
+      ContactCaches caches;
+      caches.gather_dense.assign(s.world.particles.size() / parallel::particle_unit + 1, dense);
+      ContactForces::evaluate(s.world, table, caches);
       const Pairs& c = s.world.pairs;
       const Particles& p = s.world.particles;
       std::size_t touching = 0, loaded = 0;

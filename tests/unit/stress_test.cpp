@@ -94,9 +94,10 @@ TEST(Stress, KernelGivesTheSameBitsForAnyCut) {
   const auto evaluate = [&](int threads, std::vector<double> share) {
     parallel::set_threads(threads);
     w.pairs = before;
-    w.pair_balance.share = std::move(share);
+    ContactCaches caches;
+    caches.pair_balance.share = std::move(share);
     w.kernel_overlap.wanted_step = w.step;
-    ContactForces::evaluate(w, table);
+    ContactForces::evaluate(w, table, caches);
     EXPECT_TRUE(kernel_stress_current(w));
     EXPECT_TRUE(w.kernel_overlap.filled);
   };

@@ -21,11 +21,15 @@ struct ThreadLauncher {
   std::mutex m;
   std::vector<std::thread> threads;
   std::atomic<int> launches{0};
+  std::atomic<int> exits{0};  // helper loops that have returned
   ThreadTeam::Launch launch() {
     return [this](std::function<void()> loop) {
       ++launches;
       std::lock_guard<std::mutex> lock(m);
-      threads.emplace_back(std::move(loop));
+      threads.emplace_back([this, loop = std::move(loop)] {
+        loop();
+        ++exits;
+      });
     };
   }
   ~ThreadLauncher() {
@@ -130,7 +134,10 @@ TEST(ThreadTeam, IdleHelpersLeaveAndAreStartedAgain) {
     std::vector<int> runs(2, 0);
     auto piece = [&](std::size_t p) { ++runs[p]; };
     team.run(2, piece);
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the helper leaves (200 us idle)
+    // The helper leaves after 200 us idle; on a loaded machine it may start late and be
+    // descheduled, so wait for it to have left (not a fixed time), up to a minute.
+    for (int k = 0; k < 6000 && threads.exits.load() < 1; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    ASSERT_EQ(threads.exits.load(), 1) << "the idle helper did not leave within a minute";
     team.run(2, piece);
     EXPECT_EQ(runs, std::vector<int>(2, 2));
     EXPECT_EQ(threads.launches.load(), 2);

@@ -44,8 +44,7 @@ void RollingResistance::prepare(World& w) {
       // Apart pairs (most listed pairs in hydrate scenes) read only fn and the spring; the
       // gather reads moment_ only where fn > 0.
       const bool touching = c.fn[q] > 0;
-      const Index i = c.i[q], j = c.j[q];
-      const double mu_r = touching ? mu_r_[p.material[i] * n_mat + p.material[j]] : 0.0;
+      const double mu_r = touching ? mu_r_[p.material[c.i[q]] * n_mat + p.material[c.j[q]]] : 0.0;
       if (mu_r == 0) {  // apart, or no rolling resistance between these materials
         if (s[3] > 0) {  // the spring of a contact that opened goes, without work
           if (change) change[q] -= spring_energy(s);
@@ -54,6 +53,7 @@ void RollingResistance::prepare(World& w) {
         if (touching) moment_[q].setZero();
         continue;
       }
+      const Index i = c.i[q], j = c.j[q];
       const Vec3& n = c.normal[q];  // this step's, written by the contact kernel
       const double ri = p.radius[i], rj = p.radius[j];
       const double r_star = hertz_mindlin::effective_radius(ri, rj);

@@ -38,14 +38,14 @@ IncidentSum sum_with_branches(const Pairs& c, Index s0, Index s1) {
 }
 
 // Adds every entry, touching or not, for units whose entries touch often enough that the
-// touching and side branches mispredict (scene (a): 0.89-0.91 of the step's time at 1
-// thread). A separated pair's slot holds exact zeros (fn = 0 implies zero force and
-// torque), and adding a zero changes no sum, which starts at +0 and so is never -0; the j
+// touching and side branches mispredict (the dense clean scene (a) at 1 thread; the
+// measurements are in bench/log.md). A separated pair's slot holds exact zeros (fn = 0
+// implies zero force and torque), and adding a zero changes no sum, which starts at +0 and so is never -0; the j
 // side adds -1 * F, the same IEEE operation as subtracting F. So the bits are those of the
 // other loop (tests/unit/gather_test.cpp). Tables, not ?: — the compiler turns a ?: back
 // into a branch. Used at 1 thread only: at 2 threads many slots sit in the other core's
 // cache, and the loop that skips separated pairs pulls fewer of those lines across (this
-// one, or only its side select, ran (a) at 0.93-0.94 of its rate there).
+// one, or only its side select, ran (a) slower there).
 template <bool Torques>
 IncidentSum sum_without_branches(const Pairs& c, Index s0, Index s1) {
   IncidentSum r;

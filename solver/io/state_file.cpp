@@ -11,16 +11,20 @@
 namespace hydem {
 namespace {
 
-std::vector<double> flatten(const Vec3Array& a) {
-  std::vector<double> v(3 * a.size());
+// An array of N-vectors as N columns of a dataset, and back.
+template <int N>
+std::vector<double> flatten(const std::vector<Eigen::Matrix<double, N, 1>>& a) {
+  std::vector<double> v(N * a.size());
   for (std::size_t k = 0; k < a.size(); ++k)
-    for (int c = 0; c < 3; ++c) v[3 * k + c] = a[k][c];
+    for (int c = 0; c < N; ++c) v[N * k + c] = a[k][c];
   return v;
 }
 
-Vec3Array unflatten(const std::vector<double>& v) {
-  Vec3Array a(v.size() / 3);
-  for (std::size_t k = 0; k < a.size(); ++k) a[k] = Vec3(v[3 * k], v[3 * k + 1], v[3 * k + 2]);
+template <int N = 3>
+std::vector<Eigen::Matrix<double, N, 1>> unflatten(const std::vector<double>& v) {
+  std::vector<Eigen::Matrix<double, N, 1>> a(v.size() / N);
+  for (std::size_t k = 0; k < a.size(); ++k)
+    for (int c = 0; c < N; ++c) a[k][c] = v[N * k + c];
   return a;
 }
 
@@ -57,21 +61,14 @@ std::vector<std::string> split_lines(const std::string& s) {
 template <int N>
 void write_per_pair(h5::File& f, const std::string& name, const std::vector<Eigen::Matrix<double, N, 1>>& v,
                     std::size_t n) {
-  std::vector<double> flat(N * n, 0.0);
-  if (v.size() == n)
-    for (std::size_t q = 0; q < n; ++q)
-      for (int a = 0; a < N; ++a) flat[N * q + a] = v[q][a];
-  f.write(name, flat, N);
+  f.write(name, v.size() == n ? flatten(v) : std::vector<double>(N * n, 0.0), N);
 }
 void write_per_pair(h5::File& f, const std::string& name, const std::vector<double>& v, std::size_t n) {
   f.write(name, v.size() == n ? v : std::vector<double>(n, 0.0));
 }
 template <int N>
 void read_per_pair(h5::File& f, const std::string& name, std::vector<Eigen::Matrix<double, N, 1>>& v, std::size_t n) {
-  const std::vector<double> flat = f.read_f64(name, n, N);
-  v.resize(n);
-  for (std::size_t q = 0; q < n; ++q)
-    for (int a = 0; a < N; ++a) v[q][a] = flat[N * q + a];
+  v = unflatten<N>(f.read_f64(name, n, N));
 }
 void read_per_pair(h5::File& f, const std::string& name, std::vector<double>& v, std::size_t n) {
   v = f.read_f64(name, n);
@@ -277,7 +274,7 @@ StateData load_state(const std::string& path, World& w, const std::vector<std::s
     if (storage == HistoryStorage::stored || f.exists(dataset))
       read_per_pair(f, dataset, v, m);
     else
-      v.clear();  // sized below (zeros_if_absent) or left to its effect (when_used)
+      v.clear();  // zeros_if_absent: zeros once the pair store is finished; when_used: left to its effect
   });
   // Branch vectors, so observables of a loaded state are those of the saved step (the
   // kernel recomputes them, and the forces, before they are used for motion).

@@ -10,27 +10,12 @@
 #include "io/state_file.hpp"
 #include "observables/sample_state.hpp"
 #include "support/random_gas.hpp"
+#include "support/same_bits.hpp"
 
 namespace hydem {
 namespace {
 
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), sizeof(T) * a.size()) == 0);
-}
-
-void expect_identical(const World& a, const World& b) {
-  EXPECT_TRUE(same_bits(a.particles.x, b.particles.x));
-  EXPECT_TRUE(same_bits(a.particles.v, b.particles.v));
-  EXPECT_TRUE(same_bits(a.particles.omega, b.particles.omega));
-  EXPECT_TRUE(same_bits(a.particles.f, b.particles.f));
-  EXPECT_TRUE(same_bits(a.pairs.i, b.pairs.i));
-  EXPECT_TRUE(same_bits(a.pairs.j, b.pairs.j));
-  EXPECT_TRUE(same_bits(a.pairs.ft, b.pairs.ft));
-  EXPECT_EQ(std::memcmp(a.cell.H.data(), b.cell.H.data(), sizeof(double) * 9), 0);
-  EXPECT_EQ(std::memcmp(a.cell.L.data(), b.cell.L.data(), sizeof(double) * 9), 0);
-  EXPECT_EQ(a.step, b.step);
-}
+using test::expect_identical;
 
 // Runs the gas; returns the simulation and the number of contact-steps seen.
 std::pair<Simulation, std::size_t> run_gas(int threads, int steps) {

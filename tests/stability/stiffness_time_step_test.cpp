@@ -16,6 +16,7 @@
 #include "core/error.hpp"
 #include "core/parallel.hpp"
 #include "effects/stiffness_time_step.hpp"
+#include "support/same_bits.hpp"
 #include "support/hydrate_chain.hpp"
 #include "support/random_gas.hpp"
 
@@ -163,10 +164,7 @@ std::string gas_scene_stiffness() {
   return test::gas_scene() + "timestep: {method: stiffness, safety: 0.7, every: 5, max_rayleigh: 2}\n";
 }
 
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), sizeof(T) * a.size()) == 0);
-}
+using test::same_bits;
 
 struct GasRun {
   std::vector<double> dts;

@@ -12,6 +12,7 @@
 #include "effects/contact_forces.hpp"
 #include "effects/stiffness_time_step.hpp"
 #include "support/random_gas.hpp"
+#include "support/same_bits.hpp"
 
 namespace hydem {
 namespace {
@@ -156,6 +157,15 @@ TEST(RollingResistance, ViscousPartDampsOnlyBelowTheCap) {
   const double I = 1.0 / p.inv_inertia[0] + R * R / p.inv_mass[0];  // about the contact point
   const double c_r = 2 * 0.5 * std::sqrt(rolling_stiffness(damped.world, 0, 0.1, false) * I / 2);
   EXPECT_NEAR((p.torque[0].z() - elastic.world.particles.torque[0].z()) / (-c_r * 1e-3), 1.0, 1e-9);
+  // Rolled until the springs sit at their cap: no viscous part, the same moments.
+  for (int k = 0; k < 2000; ++k) {
+    force_step(elastic, se, Vec3(0, 0, 2000.0), Vec3(0, 0, -2000.0));
+    force_step(damped, sd, Vec3(0, 0, 2000.0), Vec3(0, 0, -2000.0));
+  }
+  const Pairs& c = damped.world.pairs;
+  ASSERT_NEAR(c.rolling_spring[0].head<3>().norm() / (0.1 * (R / 2) * c.fn[0]), 1.0, 1e-12);
+  EXPECT_EQ(p.torque[0], elastic.world.particles.torque[0]);
+  EXPECT_EQ(p.torque[1], elastic.world.particles.torque[1]);
 }
 
 // A gas whose scene declares rolling resistance with the given coefficient.
@@ -165,18 +175,8 @@ Simulation rolling_gas(double mu_r, std::uint64_t seed = 7) {
   return make_sim(test::random_gas(600, 0.35, seed), scene);
 }
 
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), sizeof(T) * a.size()) == 0);
-}
-
-void expect_same_motion(const World& a, const World& b) {
-  EXPECT_TRUE(same_bits(a.particles.x, b.particles.x));
-  EXPECT_TRUE(same_bits(a.particles.v, b.particles.v));
-  EXPECT_TRUE(same_bits(a.particles.omega, b.particles.omega));
-  EXPECT_TRUE(same_bits(a.pairs.ft, b.pairs.ft));
-  EXPECT_EQ(std::memcmp(a.cell.H.data(), b.cell.H.data(), sizeof(double) * 9), 0);
-}
+using test::expect_identical;
+using test::same_bits;
 
 TEST(RollingResistance, ZeroCoefficientsChangeNoBitOfTheMotion) {
   parallel::set_threads(1);
@@ -184,7 +184,7 @@ TEST(RollingResistance, ZeroCoefficientsChangeNoBitOfTheMotion) {
   Simulation zero = rolling_gas(0.0);
   without.run_steps(400);
   zero.run_steps(400);
-  expect_same_motion(without.world, zero.world);
+  expect_identical(without.world, zero.world);
   parallel::set_threads(0);
 }
 
@@ -213,7 +213,7 @@ TEST(RollingResistance, OneTwoAndFourThreadsGiveTheSameBits) {
     Simulation other = rolling_gas(0.2);
     other.run_steps(500);
     SCOPED_TRACE("threads " + std::to_string(t));
-    expect_same_motion(one.world, other.world);
+    expect_identical(one.world, other.world);
     EXPECT_TRUE(same_bits(one.world.pairs.rolling_spring, other.world.pairs.rolling_spring));
   }
   parallel::set_threads(0);
@@ -232,7 +232,7 @@ TEST(RollingResistance, ResumeFromASavedStateIsExact) {
   first.save(state, "test", "rolling resume test");
   Simulation second = Simulation::from_files(state, scene, {}, true);
   second.run_steps(300);
-  expect_same_motion(straight.world, second.world);
+  expect_identical(straight.world, second.world);
   EXPECT_TRUE(same_bits(straight.world.pairs.rolling_spring, second.world.pairs.rolling_spring));
   std::filesystem::remove_all(dir);
   parallel::set_threads(0);

@@ -35,12 +35,14 @@ def test_run_ids_round_trip():
         assert s["inertial"] == inertial and s["damping"] == damping and s["mu_r"] == mu and s["lock"] == (mu is None)
 
 
-def test_validation_names_the_key_and_the_allowed_range():
-    bad = dict(PAPER, damping=[0.2, 1.0], rolling_friction=[], variant="clean")
-    errs = " | ".join(rolling_plan.validate(bad))
-    assert "rolling_study.damping: 1.0 outside [0, 1)" in errs
-    assert "rolling_study.rolling_friction: give a non-empty list" in errs
-    assert "rolling_study.variant" in errs
+def test_the_schema_rejects_a_bad_value_of_the_study_naming_its_key(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(yaml.safe_dump({"rolling_study": dict(PAPER, damping=[0.2, 1.0])}))
+    r = subprocess.run(["snakemake", "-n", "--cores", "1", "--configfile", "config/paper.yaml", str(bad), "--config",
+                        "preset=plan-test", "--", "rolling_study"], cwd=ROOT, capture_output=True, text=True)
+    assert r.returncode != 0
+    out = r.stdout + r.stderr
+    assert "rolling_study" in out and "damping" in out and "1.0" in out, out
 
 
 def synthetic(tmp, peaks):

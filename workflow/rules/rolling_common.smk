@@ -2,11 +2,7 @@
 # results folder and the command settings of each run.
 import rolling_plan  # noqa: E402  (workflow/scripts is on sys.path: accuracy_common.smk)
 
-RS = config.get("rolling_study")
-if RS is not None:
-    _rs_errs = rolling_plan.validate(RS)
-    if _rs_errs:
-        raise ValueError(f"config: {'; '.join(_rs_errs)}")
+RS = config.get("rolling_study")  # checked by the config schema (common.smk)
 RSRES = f"{RES}/rolling_study"
 
 

@@ -32,23 +32,37 @@ rule rolling_run:
         "--out {output.state} --series {output.series} > {log} 2>&1"
 
 
-rule rolling_page:
-    """Peak q of every run, the damping gap per rate, the figure and the page."""
+rule rolling_table:
+    """Peak q of every run, the damping gap per rate and the page written from them."""
     input:
         series=[f"{RSRES}/{r}.csv" for r in (rolling_plan.runs(RS) if RS else [])],
         times=[f"{RES}/logs/rolling_study/{r}.time.tsv" for r in (rolling_plan.runs(RS) if RS else [])],
     output:
         csv=f"{RSRES}/rolling_study.csv",
         md=f"{RSRES}/rolling-resistance.md",
-        png=f"{RES}/figures/rolling_study.png",
     params:
         section=RS,
         preset=PRESET,
         runs=rolling_plan.runs(RS) if RS else [],
     log:
-        f"{RES}/logs/rolling_study/page.log",
+        f"{RES}/logs/rolling_study/table.log",
     script:
         "../scripts/rolling_study.py"
+
+
+rule rolling_figure:
+    """Peak q against the loading rate per rolling friction and damping."""
+    input:
+        table=f"{RSRES}/rolling_study.csv",
+    output:
+        png=f"{RES}/figures/rolling_study.png",
+        pdf=f"{RES}/figures/rolling_study.pdf",
+    params:
+        preset=PRESET,
+    log:
+        f"{RES}/logs/figures/rolling_study.log",
+    script:
+        "../../paper_figures/rolling_study.py"
 
 
 rule rolling_doc:

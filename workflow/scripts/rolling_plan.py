@@ -2,48 +2,13 @@
 workflow/rules/rolling_study.smk, page by rolling_study.py): the hydrate case at every
 loading rate, rolling friction and local damping of the config, and the rotation lock of
 Fig. 11 at every rate and damping beside them. Run ids: I<rate>_mur<mu_r>_c<damping> and
-I<rate>_lock_c<damping>."""
+I<rate>_lock_c<damping>. The config schema (workflow/schemas) checks the section's keys,
+types and ranges."""
 import re
 
-KEYS = {"sample", "variant", "end_strain", "record_every", "checkpoint_every", "inertial", "rolling_friction",
-        "damping", "lock"}
+from accuracy_plan import fmt  # run ids name numbers as the accuracy study's do
+
 RUN = re.compile(r"^I(?P<I>[0-9.e+-]+)_(mur(?P<mu>[0-9.]+)|(?P<lock>lock))_c(?P<c>[0-9.]+)$")
-
-
-def fmt(x):
-    """Numbers in run ids: the shortest form that reads back to the same float."""
-    return repr(float(x)).rstrip("0").rstrip(".") if "e" not in repr(float(x)) else repr(float(x))
-
-
-def validate(section):
-    """Problems with a config section, each naming its key and the allowed values."""
-    errs = []
-    unknown = set(section) - KEYS
-    if unknown:
-        errs.append(f"rolling_study: unknown keys {sorted(unknown)} (allowed: {sorted(KEYS)})")
-    for key in ("inertial", "rolling_friction", "damping"):
-        v = section.get(key)
-        if not isinstance(v, list) or not v:
-            errs.append(f"rolling_study.{key}: give a non-empty list")
-            continue
-        for x in v:
-            if not isinstance(x, (int, float)) or isinstance(x, bool):
-                errs.append(f"rolling_study.{key}: {x!r} is not a number")
-            elif key == "inertial" and not 0 < x <= 1:
-                errs.append(f"rolling_study.inertial: {x} outside (0, 1]")
-            elif key == "rolling_friction" and not 0 <= x <= 1:
-                errs.append(f"rolling_study.rolling_friction: {x} outside [0, 1]")
-            elif key == "damping" and not 0 <= x < 1:
-                errs.append(f"rolling_study.damping: {x} outside [0, 1)")
-    if not re.match(r"^k[0-9.]+_d[0-9.]+$", str(section.get("variant", ""))):
-        errs.append("rolling_study.variant: give a hydrate variant k<K>_d<DELTA>, e.g. k0.2_d0.63")
-    for key in ("end_strain", "record_every", "checkpoint_every"):
-        x = section.get(key)
-        if not isinstance(x, (int, float)) or not 0 < x <= 1:
-            errs.append(f"rolling_study.{key}: give a number in (0, 1]")
-    if not isinstance(section.get("lock", False), bool):
-        errs.append("rolling_study.lock: true or false")
-    return errs
 
 
 def run_id(inertial, damping, mu_r=None):

@@ -1,0 +1,33 @@
+"""The rolling-resistance study's figure (not a paper figure; issue 26): peak q against the
+inertial number, one colour per rolling friction (and the rotation lock), one line style
+per local damping. Reads the table rolling_study.csv that workflow/scripts/rolling_study.py
+writes."""
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "workflow" / "scripts"))
+from style import plt, save  # noqa: E402
+import pandas as pd  # noqa: E402
+from rolling_study import groups  # noqa: E402
+
+LINE_STYLES = ["--", "-", ":", "-."]
+
+
+def figure(df, png, pdf, preset):
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    dampings = sorted(df["damping"].unique())
+    for k, (name, g) in enumerate(groups(df)):
+        for c, ls in zip(dampings, LINE_STYLES):
+            at = g[g["damping"] == c].sort_values("inertial")
+            ax.plot(at["inertial"], at["peak_q_MPa"], ls, marker="o", color=f"C{k}", label=f"{name}, damping {c:g}")
+    ax.set_xscale("log")
+    ax.set_xlabel("inertial number I")
+    ax.set_ylabel("peak q [MPa]")
+    ax.legend(ncol=2)
+    save(fig, png, pdf, title=f"Rolling resistance and the loading rate ({preset} preset)")
+
+
+if __name__ == "__main__" and "snakemake" in globals():
+    sm = snakemake  # noqa: F821
+    figure(pd.read_csv(sm.input.table), sm.output.png, sm.output.pdf, sm.params.preset)

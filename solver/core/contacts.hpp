@@ -37,7 +37,7 @@ struct Pairs {
   std::vector<Vec3i> shift;
 
   // History that survives steps, rebuilds and restarts (core/pair_history.hpp).
-#define HYDEM_HISTORY_MEMBER(T, name, storage) PerPair<T>::array name;
+#define HYDEM_HISTORY_MEMBER(T, name, storage, owner) PerPair<T>::array name;
   HYDEM_PAIR_HISTORY(HYDEM_HISTORY_MEMBER)
 #undef HYDEM_HISTORY_MEMBER
 
@@ -59,7 +59,7 @@ struct Pairs {
 // table's order.
 template <class PairsT, class F>
 void for_each_history(PairsT& c, F&& f) {
-#define HYDEM_HISTORY_VISIT(T, name, storage) f(#name, c.name, HistoryStorage::storage);
+#define HYDEM_HISTORY_VISIT(T, name, storage, owner) f(#name, c.name, HistoryStorage::storage);
   HYDEM_PAIR_HISTORY(HYDEM_HISTORY_VISIT)
 #undef HYDEM_HISTORY_VISIT
 }
@@ -67,7 +67,7 @@ void for_each_history(PairsT& c, F&& f) {
 // Sizes the history of a store with m slots: the always-allocated fields and the
 // when_used fields that `like` has in use, new slots zero.
 inline void size_history(Pairs& c, std::size_t m, const Pairs& like) {
-#define HYDEM_HISTORY_SIZE(T, name, storage)                                              \
+#define HYDEM_HISTORY_SIZE(T, name, storage, owner)                                              \
   if (HistoryStorage::storage != HistoryStorage::when_used || !like.name.empty())            \
     c.name.resize(m, PerPair<T>::zero());
   HYDEM_PAIR_HISTORY(HYDEM_HISTORY_SIZE)
@@ -77,7 +77,7 @@ inline void size_history(Pairs& c, std::size_t m, const Pairs& like) {
 // Copies slot a of `from` into slot q of `to` (sized by size_history), every field
 // `from` holds for all its slots.
 inline void carry_history(const Pairs& from, std::size_t a, Pairs& to, std::size_t q) {
-#define HYDEM_HISTORY_CARRY(T, name, storage) \
+#define HYDEM_HISTORY_CARRY(T, name, storage, owner) \
   if (from.name.size() == from.size() && q < to.name.size()) to.name[q] = from.name[a];
   HYDEM_PAIR_HISTORY(HYDEM_HISTORY_CARRY)
 #undef HYDEM_HISTORY_CARRY
@@ -87,10 +87,20 @@ inline void carry_history(const Pairs& from, std::size_t a, Pairs& to, std::size
 // fields at slot q. A when_used field is reset by its own effect, which sees the pair
 // open (fn = 0) and may book what its spring held (energy ledger).
 inline void forget_history(Pairs& c, std::size_t q) {
-#define HYDEM_HISTORY_FORGET(T, name, storage) \
+#define HYDEM_HISTORY_FORGET(T, name, storage, owner) \
   if constexpr (HistoryStorage::storage != HistoryStorage::when_used) c.name[q] = PerPair<T>::zero();
   HYDEM_PAIR_HISTORY(HYDEM_HISTORY_FORGET)
 #undef HYDEM_HISTORY_FORGET
+}
+
+// Drops every when_used field whose owning effect the scene does not declare.
+template <class Declared>
+void drop_undeclared_history(Pairs& c, Declared declared) {
+#define HYDEM_HISTORY_DROP(T, name, storage, owner)                                        \
+  if (HistoryStorage::storage == HistoryStorage::when_used && !declared(owner)) \
+    PerPair<T>::array().swap(c.name);
+  HYDEM_PAIR_HISTORY(HYDEM_HISTORY_DROP)
+#undef HYDEM_HISTORY_DROP
 }
 
 }  // namespace hydem

@@ -185,6 +185,7 @@ Pipeline assemble(const Scene& scene, World& w, const AssembleOptions& opt) {
     const auto* damping = dynamic_cast<const LocalDamping*>(pipe.find("local_damping"));
     clumps->set_local_damping(damping ? damping->coefficient() : 0.0);
   }
+  drop_undeclared_history(w.pairs, [&](const char* effect) { return scene.declares(effect); });
   if (w.rotation) {
     if (!w.particles.has_rotation()) w.particles.allocate_rotation();
   } else {

@@ -238,5 +238,23 @@ TEST(RollingResistance, ResumeFromASavedStateIsExact) {
   parallel::set_threads(0);
 }
 
+TEST(RollingResistance, AStateLoadedWithoutTheEffectDropsItsSprings) {
+  // Saved with rolling resistance, resumed under a scene without it: no stale springs are
+  // carried, counted by the stiffness time step or stored again.
+  Simulation first = rolling_gas(0.2, 11);
+  first.run_steps(200);
+  ASSERT_FALSE(first.world.pairs.rolling_spring.empty());
+  const auto dir = std::filesystem::temp_directory_path() / ("hydem_rolling_drop_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string state = (dir / "with.h5").string(), scene = (dir / "without.yaml").string();
+  std::ofstream(scene) << test::gas_scene();
+  first.save(state, "test", "rolling drop test");
+  Simulation second = Simulation::from_files(state, scene, {}, true);
+  EXPECT_TRUE(second.world.pairs.rolling_spring.empty());
+  second.run_steps(10);
+  EXPECT_TRUE(second.world.pairs.rolling_spring.empty());
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace hydem

@@ -23,19 +23,6 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
 endif()
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
   add_compile_options(-O3)
-  # Every function starts on a cache line, so a hot loop's placement depends only on its
-  # own function's code, not on changes elsewhere: A/B rounds then measure changes, not
-  # layout luck (bench/log.md). Alters no result.
-  add_compile_options(-falign-functions=64)
-  # Intel's JCC erratum microcode makes a jump that crosses or ends on a 32-byte boundary
-  # slow to decode, so a hot loop's speed also depends on where its jumps fall; the
-  # assembler keeps jumps inside 32-byte blocks (measured: bench/log.md). Changes only
-  # padding, never a result.
-  include(CheckCXXCompilerFlag)
-  check_cxx_compiler_flag("-Wa,-mbranches-within-32B-boundaries" HYDEM_HAS_JCC_PADDING)
-  if(HYDEM_HAS_JCC_PADDING)
-    add_compile_options(-Wa,-mbranches-within-32B-boundaries)
-  endif()
 endif()
 if(HYDEM_SANITIZE)
   if(HYDEM_SANITIZE STREQUAL "ON")

@@ -4,7 +4,9 @@
 # that this VM's slow phase changes (minutes) fall on both alike; prints the medians and
 # the median and geometric mean of the per-round time ratios B/A. The same binary against
 # itself gave a median of 1.01 (bench/log.md).
-#   A_ARGS=... B_ARGS=... bash bench/ab_alternating.sh BIN_A BIN_B [rounds] [steps] [core]
+#   A_ARGS=... B_ARGS=... [THREADS=n] bash bench/ab_alternating.sh BIN_A BIN_B [rounds] [steps] [cores]
+# (THREADS, default 1: the thread count of both sides; cores, default 0: a taskset list
+# such as 0,1 for 2 threads)
 # e.g. B_ARGS="--set effects.coulomb_friction.spring_frame=project" \
 #        bash bench/ab_alternating.sh build/hydem build/hydem 16 5000
 # Both sides get --skip-seeded --hydrates 0 (scene (a)) unless BENCH_ARGS says otherwise.
@@ -19,10 +21,10 @@ CORE=${5:-0}
 . bench/bench_output.sh
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-wall() {  # binary, extra args -> wall seconds of the 1-thread row of the first scene
+wall() {  # binary, extra args -> wall seconds of the first scene's row
   # shellcheck disable=SC2086  # the *_ARGS are lists of options
-  taskset -c "$CORE" "$1" bench ${BENCH_ARGS:---skip-seeded --hydrates 0} --steps "$STEPS" --threads 1 $2 > "$tmp/out.txt"
-  bench_field "$tmp/out.txt" 1 5
+  taskset -c "$CORE" "$1" bench ${BENCH_ARGS:---skip-seeded --hydrates 0} --steps "$STEPS" --threads "${THREADS:-1}" $2 > "$tmp/out.txt"
+  bench_field "$tmp/out.txt" "${THREADS:-1}" 5
 }
 for r in $(seq 1 "$ROUNDS"); do
   echo "$(wall "$A" "${A_ARGS:-}") $(wall "$B" "${B_ARGS:-}")" >> "$tmp/walls"

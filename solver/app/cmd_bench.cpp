@@ -35,8 +35,6 @@ struct BenchResult {
   double mean_contacts = 0;
   std::vector<std::pair<std::string, double>> per_step_us;
   std::vector<std::vector<double>> busy_us;  // per stage, per thread (with --thread-busy)
-  std::vector<double> prepare_us;             // per stage: its prepare()'s part (fused stages)
-  std::vector<std::vector<double>> prepare_busy_us;
   std::uint64_t hash = 0;
   std::size_t particles = 0, pairs = 0;
   double dt = 0, skin = 0;  // the scene's resolved time step and neighbor skin [s, m]
@@ -95,9 +93,6 @@ BenchResult measure(const World& start, const Scene& scene, int threads, std::ui
     r.per_step_us.emplace_back(names[k], 1e6 * sim.pipeline.stage_seconds()[k] / double(steps));
     r.busy_us.push_back(sim.pipeline.stage_thread_busy_seconds()[k]);
     for (double& b : r.busy_us.back()) b *= 1e6 / double(steps);
-    r.prepare_us.push_back(1e6 * sim.pipeline.stage_prepare_seconds()[k] / double(steps));
-    r.prepare_busy_us.push_back(sim.pipeline.stage_prepare_thread_busy_seconds()[k]);
-    for (double& b : r.prepare_busy_us.back()) b *= 1e6 / double(steps);
   }
   r.per_step_us.emplace_back("guards", 1e6 * sim.pipeline.guard_seconds() / double(steps));
   parallel::set_part_timing(false);
@@ -251,20 +246,6 @@ std::function<int()> register_bench(CLI::App& app) {
           for (std::size_t k = 0; k < r.busy_us.size(); ++k) {  // stages (guards: not split)
             bt << r.per_step_us[k].first << " ";
             wall_and_busy(r.per_step_us[k].second, r.busy_us[k]);
-            // A prepare() that ran a parallel region of its own (the pair loop): its part.
-            // Other prepares run no region, so their busy times are exactly zero.
-            // At 1 thread no busy times tell which: a prepare that is a real part of its
-            // stage's time but not all of it (the pair loop; a servo's prepare is all of it).
-            double prepare_busy = 0;
-            for (double b : r.prepare_busy_us[k]) prepare_busy += b;
-            const double stage_us = r.per_step_us[k].second;
-            const bool own_region = t == 1 ? r.prepare_us[k] > 0.05 * stage_us && r.prepare_us[k] < 0.99 * stage_us
-                                           : prepare_busy > 0;
-            if (own_region) {
-              bt << " (prepare ";
-              wall_and_busy(r.prepare_us[k], r.prepare_busy_us[k]);
-              bt << ")";
-            }
             bt << "  ";
           }
           std::printf("%8s thread busy [us/step]: %s\n", "", bt.str().c_str());

@@ -59,8 +59,6 @@ std::size_t first_bad_over_particles(const Particles& p, std::size_t (*first)(co
                                       "': " + what + buf);
 }
 
-}  // namespace
-
 std::size_t first_nonfinite_force(const Particles& p, std::size_t b, std::size_t e) {
   return first_bad_in(
       b, e, [&](std::size_t b0, std::size_t e0) { return all_finite(p.f, b0, e0); },
@@ -80,6 +78,8 @@ void report_nonfinite_force(const World& w, const std::string& stage, std::size_
 void report_nonfinite_motion(const World& w, const std::string& stage, std::size_t k) {
   if (k != guard_none) fail(w, stage, "particle " + std::to_string(k) + " has a non-finite position or velocity");
 }
+
+}  // namespace
 
 void check_forces_finite(const World& w, const std::string& stage) {
   report_nonfinite_force(w, stage, first_bad_over_particles(w.particles, first_nonfinite_force));

@@ -69,14 +69,6 @@ void deepen_over_slots(const World& w, std::size_t b, std::size_t e, KernelOverl
 void check_forces_finite(const World& w, const std::string& stage);
 void check_motion_finite(const World& w, const std::string& stage);
 
-// The same two checks on the particles [b, e): the lowest bad particle, or guard_none;
-// and the stop they make for a bad one (nothing for guard_none). The pipeline runs them
-// inside the units of a fused per-particle region, where the arrays are in L1, instead of
-// as two regions of their own.
-std::size_t first_nonfinite_force(const Particles& p, std::size_t b, std::size_t e);
-std::size_t first_nonfinite_motion(const Particles& p, std::size_t b, std::size_t e);
-void report_nonfinite_force(const World& w, const std::string& stage, std::size_t k);
-void report_nonfinite_motion(const World& w, const std::string& stage, std::size_t k);
 // Stops the run if the deepest overlap exceeds the limit; `seen` keeps the deepest of all
 // checks so far (a run reports it: loaded soft hydrates come close to the limit).
 void check_overlaps(const World& w, const GuardSettings& s, DeepestOverlap& seen);

@@ -5,90 +5,66 @@
 #include <oneapi/tbb/info.h>
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/partitioner.h>
-#include <oneapi/tbb/task_arena.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
-#include <map>
 #include <memory>
 #include <vector>
-
-#include "core/thread_team.hpp"
 
 namespace hydem::parallel {
 namespace {
 std::unique_ptr<tbb::global_control> g_control;
 int g_threads = 0;
-std::unique_ptr<ThreadTeam> g_team;
 bool g_part_timing = false;
+// Per piece of a region (piece p of every region is the same part of its loop), the
+// seconds spent in it since the thread count was set: one slot per piece, one line each,
+// so that the pieces' writes do not share a line.
+struct alignas(64) Busy {
+  double seconds = 0;
+};
+std::vector<Busy> g_busy;
 
-// TBB runs the team's helper loops on its workers, in an arena of n slots. The arenas are
-// never destroyed: a helper that is leaving may still be inside one when the team is
-// replaced or the process ends. Nor is their map, so that they stay reachable to the end
-// and LeakSanitizer does not report them (it checks after static destructors have run).
-tbb::task_arena& arena_for(int n) {
-  static auto* const arenas = new std::map<int, tbb::task_arena*>;
-  tbb::task_arena*& a = (*arenas)[n];
-  if (!a) a = new tbb::task_arena(n);
-  return *a;
-}
-
-ThreadTeam& team() {
-  if (!g_team || g_team->members() != threads()) {
-    tbb::task_arena& arena = arena_for(threads());
-    g_team = std::make_unique<ThreadTeam>(threads(), [&arena](std::function<void()> loop) { arena.enqueue(std::move(loop)); });
-    g_team->set_timing(g_part_timing);
-  }
-  return *g_team;
-}
-
-// More threads than CPUs this process may use (TBB reads the affinity mask): the team's
-// spinning helpers would hold the CPUs the others need, so such regions go to TBB's
-// parallel_for instead. Same pieces, same bits.
-bool oversubscribed() {
-  static const int cpus = static_cast<int>(tbb::info::default_concurrency());
-  return threads() > cpus;
-}
-
-// Runs fn on the pieces [cut[p], cut[p+1]) of a region, piece p on team member p.
+// Runs fn on the pieces [cut(p), cut(p+1)) of a region. The static partitioner hands
+// piece p to the same worker every region, so that a thread keeps its particles' and
+// pairs' lines in its own cache step after step.
 template <class Cut>
 void run_cut(std::size_t pieces, const Cut& cut, const RangeFn& fn) {
-  auto piece = [&](std::size_t p) {
-    const std::size_t b = cut(p), e = cut(p + 1);
-    if (b < e) fn(b, e);
-  };
-  if (oversubscribed()) {
-    tbb::parallel_for(
-        tbb::blocked_range<std::size_t>(0, pieces, 1),
-        [&](const tbb::blocked_range<std::size_t>& r) {
-          for (std::size_t p = r.begin(); p < r.end(); ++p) piece(p);
-        },
-        tbb::static_partitioner());
-    return;
-  }
-  team().run(pieces, piece);
+  const bool timed = g_part_timing;
+  if (timed && g_busy.size() < pieces) g_busy.resize(pieces);
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, pieces, 1),
+      [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t p = r.begin(); p < r.end(); ++p) {
+          const std::size_t b = cut(p), e = cut(p + 1);
+          if (b >= e) continue;
+          if (!timed) {
+            fn(b, e);
+            continue;
+          }
+          const auto t0 = std::chrono::steady_clock::now();
+          fn(b, e);
+          g_busy[p].seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        }
+      },
+      tbb::static_partitioner());
 }
 }  // namespace
 
 void set_threads(int n) {
   if (n <= 0) n = tbb::info::default_concurrency();
-  g_team.reset();  // its helpers leave; the next region starts the new team's
   g_control = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                     static_cast<std::size_t>(n));
   g_threads = n;
+  g_busy.assign(static_cast<std::size_t>(n), Busy{});
 }
 
-void set_part_timing(bool on) {
-  g_part_timing = on;
-  team().set_timing(on);
-}
+void set_part_timing(bool on) { g_part_timing = on; }
 
 bool part_timing() { return g_part_timing; }
 
 void part_busy_seconds(std::vector<double>& busy) {
   busy.assign(static_cast<std::size_t>(threads()), 0.0);
-  team().add_busy_seconds(busy);
+  for (std::size_t p = 0; p < busy.size() && p < g_busy.size(); ++p) busy[p] = g_busy[p].seconds;
 }
 
 int threads() {
@@ -123,60 +99,21 @@ void for_particle_units(std::size_t n, const RangeFn& fn) {
   });
 }
 
-namespace {
-// Run p's carry is done for the region of this epoch (epochs only grow). One line each:
-// run p writes its own, run p+1 reads it.
-struct alignas(64) CarryDone {
-  std::atomic<std::uint64_t> epoch{0};
-};
-std::uint64_t g_carry_epoch = 0;
-std::unique_ptr<CarryDone[]> g_carry_done;
-std::size_t g_carry_done_size = 0;
-}  // namespace
-
-void for_balanced_runs(std::size_t n, std::size_t grain, RunBalance& balance, const RangeFn& work,
-                       const RangeFn& carry) {
-  if (n == 0) return;
-  if (grain == 0) grain = 1;
-  const std::size_t runs = std::min<std::size_t>(static_cast<std::size_t>(threads()), (n + grain - 1) / grain);
+void for_balanced_runs(std::size_t n, RunBalance& balance, const RangeFn& work) {
+  const std::size_t runs = std::min<std::size_t>(static_cast<std::size_t>(threads()), n);
   if (runs <= 1) {
-    work(0, n);
-    carry(0, n);
+    if (n > 0) work(0, n);
     return;
   }
-  const std::vector<std::size_t> cut = balance.cuts(n, grain, runs);
-  if (oversubscribed()) {
-    // TBB may run a later run before an earlier one on the same thread, so no run may
-    // wait for another: the carries run here, in order, after all the work. The times of
-    // more threads than CPUs would teach the balance nothing.
-    run_cut(runs, [&cut](std::size_t p) { return cut[p]; }, work);
-    for (std::size_t p = 0; p < runs; ++p)
-      if (cut[p] < cut[p + 1]) carry(cut[p], cut[p + 1]);
-    return;
-  }
-  if (g_carry_done_size < runs) {  // between regions: no run reads these now
-    g_carry_done = std::make_unique<CarryDone[]>(runs);
-    g_carry_done_size = runs;
-  }
-  const std::uint64_t epoch = ++g_carry_epoch;
+  const std::vector<std::size_t> cut = balance.cuts(n, 1, runs);
   std::vector<double> seconds(runs, 0.0);
-  CarryDone* const done = g_carry_done.get();
-  auto piece = [&](std::size_t p) {
-    // Published even if work or carry throws, so that later runs do not wait forever (the
-    // region then rethrows).
-    struct Publish {
-      CarryDone& d;
-      std::uint64_t epoch;
-      ~Publish() { d.epoch.store(epoch, std::memory_order_release); }
-    } publish{done[p], epoch};
-    const std::size_t b = cut[p], e = cut[p + 1];
+  run_cut(runs, [&cut](std::size_t p) { return cut[p]; }, [&](std::size_t b, std::size_t e) {
     const auto t0 = std::chrono::steady_clock::now();
-    if (b < e) work(b, e);
+    work(b, e);
+    // b is the start of exactly one run (empty runs are skipped).
+    const std::size_t p = std::size_t(std::upper_bound(cut.begin(), cut.end(), b) - cut.begin()) - 1;
     seconds[p] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (p > 0) wait_until(done[p - 1].epoch, epoch);
-    if (b < e) carry(b, e);
-  };
-  team().run(runs, piece);
+  });
   balance.learn(cut, seconds);
 }
 

@@ -17,10 +17,10 @@ namespace hydem::parallel {
 void set_threads(int n);
 int threads();
 
-// Times each thread's part of every parallel region from now on (off by default: it costs
-// two clock reads per part). busy[t] is then thread t's time inside regions, summed since
-// the thread count was last set; part_busy_seconds overwrites busy with it. (With more
-// threads than CPUs the regions run on TBB's scheduler and are not timed: zeros.)
+// Times each piece of every parallel region from now on (off by default: it costs two
+// clock reads per piece). busy[t] is then the time inside piece t of the regions (the
+// part of each loop the static partitioner hands to thread t), summed since the thread
+// count was last set; part_busy_seconds overwrites busy with it.
 void set_part_timing(bool on);
 bool part_timing();
 void part_busy_seconds(std::vector<double>& busy);
@@ -40,15 +40,10 @@ void for_particles(std::size_t n, const RangeFn& fn);
 // chunk's units in ascending order on that chunk's thread.
 void for_particle_units(std::size_t n, const RangeFn& fn);
 
-// Runs work over [0, n) as one contiguous run per thread, cut at multiples of grain by
-// `balance`, which then learns from the runs' times (core/run_balance.hpp); then, on each
-// run's thread, carry over the same run, in run order: run p's carry starts only after
-// run p-1's carry has finished (for a loop whose runs may end inside a block of a
-// reduction: the next run's carry continues that block's sum, in order). A thread that
-// waits for an earlier carry waits only for a run that is running or will run first, so
-// no order of arrival hangs. Like every loop here, the result must not depend on the cut.
-void for_balanced_runs(std::size_t n, std::size_t grain, RunBalance& balance, const RangeFn& work,
-                       const RangeFn& carry);
+// Runs work over [0, n) as one contiguous run per thread, cut by `balance`, which then
+// learns from the runs' times (core/run_balance.hpp). Like every loop here, the result
+// must not depend on the cut.
+void for_balanced_runs(std::size_t n, RunBalance& balance, const RangeFn& work);
 
 inline constexpr std::size_t particle_unit = 64;
 

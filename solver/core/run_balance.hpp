@@ -1,9 +1,9 @@
 // How a parallel loop over items of uneven cost is cut into one contiguous run per
-// thread, learnt from the times the runs took. The pair kernel's cost per pair differs
-// between threads in ways no count predicts: the pairs that join two threads' particles
-// read lines the other core wrote, so a cut by listed and touching pairs leaves one thread
-// waiting for the other. A cut never changes a result (every
-// loop that uses one gives the same bits for any cut), so it may follow the clock.
+// thread, learnt from the times the runs took. The pair kernel's cost per pair block
+// differs with how many of its pairs touch, what they are (hydrate or sand) and how many
+// read lines the other core wrote; an even cut of the seeded samples' blocks leaves one
+// thread waiting for the other (bench/log.md). A cut never changes a result (every loop
+// that uses one gives the same bits for any cut), so it may follow the clock.
 #pragma once
 #include <cstddef>
 #include <vector>

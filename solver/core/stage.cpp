@@ -7,7 +7,6 @@ namespace hydem {
 
 void ParticleStage::run(World& w) {
   prepare(w);
-  if (!per_particle()) return;
   parallel::for_particles(w.particles.size(), [&](std::size_t b, std::size_t e) { run_particles(w, b, e); });
 }
 

@@ -22,15 +22,10 @@ class Stage {
   virtual void run(World& w) = 0;
 };
 
-// A stage whose per-particle work for particle k reads and writes only particle k's entries
-// (plus state that nothing writes while the units run, such as the pair slots its own
-// prepare() filled). Consecutive particle stages then give the same bits
-// whether each runs over all particles in turn or all of them run unit by unit, and the
-// pipeline runs them in one parallel region (one fork-join instead of one each, and a
-// unit's arrays stay in cache from one stage to the next). Alone, run() is prepare() then
-// run_particles() in parallel chunks.
-// In a fused region every stage's prepare() runs, in stage order, before the units of any
-// of them: a prepare() must not read what the run_particles() of an earlier stage writes.
+// A stage whose work is a part before the particles, then per-particle work for particle
+// k that reads and writes only particle k's entries (plus state that nothing writes while
+// the chunks run, such as the pair slots its own prepare() filled), run over the
+// particles in parallel chunks.
 class ParticleStage : public Stage {
  public:
   void run(World& w) final;
@@ -38,9 +33,6 @@ class ParticleStage : public Stage {
   // own over other items (the contact stage's pair loop, whose slots its gather reads).
   virtual void prepare(World&) {}
   virtual void run_particles(World& w, std::size_t begin, std::size_t end) = 0;
-  // False for a stage whose work is all in prepare() (the stress servo): no region runs
-  // for it, alone or fused.
-  virtual bool per_particle() const { return true; }
 };
 
 }  // namespace hydem

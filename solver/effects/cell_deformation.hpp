@@ -9,7 +9,7 @@
 namespace hydem {
 
 // A particle stage: prepare() advances the cell (and clump centres) and forms F; each
-// particle's x <- F x is its per-particle part, run in the fused region.
+// particle's x <- F x is its per-particle part.
 class CellDeformation final : public ParticleStage {
  public:
   explicit CellDeformation(const Mat3& initial_L, bool set_L) : L0_(initial_L), set_L_(set_L) {}

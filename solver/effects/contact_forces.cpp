@@ -14,9 +14,6 @@
 namespace hydem {
 namespace {
 
-// The pair kernel's runs are cut at multiples of this many pairs (see pair_kernel).
-constexpr std::size_t pair_cut_grain = 64;
-
 // How far ahead the kernel asks for the lines it will read: the positions of the pair
 // this many pairs ahead in pass 1, the velocities and spins of the touching pair this
 // many touching pairs ahead in pass 2. Those are gathers through i and j, which the
@@ -31,15 +28,13 @@ inline void prefetch([[maybe_unused]] const void* line) {
 #endif
 }
 
-// The pairs [q0, q1) of pair_kernel, on the thread that runs them, walked by reduction
-// block. A run may start inside a block: that block's stress and overlap sums are then
-// left to carry_block_sums, which continues them from the earlier run's part in order.
-// Every constant the loop reads is this thread's own copy, taken from the world, not read
-// through references into the calling thread's stack frame, whose lines that thread keeps
-// writing.
+// The reduction blocks [b0, b1) of pair_kernel, on the thread that runs them. Every
+// constant the loop reads is this thread's own copy, taken from the world, not read
+// through references into the calling thread's stack frame, whose lines that thread
+// keeps writing.
 template <bool Friction, bool Rotation, bool Stress, bool SpringRotates>
-void kernel_run(World& w, const std::vector<hertz_mindlin::PairConstants>& table, std::size_t q0, std::size_t q1,
-                bool track_overlap) {
+void kernel_blocks(World& w, const std::vector<hertz_mindlin::PairConstants>& table, std::size_t b0, std::size_t b1,
+                   bool track_overlap) {
   Particles& p = w.particles;
   Pairs& c = w.pairs;
   const Mat3 H = w.cell.H;
@@ -56,7 +51,8 @@ void kernel_run(World& w, const std::vector<hertz_mindlin::PairConstants>& table
   // Pass 2's motion prefetch is for 2+ threads, where touching pairs read lines the other
   // core wrote; at 1 thread there is nothing for it to hide.
   const bool prefetch_motion = parallel::threads() > 1;
-  for (std::size_t blk = q0 / block; blk * block < q1; ++blk) {
+  const std::size_t q_last = std::min(n_pairs, b1 * block);
+  for (std::size_t blk = b0; blk < b1; ++blk) {
     // Summed in memory, not registers: a 12-double accumulator held in registers across
     // the pair loop would crowd out the kernel's own values. In this
     // thread's stack, not in ks.blocks: two 96-byte block sums share a cache line, so
@@ -64,9 +60,8 @@ void kernel_run(World& w, const std::vector<hertz_mindlin::PairConstants>& table
     // touching pair.
     PairStressSum block_sum;
     PairStressSum* const stress = Stress ? &block_sum : nullptr;
-    const std::size_t q_begin = std::max(q0, blk * block);
-    const std::size_t q_end = std::min({q1, n_pairs, (blk + 1) * block});
-    const bool continued = q_begin != blk * block;  // the block began in the previous run
+    const std::size_t q_begin = blk * block;
+    const std::size_t q_end = std::min(n_pairs, q_begin + block);
     // Pass 1 sorts the block's pairs into touching and apart: a branch on that in the
     // contact law's loop mispredicts about every other pair in a dense packing. The
     // touching ones keep their ascending order (so the stress sums add in the same
@@ -75,7 +70,7 @@ void kernel_run(World& w, const std::vector<hertz_mindlin::PairConstants>& table
     std::array<Vec3, block> touching_d;
     std::size_t n_touching = 0;
     for (std::size_t q = q_begin; q < q_end; ++q) {
-      if (q + positions_ahead < q1) {
+      if (q + positions_ahead < q_last) {
         prefetch(&p.x[c.j[q + positions_ahead]]);
         prefetch(&p.x[c.i[q + positions_ahead]]);
       }
@@ -174,7 +169,6 @@ void kernel_run(World& w, const std::vector<hertz_mindlin::PairConstants>& table
       if constexpr (Stress)
         if (!(hz.fn <= 0)) add_pair_stress(*stress, force, d, d, hz.kn);
     }
-    if (continued) continue;  // its sums: carry_block_sums
     if constexpr (Stress) ks.blocks[blk] = block_sum;
     // On a step with an overlap check: the guard's own loop over the block's slots, just
     // written and still in L1 (the branch stored is the d above). Kept out of the loop
@@ -187,27 +181,10 @@ void kernel_run(World& w, const std::vector<hertz_mindlin::PairConstants>& table
   }
 }
 
-// For a run [q0, q1) that starts inside a reduction block: continues that block's stress
-// and deepest-overlap sums, which the previous run left with its part of the block, over
-// this run's part, in ascending q, from the slots the kernel wrote, with the full passes'
-// own loops. The same additions in the same order as one pass over the whole block, so
-// the same bits: the full passes equal the kernel's sums bit for bit (a slot with fn = 0
-// is a separated pair, which the kernel skips too; without clumps, the only case in which
-// the kernel forms stress sums, the carried branch is the branch).
-template <bool Stress>
-void carry_block_sums(World& w, std::size_t q0, std::size_t q1, bool track_overlap) {
-  constexpr std::size_t block = parallel::reduction_block;
-  if (q0 % block == 0) return;
-  const std::size_t blk = q0 / block;
-  const std::size_t q_end = std::min({q1, w.pairs.size(), (blk + 1) * block});
-  if constexpr (Stress) add_slot_stress(w, q0, q_end, w.kernel_stress.blocks[blk]);
-  if (track_overlap) deepen_over_slots(w, q0, q_end, w.kernel_overlap.blocks[blk]);
-}
-
 // Stress: also form this step's Love–Weber block sums (core/pair_stress.hpp) for the
 // stress servo, so that it needs no second pass over the pairs. The pairs are walked in
-// reduction blocks for that reason (any cut gives the same forces, and carry_block_sums
-// makes any cut give the same sums).
+// reduction blocks for that reason; each thread runs whole blocks, so the sums are the
+// same for any thread count.
 template <bool Friction, bool Rotation, bool Stress, bool SpringRotates>
 void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& table, parallel::RunBalance& balance) {
   const std::size_t n_pairs = w.pairs.size();
@@ -218,16 +195,11 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
   KernelOverlap& ko = w.kernel_overlap;
   const bool track_overlap = ko.wanted_step == w.step;  // an overlap check is due
   if (track_overlap) ko.blocks.assign(n_blocks, KernelOverlap::Block{});
-  // One run of pairs per thread, cut where the last steps' times say the runs take equal
-  // time (core/run_balance.hpp), at multiples of 64 pairs (finer than the 512-pair
-  // blocks, so small scenes can balance). 64 pairs' slots fill whole cache lines, so the
-  // threads share none at a cut.
-  parallel::for_balanced_runs(
-      n_pairs, pair_cut_grain, balance,
-      [&](std::size_t q0, std::size_t q1) {
-        kernel_run<Friction, Rotation, Stress, SpringRotates>(w, table, q0, q1, track_overlap);
-      },
-      [&](std::size_t q0, std::size_t q1) { carry_block_sums<Stress>(w, q0, q1, track_overlap); });
+  // One run of whole blocks per thread, cut where the last steps' times say the runs take
+  // equal time (pairs are sorted by i, so a thread's pairs are mostly its own particles').
+  parallel::for_balanced_runs(n_blocks, balance, [&](std::size_t b0, std::size_t b1) {
+    kernel_blocks<Friction, Rotation, Stress, SpringRotates>(w, table, b0, b1, track_overlap);
+  });
   ko.filled = track_overlap;
   ko.step = w.step;
   ko.pairs = n_pairs;
@@ -239,7 +211,8 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
 }
 
 template <bool Friction, bool Rotation, bool SpringRotates>
-void pair_kernel_for(World& w, const std::vector<hertz_mindlin::PairConstants>& table, parallel::RunBalance& balance) {
+void pair_kernel_for(World& w, const std::vector<hertz_mindlin::PairConstants>& table,
+                     parallel::RunBalance& balance) {
   // Clump members' carried branches move before the servo reads the sums: full pass then.
   const bool stress = w.kernel_stress.requested && !w.has_clumps();
   w.kernel_stress.filled = false;
@@ -282,23 +255,14 @@ void ContactForces::evaluate_pairs(World& w, const std::vector<hertz_mindlin::Pa
     pair_kernel_for<false, false, true>(w, table, balance);
 }
 
-void ContactForces::evaluate(World& w, const std::vector<hertz_mindlin::PairConstants>& table, ContactCaches& caches) {
-  evaluate_pairs(w, table, caches.pair_balance);
-  gather_pair_forces(w, caches.gather_dense);
-}
-
 void ContactForces::evaluate(World& w, const std::vector<hertz_mindlin::PairConstants>& table) {
-  ContactCaches caches;
-  evaluate(w, table, caches);
+  parallel::RunBalance even;
+  evaluate_pairs(w, table, even);
+  gather_pair_forces(w);
 }
 
-void ContactForces::prepare(World& w) {
-  evaluate_pairs(w, table_, caches_.pair_balance);
-  prepare_gather(w, caches_.gather_dense);
-}
+void ContactForces::prepare(World& w) { evaluate_pairs(w, table_, pair_balance_); }
 
-void ContactForces::run_particles(World& w, std::size_t b, std::size_t e) {
-  gather_pair_forces_of(w, caches_.gather_dense, b, e);
-}
+void ContactForces::run_particles(World& w, std::size_t b, std::size_t e) { gather_pair_forces_of(w, b, e); }
 
 }  // namespace hydem

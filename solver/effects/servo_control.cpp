@@ -8,7 +8,7 @@ namespace hydem {
 
 void ServoControl::setup(World& w) { w.kernel_stress.requested = true; }
 
-void ServoControl::prepare(World& w) {
+void ServoControl::run(World& w) {
   last_ = stress_of_this_step(w);
   for (int k = 0; k < 3; ++k) {
     if (!s_.controlled[k]) continue;

@@ -18,22 +18,17 @@ struct ServoSettings {
   double max_strain_rate = 10; // [1/s]
 };
 
-// A particle stage without per-particle work (core/stage.hpp): its prepare() is the whole
-// servo, so the pipeline can fuse the cell deformation after it into the per-particle
-// region. It reads only the contact kernel's stress sums of this step (or, for clumped
-// scenes, the pair slots and clump arms of this step), which the particle stages before it
-// do not change, and it writes only L, which nothing in this step reads before the cell
-// deformation (the next step's contact kernel reads it after).
-class ServoControl final : public ParticleStage {
+// Reads the contact kernel's stress sums of this step (or, for clumped scenes, the pair
+// slots and clump arms of this step) and writes L, which the cell deformation after it
+// applies.
+class ServoControl final : public Stage {
  public:
   explicit ServoControl(const ServoSettings& s) : s_(s) {}
   std::string name() const override { return "servo_control"; }
   Phase phase() const override { return Phase::cell; }
   // Asks the contact kernel for this step's stress sums (saves a pass over all pairs).
   void setup(World& w) override;
-  void prepare(World& w) override;
-  bool per_particle() const override { return false; }
-  void run_particles(World&, std::size_t, std::size_t) override {}
+  void run(World& w) override;
 
   ServoSettings& settings() { return s_; }
   const StressState& last_stress() const { return last_; }

@@ -116,26 +116,20 @@ def test_liggghts_deck_carries_the_bench_scene(tmp_path):
     assert "thermo_style custom step atoms c_contact_sum" in deck
 
 
-def test_thread_busy_splits_each_stage_by_thread_and_the_pair_loop_from_the_gather():
+def test_thread_busy_splits_each_stage_by_thread():
     out = hydem("bench", "--skip-seeded", "--packing", PACKING, "--scene", SCENE, "--steps", 50, "--warmup", 5,
                 "--hydrates", 0, "--threads", "1,2", "--thread-busy").stdout
     lines = [l for l in out.splitlines() if "thread busy [us/step]:" in l]
     assert len(lines) == 2, out  # one per thread count
     one, two = lines
-    stages = dict(re.findall(r"(\w+) [0-9.]+ (\[[0-9. ]+\])", two))
+    stages = dict(re.findall(r"(\w+) ([0-9.]+ \[[0-9. ]+\])", two))
     for name in ("neighbor_list", "contact_forces", "local_damping", "translation", "rotation"):
-        assert len(stages[name].strip("[]").split()) == 2, two  # one busy time per thread
-    # The contact stage's pair loop (its prepare, a region of its own) is part of its busy time.
-    m = re.search(r"contact_forces ([0-9.]+) \[([0-9.]+) ([0-9.]+)\] \(prepare ([0-9.]+) \[([0-9.]+) ([0-9.]+)\]\)",
-                  two)
-    assert m, two
-    wall, b0, b1, pwall, p0, p1 = map(float, m.groups())
-    assert 0 < pwall <= wall and 0 < p0 <= b0 and 0 < p1 <= b1, two
-    # At 1 thread the regions run inline and keep no busy times: walls only, the pair loop
-    # still apart from the gather.
+        wall, busy = stages[name].split(" ", 1)
+        times = [float(b) for b in busy.strip("[]").split()]
+        assert len(times) == 2, two  # one busy time per thread
+        assert all(0 < b <= float(wall) * 1.05 + 0.1 for b in times), two  # inside the stage's wall time
+    # At 1 thread the regions run inline and keep no busy times: walls only.
     assert "[" not in one.split(":", 1)[1], one
-    m = re.search(r"contact_forces ([0-9.]+) \(prepare ([0-9.]+)\)", one)
-    assert m and 0 < float(m.group(2)) < float(m.group(1)), one
 
 
 def test_rounds_print_each_thread_counts_median_run_and_its_range():

@@ -2,8 +2,7 @@
 // in ascending slot order, the torque on j being (r_j - u/2) n x F_t. Checked bit for bit
 // against that sum written out plainly (torque on j formed from the pair's stored normal
 // and tangential force), in a frictional, rotating gas after rebuilds and wrapping, at 1
-// and 2 threads, with each of the gather's two loops (the one that skips separated pairs
-// and the one that adds their zero slots without branching, ContactCaches::gather_dense).
+// and 2 threads.
 #include <gtest/gtest.h>
 
 #include "core/parallel.hpp"
@@ -20,10 +19,7 @@ TEST(Gather, EqualsTheAscendingSlotSumBitForBit) {
     const auto table = ContactForces::pair_table(s.world);
     for (int round = 0; round < 6; ++round) {
       s.run_steps(40);  // rebuilds, wrapping, contacts opening and closing
-      const std::uint8_t dense = round % 2;
-      ContactCaches caches;
-      caches.gather_dense.assign(s.world.particles.size() / parallel::particle_unit + 1, dense);
-      ContactForces::evaluate(s.world, table, caches);
+      ContactForces::evaluate(s.world, table);
       const Pairs& c = s.world.pairs;
       const Particles& p = s.world.particles;
       std::size_t touching = 0, loaded = 0;
@@ -43,8 +39,8 @@ TEST(Gather, EqualsTheAscendingSlotSumBitForBit) {
           }
         }
         for (int a = 0; a < 3; ++a) {
-          ASSERT_EQ(p.f[k][a], f[a]) << "particle " << k << " threads " << threads << " dense " << int(dense);
-          ASSERT_EQ(p.torque[k][a], t[a]) << "particle " << k << " threads " << threads << " dense " << int(dense);
+          ASSERT_EQ(p.f[k][a], f[a]) << "particle " << k << " threads " << threads;
+          ASSERT_EQ(p.torque[k][a], t[a]) << "particle " << k << " threads " << threads;
         }
         loaded += p.f[k].squaredNorm() > 0;
       }

@@ -2,7 +2,7 @@
 // the contact kernel forms it equals the guard's own pass over the pairs bit for bit (at
 // 1 and 2 threads, over steps of a dense gas with rebuilds and wrapping); the finite
 // checks' branch-free sweep still names the lowest bad particle, for inf and NaN in any
-// component, and passes huge finite values; folded into the fused region, they stop a
+// component, and passes huge finite values; they stop a
 // run with the same message at the same step.
 #include <gtest/gtest.h>
 
@@ -85,12 +85,11 @@ TEST(Guards, FiniteChecksNameTheLowestBadParticle) {
   parallel::set_threads(0);
 }
 
-// The finite guards folded into the fused per-particle region stop the run at the same
-// step with the same message as the guards run as passes of their own.
-std::string first_stop(bool fuse, int threads, bool bad_position) {
+// The finite guards stop the run after the stage that made the bad value, naming the
+// lowest bad particle, with the same message for any thread count.
+std::string first_stop(int threads, bool bad_position) {
   parallel::set_threads(threads);
   Simulation sim = test::gas_sim(2000, 0.4, 3);
-  sim.pipeline.fuse_per_particle = fuse;
   sim.run_steps(20);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const std::size_t n = sim.world.particles.size();
@@ -112,16 +111,16 @@ std::string first_stop(bool fuse, int threads, bool bad_position) {
   return "";
 }
 
-TEST(Guards, FoldedIntoTheFusedRegionTheyStopAsBefore) {
+TEST(Guards, StopAfterTheStageThatMadeTheBadValueForAnyThreadCount) {
   for (bool bad_position : {true, false}) {
-    const std::string apart = first_stop(false, 1, bad_position);
+    const std::string apart = first_stop(1, bad_position);
     ASSERT_NE(apart, "");
     EXPECT_NE(apart.find(bad_position ? "has a non-finite force" : "has a non-finite position or velocity"),
               std::string::npos)
         << apart;
     EXPECT_NE(apart.find(bad_position ? "after stage 'contact_forces'" : "after stage 'rotation'"), std::string::npos)
         << apart;
-    for (int threads : {1, 2}) EXPECT_EQ(first_stop(true, threads, bad_position), apart) << threads << " threads";
+    for (int threads : {2, 3}) EXPECT_EQ(first_stop(threads, bad_position), apart) << threads << " threads";
   }
   parallel::set_threads(0);
 }

@@ -1,8 +1,8 @@
 // The per-particle loop and the order-independent reduction over its chunks: chunks
 // start at multiples of particle_unit, cover every particle once, are the same for
 // every loop over the same n, and the reduction equals the serial max / first index for
-// any thread count. The balanced loop: one contiguous run per thread, covering every
-// index once, cut by the learnt shares, its carries in run order.
+// any thread count. The range loop: one contiguous piece per thread, covering every
+// index once.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -126,57 +126,55 @@ TEST(RunBalance, LearnsTowardEqualTimesInSmallClampedSteps) {
   EXPECT_EQ(b.share, kept);
 }
 
-// for_balanced_runs: every index once; each run's carry after the previous run's carry
-// (the order a block sum continued across runs needs), for the team, for TBB (more
-// threads than CPUs) and on one thread.
-TEST(ParallelBalanced, EveryIndexOnceAndCarriesInRunOrder) {
+// for_balanced_runs: every index once, in one run per thread, at any learnt cut.
+TEST(ParallelBalanced, EveryIndexOnceInOneRunPerThread) {
   for (int threads : {1, 2, 3, 70}) {
     parallel::set_threads(threads);
     parallel::RunBalance balance;
-    for (std::size_t n : {std::size_t(1), std::size_t(63), std::size_t(1000), std::size_t(5000)}) {
+    for (std::size_t n : {std::size_t(1), std::size_t(3), std::size_t(100), std::size_t(5000)}) {
       for (int round = 0; round < 5; ++round) {
         std::vector<int> seen(n, 0);
-        std::vector<std::size_t> carried;  // written by one run at a time, in order
-        std::atomic<int> carries_running{0};
-        parallel::for_balanced_runs(
-            n, 64, balance,
-            [&](std::size_t b, std::size_t e) {
-              for (std::size_t i = b; i < e; ++i) ++seen[i];
-            },
-            [&](std::size_t b, std::size_t e) {
-              EXPECT_EQ(carries_running.fetch_add(1), 0) << "two carries at once";
-              // The first run's carry is slow: a later one that did not wait would overlap it.
-              if (b == 0 && n > 64) std::this_thread::sleep_for(std::chrono::milliseconds(2));
-              EXPECT_EQ(b % 64, 0u);
-              if (!carried.empty()) {
-                EXPECT_EQ(carried.back(), b) << "a carry before the previous run's";
-              }
-              carried.push_back(b);
-              carried.push_back(e);
-              carries_running.fetch_sub(1);
-            });
+        std::atomic<std::size_t> runs{0};
+        parallel::for_balanced_runs(n, balance, [&](std::size_t b, std::size_t e) {
+          ++runs;
+          for (std::size_t i = b; i < e; ++i) ++seen[i];
+        });
         EXPECT_EQ(seen, std::vector<int>(n, 1)) << "threads " << threads << " n " << n;
-        ASSERT_FALSE(carried.empty());
-        EXPECT_EQ(carried.front(), 0u);
-        EXPECT_EQ(carried.back(), n);
+        EXPECT_LE(runs.load(), std::size_t(threads));
       }
     }
   }
   parallel::set_threads(0);
 }
 
-// A run that throws still lets the later runs finish (they wait for its carry), and the
-// region rethrows.
-TEST(ParallelBalanced, AThrowingRunNeitherHangsNorIsLost) {
-  parallel::set_threads(2);
-  parallel::RunBalance balance;
-  for (int round = 0; round < 20; ++round) {
-    EXPECT_THROW(parallel::for_balanced_runs(
-                     1000, 64, balance,
-                     [&](std::size_t b, std::size_t) {
-                       if (b == 0) throw std::runtime_error("run 0");
-                     },
-                     [](std::size_t, std::size_t) {}),
+// for_range: one contiguous piece per thread covering every index once, the same pieces
+// for the same n; an exception in a piece reaches the caller.
+TEST(ParallelRange, EveryIndexOnceInTheSamePiecesAndExceptionsReachTheCaller) {
+  for (int threads : {1, 2, 3, 70}) {
+    parallel::set_threads(threads);
+    for (std::size_t n : {std::size_t(1), std::size_t(63), std::size_t(1000), std::size_t(5000)}) {
+      std::vector<int> seen(n, 0);
+      std::mutex m;
+      std::vector<std::pair<std::size_t, std::size_t>> pieces, again;
+      const auto record = [&](std::vector<std::pair<std::size_t, std::size_t>>& out) {
+        return [&](std::size_t b, std::size_t e) {
+          for (std::size_t i = b; i < e; ++i) ++seen[i];
+          std::lock_guard<std::mutex> lock(m);
+          out.emplace_back(b, e);
+        };
+      };
+      parallel::for_range(n, 64, record(pieces));
+      parallel::for_range(n, 64, record(again));
+      EXPECT_EQ(seen, std::vector<int>(n, 2)) << "threads " << threads << " n " << n;
+      std::sort(pieces.begin(), pieces.end());
+      std::sort(again.begin(), again.end());
+      EXPECT_EQ(pieces, again);
+      EXPECT_LE(pieces.size(), std::size_t(threads));
+    }
+    EXPECT_THROW(parallel::for_range(1000, 64,
+                                     [](std::size_t b, std::size_t) {
+                                       if (b == 0) throw std::runtime_error("piece 0");
+                                     }),
                  std::runtime_error);
   }
   parallel::set_threads(0);

@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "effects/contact_forces.hpp"
+#include "effects/force_gather.hpp"
 #include "observables/sample_state.hpp"
 #include "core/parallel.hpp"
 #include "observables/stress.hpp"
@@ -80,9 +81,9 @@ TEST(Stress, KernelBlockSumsEqualTheFullPassBitForBit) {
   parallel::set_threads(0);
 }
 
-// The kernel's threads take runs of pairs cut anywhere at 64-pair multiples, also inside
-// a 512-pair reduction block, whose sums the later run then continues (carry_block_sums).
-// Every cut must give the one-thread bits: slots, history, stress and overlap block sums.
+// The kernel's threads take runs of whole 512-pair reduction blocks, cut where the learnt
+// shares say. Every cut and thread count must give the one-thread bits: slots, history,
+// stress and overlap block sums.
 TEST(Stress, KernelGivesTheSameBitsForAnyCut) {
   parallel::set_threads(1);
   Simulation s = make_sim(test::random_gas(3000, 0.4, 7), test::gas_scene(), {"effects.neighbor_list.skin=0.5"});
@@ -94,10 +95,11 @@ TEST(Stress, KernelGivesTheSameBitsForAnyCut) {
   const auto evaluate = [&](int threads, std::vector<double> share) {
     parallel::set_threads(threads);
     w.pairs = before;
-    ContactCaches caches;
-    caches.pair_balance.share = std::move(share);
+    parallel::RunBalance balance;
+    balance.share = std::move(share);
     w.kernel_overlap.wanted_step = w.step;
-    ContactForces::evaluate(w, table, caches);
+    ContactForces::evaluate_pairs(w, table, balance);
+    gather_pair_forces(w);
     EXPECT_TRUE(kernel_stress_current(w));
     EXPECT_TRUE(w.kernel_overlap.filled);
   };
@@ -106,8 +108,7 @@ TEST(Stress, KernelGivesTheSameBitsForAnyCut) {
   const std::vector<PairStressSum> one_stress = w.kernel_stress.blocks;
   const std::vector<KernelOverlap::Block> one_overlap = w.kernel_overlap.blocks;
   const Vec3Array one_f = w.particles.f;
-  // Even, uneven, nearly all on one thread, an empty run, and (3 threads on 2 CPUs: the
-  // TBB path, carries after the work) runs that begin and end inside one block.
+  // Even, uneven, nearly all on one thread, an empty run, more threads than CPUs.
   const std::vector<std::pair<int, std::vector<double>>> cuts = {
       {2, {0.5, 0.5}}, {2, {0.31, 0.69}}, {2, {0.003, 0.997}}, {2, {1.0, 0.0}},
       {3, {0.45, 0.01, 0.54}}, {4, {0.2, 0.3, 0.1, 0.4}}};

@@ -11,6 +11,7 @@ const char* phase_name(Phase p) {
   switch (p) {
     case Phase::neighbor: return "neighbor";
     case Phase::force: return "force";
+    case Phase::gather: return "gather";
     case Phase::post_force: return "post_force";
     case Phase::integrate: return "integrate";
     case Phase::cell: return "cell";
@@ -32,10 +33,11 @@ void Pipeline::setup(World& w) {
 }
 
 namespace {
-// A guard runs after the last stage of the force and of the integrate phase.
+// A guard runs after the last stage of the gather (the particles' forces) and of the
+// integrate phase.
 bool guard_after(const std::vector<std::unique_ptr<Stage>>& stages, std::size_t k) {
   const bool phase_end = k + 1 == stages.size() || stages[k + 1]->phase() != stages[k]->phase();
-  return phase_end && (stages[k]->phase() == Phase::force || stages[k]->phase() == Phase::integrate);
+  return phase_end && (stages[k]->phase() == Phase::gather || stages[k]->phase() == Phase::integrate);
 }
 }  // namespace
 
@@ -52,11 +54,11 @@ void Pipeline::step(World& w) {
     stages_[k]->run(w);
     seconds_[k] += std::chrono::duration<double>(clock::now() - t0).count();
     if (part_timing) add_busy(k);
-    // Guards at the end of the force and integrate phases, in this order: finite forces,
+    // Guards at the end of the gather and integrate phases, in this order: finite forces,
     // overlaps, finite motion.
     if (!guards.enabled || !guard_after(stages_, k)) continue;
     const auto g0 = clock::now();
-    if (stages_[k]->phase() == Phase::force) {
+    if (stages_[k]->phase() == Phase::gather) {
       check_forces_finite(w, stages_[k]->name());
       if (overlap_due) check_overlaps(w, guards, deepest_seen);
     } else {

@@ -8,7 +8,9 @@ namespace hydem {
 
 struct World;
 
-enum class Phase { neighbor = 0, force = 1, post_force = 2, integrate = 3, cell = 4 };
+// force: the pair loops, each writing its pairs' slots; gather: each particle sums its
+// slots (after every pair loop, so that any of them may add to a pair's force or torque).
+enum class Phase { neighbor = 0, force = 1, gather = 2, post_force = 3, integrate = 4, cell = 5 };
 
 const char* phase_name(Phase p);
 

@@ -261,8 +261,6 @@ void ContactForces::evaluate(World& w, const std::vector<hertz_mindlin::PairCons
   gather_pair_forces(w);
 }
 
-void ContactForces::prepare(World& w) { evaluate_pairs(w, table_, pair_balance_); }
-
-void ContactForces::run_particles(World& w, std::size_t b, std::size_t e) { gather_pair_forces_of(w, b, e); }
+void ContactForces::run(World& w) { evaluate_pairs(w, table_, pair_balance_); }
 
 }  // namespace hydem

@@ -1,9 +1,8 @@
 // The one contact loop: geometry with periodic image shift -> Hertz normal force ->
 // Mindlin tangential spring with Coulomb cap (when friction is declared) -> torques
 // (when rotation is declared). Each pair writes only its own slot; particles then
-// gather their slots in ascending order. As a particle stage, the pair loop is its
-// prepare() (a parallel region of its own, over pairs) and the gather its per-particle
-// part.
+// gather their slots in ascending order, in the stage force_gather (effects/force_gather.hpp)
+// that runs after every force-phase pair loop.
 #pragma once
 #include <vector>
 
@@ -15,13 +14,12 @@ namespace hydem {
 
 struct World;
 
-class ContactForces final : public ParticleStage {
+class ContactForces final : public Stage {
  public:
   std::string name() const override { return "contact_forces"; }
   Phase phase() const override { return Phase::force; }
   void setup(World& w) override;
-  void prepare(World& w) override;
-  void run_particles(World& w, std::size_t begin, std::size_t end) override;
+  void run(World& w) override;  // the pair loop
 
   // Exposed for tests: evaluate all pairs and gather, using the world's flags.
   static void evaluate(World& w, const std::vector<hertz_mindlin::PairConstants>& table);

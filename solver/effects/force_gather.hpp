@@ -1,16 +1,26 @@
 // The gather half of contact_forces: each particle sums the force (and torque) of its
 // pair slots, in ascending slot order, so the sums are thread-count independent by
-// construction.
+// construction. It runs as its own stage, force_gather, after every force-phase pair
+// loop (the contact kernel's, rolling resistance's), so those add to the pairs' slots and
+// the particles' sums are formed once. Assembled whenever contact_forces is declared.
 #pragma once
 #include <cstddef>
+
+#include "core/stage.hpp"
 
 namespace hydem {
 
 struct World;
 
 void gather_pair_forces(World& w);
-// Particles [b, e) only, for a pipeline that runs the gather unit by unit with the
-// per-particle stages after it.
+// Particles [b, e) only.
 void gather_pair_forces_of(World& w, std::size_t b, std::size_t e);
+
+class ForceGather final : public ParticleStage {
+ public:
+  std::string name() const override { return "force_gather"; }
+  Phase phase() const override { return Phase::gather; }
+  void run_particles(World& w, std::size_t b, std::size_t e) override { gather_pair_forces_of(w, b, e); }
+};
 
 }  // namespace hydem

@@ -24,14 +24,13 @@ void RollingResistance::setup(World& w) {
     for (std::size_t b = 0; b < n_mat; ++b) mu_r_[a * n_mat + b] = std::min(s_.coefficient[a], s_.coefficient[b]);
 }
 
-void RollingResistance::prepare(World& w) {
+void RollingResistance::run(World& w) {
   Pairs& c = w.pairs;
   const Particles& p = w.particles;
   const std::size_t m = c.size();
   // Sized here, not in setup: setup runs before the first neighbor build. Once sized,
   // the rebuilds carry it (a when_used history field).
   if (c.rolling_spring.size() != m) c.rolling_spring.assign(m, Vec4::Zero());
-  moment_.resize(m);
   const std::size_t n_mat = w.table.materials.size();
   const double dt = w.dt;
   const double eta = s_.damping_ratio;
@@ -41,8 +40,7 @@ void RollingResistance::prepare(World& w) {
   parallel::for_range(m, parallel::pair_grain, [&](std::size_t b, std::size_t e) {
     for (std::size_t q = b; q < e; ++q) {
       Vec4& s = c.rolling_spring[q];
-      // Apart pairs (most listed pairs in hydrate scenes) read only fn and the spring; the
-      // gather reads moment_ only where fn > 0.
+      // Apart pairs (most listed pairs in hydrate scenes) read only fn and the spring.
       const bool touching = c.fn[q] > 0;
       const double mu_r = touching ? mu_r_[p.material[c.i[q]] * n_mat + p.material[c.j[q]]] : 0.0;
       if (mu_r == 0) {  // apart, or no rolling resistance between these materials
@@ -50,7 +48,6 @@ void RollingResistance::prepare(World& w) {
           if (change) change[q] -= spring_energy(s);
           s.setZero();
         }
-        if (touching) moment_[q].setZero();
         continue;
       }
       const Index i = c.i[q], j = c.j[q];
@@ -88,7 +85,9 @@ void RollingResistance::prepare(World& w) {
         lost += c_r * w_roll.squaredNorm() * dt;
       }
       if (loss) loss[q] += lost;
-      moment_[q] = total;
+      // The contact kernel wrote this step's torques into the slots; the gather sums them.
+      c.torque_i[q] += total;
+      c.torque_j[q] -= total;
     }
   });
   if (L.active)
@@ -100,24 +99,6 @@ void RollingResistance::prepare(World& w) {
           return sum;
         },
         [](double a, double b) { return a + b; });
-}
-
-void RollingResistance::run_particles(World& w, std::size_t b, std::size_t e) {
-  Particles& p = w.particles;
-  const Pairs& c = w.pairs;
-  for (std::size_t k = b; k < e; ++k) {
-    Vec3 t = Vec3::Zero();
-    for (Index s = c.offset[k]; s < c.offset[k + 1]; ++s) {
-      const Index entry = c.incident[s];
-      const Index q = entry & ~Pairs::j_side;
-      if (!(c.fn[q] > 0)) continue;
-      if (entry & Pairs::j_side)
-        t -= moment_[q];
-      else
-        t += moment_[q];
-    }
-    p.torque[k] += t;
-  }
 }
 
 }  // namespace hydem

@@ -10,7 +10,8 @@
 //   |M| <= mu_r R* F_n, mu_r the smaller of the two materials' coefficients;
 //   optionally a viscous moment -C_r omega_roll while the spring is below its cap,
 //        C_r = 2 eta sqrt(I_r k_r), I_r = 1 / (1/(I_i + m_i r_i^2) + 1/(I_j + m_j r_j^2));
-//   +M (+ the viscous moment) on i, the negative on j.
+//   +M (+ the viscous moment) on i, the negative on j: added to the pair's torque slots,
+//        which the force_gather stage sums with the contact torques.
 // The spring and the stiffness it was stored with are the pair history field
 // rolling_spring; the energy ledger books the spring's energy, its changes without work
 // and what the cap and the viscous part dissipate.
@@ -29,20 +30,18 @@ struct RollingSettings {
   bool shear_stiffness = false;     // k_r = k_t R*^2 instead of 2.25 k_n mu_r^2 R*^2
 };
 
-class RollingResistance final : public ParticleStage {
+class RollingResistance final : public Stage {
  public:
   explicit RollingResistance(RollingSettings s) : s_(std::move(s)) {}
   std::string name() const override { return "rolling_resistance"; }
   Phase phase() const override { return Phase::force; }
   void setup(World& w) override;
-  void prepare(World& w) override;  // the pair loop: every touching pair's spring
-  void run_particles(World& w, std::size_t begin, std::size_t end) override;  // adds the moments
+  void run(World& w) override;  // the pair loop: every touching pair's spring and moment
 
  private:
   RollingSettings s_;
   std::vector<hertz_mindlin::PairConstants> table_;
   std::vector<double> mu_r_;  // per material pair: the smaller coefficient
-  Vec3Array moment_;  // per pair: this step's moment on i (spring and viscous part)
 };
 
 }  // namespace hydem

@@ -8,6 +8,7 @@
 #include "effects/clumps.hpp"
 #include "effects/contact_forces.hpp"
 #include "effects/energy_ledger.hpp"
+#include "effects/force_gather.hpp"
 #include "effects/local_damping.hpp"
 #include "effects/neighbor_list.hpp"
 #include "effects/rolling_resistance.hpp"
@@ -84,7 +85,8 @@ const std::vector<EffectRow>& effect_table() {
        "Verlet list with per-size-class grids; skin = skin * smallest radius",
        [](Params& p, World&) { return std::make_unique<NeighborUpdate>(p.number("skin", 0.5, 0, 10, true)); }},
       {"contact_forces", "force", {"neighbor_list"}, "per-pair force, branch, normal force, stiffness",
-       "Hertz normal contact (and the Mindlin tangential spring when coulomb_friction is declared)",
+       "Hertz normal contact (and the Mindlin tangential spring when coulomb_friction is declared); each "
+       "particle's sum of its pairs' forces and torques runs after every pair loop, as stage force_gather",
        [](Params&, World&) { return std::make_unique<ContactForces>(); }},
       {"coulomb_friction", "setup", {"contact_forces"}, "per-pair tangential force and normal history",
        "Mindlin tangential spring capped at mu F_n (mu = min of the two materials); spring_frame: rotate "
@@ -180,6 +182,8 @@ Pipeline assemble(const Scene& scene, World& w, const AssembleOptions& opt) {
     else pipe.add_setup_effect(row.name);
   }
 
+  // Every pair loop of the force phase adds to the pairs' slots; the particles then sum them.
+  if (scene.declares("contact_forces")) pipe.add(std::make_unique<ForceGather>());
   // Rigid bodies damp their gathered force and torque with the scene's local damping.
   if (auto* clumps = dynamic_cast<ClumpDynamics*>(pipe.find("clumps"))) {
     const auto* damping = dynamic_cast<const LocalDamping*>(pipe.find("local_damping"));

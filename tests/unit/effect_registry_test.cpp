@@ -34,7 +34,7 @@ TEST(EffectRegistry, SceneWithoutRotationHasNoRotationStageOrSpinArrays) {
   EXPECT_TRUE(s.world.pairs.torque_i.empty());
   EXPECT_FALSE(s.world.rotation);
   EXPECT_FALSE(s.world.friction);
-  EXPECT_EQ(s.pipeline.describe(), "neighbor:neighbor_list -> force:contact_forces -> integrate:translation");
+  EXPECT_EQ(s.pipeline.describe(), "neighbor:neighbor_list -> force:contact_forces -> gather:force_gather -> integrate:translation");
 }
 
 TEST(EffectRegistry, DeclaredRotationAllocatesSpinArrays) {
@@ -49,7 +49,8 @@ TEST(EffectRegistry, PipelineOrderFollowsPhasesNotFileOrder) {
   const std::string a = scene_yaml("  translation: {}\n  local_damping: {}\n  contact_forces: {}\n  neighbor_list: {}\n");
   Simulation s = test::make_sim(two_spheres(), a);
   EXPECT_EQ(s.pipeline.describe(),
-            "neighbor:neighbor_list -> force:contact_forces -> post_force:local_damping -> integrate:translation");
+            "neighbor:neighbor_list -> force:contact_forces -> gather:force_gather -> post_force:local_damping -> "
+            "integrate:translation");
 }
 
 TEST(EffectRegistry, ParameterForAnUndeclaredEffectIsRejected) {
@@ -108,7 +109,8 @@ TEST(EffectRegistry, TheStiffnessStepIsAStageOnlyWhenDeclared) {
   EXPECT_FALSE(test::make_sim(two_spheres(), scene_yaml(fx)).pipeline.has("stiffness_time_step"));
   const Simulation s = test::make_sim(two_spheres(), scene_yaml(fx, 0.75, "timestep: {method: stiffness}\n"));
   EXPECT_EQ(s.pipeline.describe(),
-            "neighbor:neighbor_list -> force:contact_forces -> integrate:translation -> cell:stiffness_time_step");
+            "neighbor:neighbor_list -> force:contact_forces -> gather:force_gather -> integrate:translation -> "
+            "cell:stiffness_time_step");
 }
 
 TEST(EffectRegistry, MalformedYamlNamesTheLine) {

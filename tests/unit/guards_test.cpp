@@ -118,7 +118,7 @@ TEST(Guards, StopAfterTheStageThatMadeTheBadValueForAnyThreadCount) {
     EXPECT_NE(apart.find(bad_position ? "has a non-finite force" : "has a non-finite position or velocity"),
               std::string::npos)
         << apart;
-    EXPECT_NE(apart.find(bad_position ? "after stage 'contact_forces'" : "after stage 'rotation'"), std::string::npos)
+    EXPECT_NE(apart.find(bad_position ? "after stage 'force_gather'" : "after stage 'rotation'"), std::string::npos)
         << apart;
     for (int threads : {2, 3}) EXPECT_EQ(first_stop(threads, bad_position), apart) << threads << " threads";
   }

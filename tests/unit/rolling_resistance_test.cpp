@@ -10,6 +10,7 @@
 
 #include "core/parallel.hpp"
 #include "effects/contact_forces.hpp"
+#include "effects/force_gather.hpp"
 #include "effects/stiffness_time_step.hpp"
 #include "support/random_gas.hpp"
 #include "support/same_bits.hpp"
@@ -39,13 +40,15 @@ Simulation touching_pair(const std::string& effect, std::uint16_t group_j = 0) {
                                            "  rotation: {}\n" + effect, 0.5));
 }
 
-// One step of the pair's force phase with the spins held at the given values.
+// One step of the pair's force and gather phases with the spins held at the given values.
 void force_step(Simulation& s, Stage& rolling_stage, const Vec3& omega_i, const Vec3& omega_j) {
   World& w = s.world;
   w.particles.omega[0] = omega_i;
   w.particles.omega[1] = omega_j;
-  ContactForces::evaluate(w, ContactForces::pair_table(w));
+  parallel::RunBalance even;
+  ContactForces::evaluate_pairs(w, ContactForces::pair_table(w), even);
   rolling_stage.run(w);
+  gather_pair_forces(w);
 }
 
 // k_r of the equal-sphere pair: 2.25 k_n mu_r^2 R*^2, or k_t R*^2 (stiffness: shear).

@@ -11,9 +11,9 @@ from style import plt, save  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 from accuracy_cost import LABEL, METRICS, RELATIVE, read_timing  # noqa: E402
+from accuracy_plan import KNOBS  # noqa: E402
 
-KNOB_COLORS = dict(zip(["safety", "mass_scaling", "inertial", "damping", "skin", "grains", "threads"],
-                       plt.cm.tab10(np.arange(7))))
+KNOB_COLORS = dict(zip(KNOBS, plt.cm.tab10(np.arange(len(KNOBS)))))
 CASE_MARKERS = ["o", "s", "^", "D"]
 CASE_LINES = ["-", "--", ":", "-."]
 FLOOR = 1e-6  # errors of exactly zero (bit-identical) are drawn here

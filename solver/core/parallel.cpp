@@ -93,12 +93,6 @@ void for_particles(std::size_t n, const RangeFn& fn) {
   });
 }
 
-void for_particle_units(std::size_t n, const RangeFn& fn) {
-  for_particles(n, [&](std::size_t b, std::size_t e) {
-    for (std::size_t u = b; u < e; u += particle_unit) fn(u, std::min(e, u + particle_unit));
-  });
-}
-
 void for_balanced_runs(std::size_t n, RunBalance& balance, const RangeFn& work) {
   const std::size_t runs = std::min<std::size_t>(static_cast<std::size_t>(threads()), n);
   if (runs <= 1) {

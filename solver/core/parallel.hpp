@@ -36,10 +36,6 @@ void for_range(std::size_t n, std::size_t grain, const RangeFn& fn);
 // begin / particle_unit.
 void for_particles(std::size_t n, const RangeFn& fn);
 
-// Runs fn on each unit [u, min(n, u + particle_unit)) of the chunks of for_particles, a
-// chunk's units in ascending order on that chunk's thread.
-void for_particle_units(std::size_t n, const RangeFn& fn);
-
 // Runs work over [0, n) as one contiguous run per thread, cut by `balance`, which then
 // learns from the runs' times (core/run_balance.hpp). Like every loop here, the result
 // must not depend on the cut.

@@ -24,13 +24,13 @@ struct alignas(64) Busy {
 };
 std::vector<Busy> g_busy;
 
-// Runs fn on the pieces [cut(p), cut(p+1)) of a region. The static partitioner hands
-// piece p to the same worker every region, so that a thread keeps its particles' and
-// pairs' lines in its own cache step after step.
-template <class Cut>
-void run_cut(std::size_t pieces, const Cut& cut, const RangeFn& fn) {
-  const bool timed = g_part_timing;
-  if (timed && g_busy.size() < pieces) g_busy.resize(pieces);
+// Runs piece(p, b, e) on the non-empty pieces [b, e) = [cut(p), cut(p+1)) of a region.
+// The static partitioner hands piece p to the same worker every region, so that a thread
+// keeps its particles' and pairs' lines in its own cache step after step.
+template <class Cut, class Piece>
+void run_cut(std::size_t pieces, const Cut& cut, const Piece& piece) {
+  // g_busy has a slot per thread, and a region never has more pieces than threads.
+  const bool timed = g_part_timing && pieces <= g_busy.size();
   tbb::parallel_for(
       tbb::blocked_range<std::size_t>(0, pieces, 1),
       [&](const tbb::blocked_range<std::size_t>& r) {
@@ -38,11 +38,11 @@ void run_cut(std::size_t pieces, const Cut& cut, const RangeFn& fn) {
           const std::size_t b = cut(p), e = cut(p + 1);
           if (b >= e) continue;
           if (!timed) {
-            fn(b, e);
+            piece(p, b, e);
             continue;
           }
           const auto t0 = std::chrono::steady_clock::now();
-          fn(b, e);
+          piece(p, b, e);
           g_busy[p].seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         }
       },
@@ -58,7 +58,11 @@ void set_threads(int n) {
   g_busy.assign(static_cast<std::size_t>(n), Busy{});
 }
 
-void set_part_timing(bool on) { g_part_timing = on; }
+void set_part_timing(bool on) {
+  g_part_timing = on;
+  // Between regions: no piece writes these now.
+  if (g_busy.size() != static_cast<std::size_t>(threads())) g_busy.assign(static_cast<std::size_t>(threads()), Busy{});
+}
 
 bool part_timing() { return g_part_timing; }
 
@@ -81,7 +85,8 @@ void for_range(std::size_t n, std::size_t grain, const RangeFn& fn) {
   // One contiguous piece per thread, none much below a grain: each thread gets the same
   // part of every loop over the same n, step after step.
   const std::size_t pieces = std::min<std::size_t>(static_cast<std::size_t>(threads()), (n + grain - 1) / grain);
-  run_cut(pieces, [&](std::size_t p) { return n * p / pieces; }, fn);
+  run_cut(pieces, [&](std::size_t p) { return n * p / pieces; },
+          [&](std::size_t, std::size_t b, std::size_t e) { fn(b, e); });
 }
 
 void for_particles(std::size_t n, const RangeFn& fn) {
@@ -101,11 +106,9 @@ void for_balanced_runs(std::size_t n, RunBalance& balance, const RangeFn& work) 
   }
   const std::vector<std::size_t> cut = balance.cuts(n, 1, runs);
   std::vector<double> seconds(runs, 0.0);
-  run_cut(runs, [&cut](std::size_t p) { return cut[p]; }, [&](std::size_t b, std::size_t e) {
+  run_cut(runs, [&cut](std::size_t p) { return cut[p]; }, [&](std::size_t p, std::size_t b, std::size_t e) {
     const auto t0 = std::chrono::steady_clock::now();
     work(b, e);
-    // b is the start of exactly one run (empty runs are skipped).
-    const std::size_t p = std::size_t(std::upper_bound(cut.begin(), cut.end(), b) - cut.begin()) - 1;
     seconds[p] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   });
   balance.learn(cut, seconds);

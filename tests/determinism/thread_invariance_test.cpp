@@ -3,14 +3,13 @@
 
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 
 #include "core/parallel.hpp"
 #include "io/state_file.hpp"
 #include "observables/sample_state.hpp"
 #include "support/random_gas.hpp"
 #include "support/same_bits.hpp"
+#include "support/save_and_resume.hpp"
 
 namespace hydem {
 namespace {
@@ -64,15 +63,9 @@ TEST(Determinism, ResumeFromASavedStateIsExact) {
 
   Simulation first = test::gas_sim(600, 0.35, 11);
   first.run_steps(n);
-  const auto dir = std::filesystem::temp_directory_path() / ("hydem_resume_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const std::string state = (dir / "half.h5").string(), scene = (dir / "scene.yaml").string();
-  std::ofstream(scene) << test::gas_scene();
-  first.save(state, "test", "resume test");
-  Simulation second = Simulation::from_files(state, scene, {}, true);
+  Simulation second = test::saved_and_resumed(first, test::gas_scene(), "resume");
   second.run_steps(n);
   expect_identical(straight.world, second.world);
-  std::filesystem::remove_all(dir);
   parallel::set_threads(0);
 }
 

@@ -10,8 +10,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 
 #include "core/error.hpp"
 #include "core/parallel.hpp"
@@ -19,6 +17,7 @@
 #include "support/same_bits.hpp"
 #include "support/hydrate_chain.hpp"
 #include "support/random_gas.hpp"
+#include "support/save_and_resume.hpp"
 
 namespace hydem {
 namespace {
@@ -209,12 +208,7 @@ TEST(StiffnessTimeStep, ResumeFromASavedStateIsExact) {
 
   Simulation first = test::make_sim(test::random_gas(600, 0.35, 11), gas_scene_stiffness());
   first.run_steps(n);
-  const auto dir = std::filesystem::temp_directory_path() / ("hydem_stiffness_resume_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const std::string state = (dir / "half.h5").string(), scene = (dir / "scene.yaml").string();
-  std::ofstream(scene) << gas_scene_stiffness();
-  first.save(state, "test", "resume test");
-  Simulation second = Simulation::from_files(state, scene, {}, true);
+  Simulation second = test::saved_and_resumed(first, gas_scene_stiffness(), "stiffness_resume");
   EXPECT_EQ(second.world.dt, first.world.dt);
   second.run_steps(n);
   EXPECT_TRUE(same_bits(straight.world.particles.x, second.world.particles.x));
@@ -222,7 +216,6 @@ TEST(StiffnessTimeStep, ResumeFromASavedStateIsExact) {
   EXPECT_TRUE(same_bits(straight.world.pairs.ft, second.world.pairs.ft));
   EXPECT_EQ(straight.world.dt, second.world.dt);
   EXPECT_EQ(std::memcmp(&straight.world.time, &second.world.time, sizeof(double)), 0);
-  std::filesystem::remove_all(dir);
   parallel::set_threads(0);
 }
 

@@ -2,8 +2,6 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <numbers>
 
 #include "core/error.hpp"
@@ -13,6 +11,7 @@
 #include "io/state_file.hpp"
 #include "observables/stress.hpp"
 #include "support/test_world.hpp"
+#include "support/save_and_resume.hpp"
 
 namespace hydem {
 namespace {
@@ -258,14 +257,9 @@ TEST(Clumps, ThreadInvarianceAndExactResumeWithClumpsAndLocks) {
 
   Simulation half = make_sim(clump_gas(5), gas_scene());
   half.run_steps(n);
-  const auto dir = std::filesystem::temp_directory_path() / ("hydem_clumps_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  std::ofstream((dir / "scene.yaml").string()) << gas_scene();
-  half.save((dir / "half.h5").string(), "test", "clump resume test");
-  Simulation resumed = Simulation::from_files((dir / "half.h5").string(), (dir / "scene.yaml").string(), {}, true);
+  Simulation resumed = test::saved_and_resumed(half, gas_scene(), "clump_resume");
   resumed.run_steps(n);
   expect_same(one.world, resumed.world);
-  std::filesystem::remove_all(dir);
   parallel::set_threads(0);
 }
 

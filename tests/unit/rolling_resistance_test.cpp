@@ -5,8 +5,6 @@
 
 #include <cmath>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 
 #include "core/parallel.hpp"
 #include "effects/contact_forces.hpp"
@@ -14,6 +12,7 @@
 #include "effects/stiffness_time_step.hpp"
 #include "support/random_gas.hpp"
 #include "support/same_bits.hpp"
+#include "support/save_and_resume.hpp"
 
 namespace hydem {
 namespace {
@@ -228,16 +227,10 @@ TEST(RollingResistance, ResumeFromASavedStateIsExact) {
   straight.run_steps(600);
   Simulation first = rolling_gas(0.2, 11);
   first.run_steps(300);
-  const auto dir = std::filesystem::temp_directory_path() / ("hydem_rolling_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const std::string state = (dir / "half.h5").string(), scene = (dir / "scene.yaml").string();
-  std::ofstream(scene) << test::gas_scene() + rolling(0.2, 0.2);
-  first.save(state, "test", "rolling resume test");
-  Simulation second = Simulation::from_files(state, scene, {}, true);
+  Simulation second = test::saved_and_resumed(first, test::gas_scene() + rolling(0.2, 0.2), "rolling_resume");
   second.run_steps(300);
   expect_identical(straight.world, second.world);
   EXPECT_TRUE(same_bits(straight.world.pairs.rolling_spring, second.world.pairs.rolling_spring));
-  std::filesystem::remove_all(dir);
   parallel::set_threads(0);
 }
 
@@ -247,16 +240,10 @@ TEST(RollingResistance, AStateLoadedWithoutTheEffectDropsItsSprings) {
   Simulation first = rolling_gas(0.2, 11);
   first.run_steps(200);
   ASSERT_FALSE(first.world.pairs.rolling_spring.empty());
-  const auto dir = std::filesystem::temp_directory_path() / ("hydem_rolling_drop_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const std::string state = (dir / "with.h5").string(), scene = (dir / "without.yaml").string();
-  std::ofstream(scene) << test::gas_scene();
-  first.save(state, "test", "rolling drop test");
-  Simulation second = Simulation::from_files(state, scene, {}, true);
+  Simulation second = test::saved_and_resumed(first, test::gas_scene(), "rolling_drop");
   EXPECT_TRUE(second.world.pairs.rolling_spring.empty());
   second.run_steps(10);
   EXPECT_TRUE(second.world.pairs.rolling_spring.empty());
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -82,6 +82,18 @@ def test_gaps_trends_and_sentences_follow_the_numbers(tmp_path):
     assert "| 0.0003 | 0.2 | mu_r = 0.1 | 1.800 |" in page
 
 
+def test_a_resumed_run_counts_the_wall_time_of_every_sitting(tmp_path):
+    runs, series = synthetic(tmp_path, {"I0.0001_mur0.1_c0.2": 2.0, "I0.0001_mur0_c0.2": 1.5})
+    times = []
+    for run, earlier in zip(runs, ["whole run: 2 sittings; earlier sittings 100 s wall, 95 s CPU\n", ""]):
+        tsv = tmp_path / f"{run}.time.tsv"
+        tsv.write_text("s\th:m:s\tmax_rss\tcpu_time\n42.5\t0:00:42\t50\t40.1\n")
+        (tmp_path / f"{run}.log").write_text("triaxial: done\n" + earlier)
+        times.append(str(tsv))
+    df = rolling_study.table(runs, series, times)
+    assert df["wall_s"].tolist() == [142.5, 42.5]  # this sitting's benchmark + the earlier ones from the log
+
+
 def test_the_workflow_declares_rolling_resistance_only_where_mu_r_is_positive():
     r = subprocess.run(["snakemake", "-n", "-p", "--cores", "2", "--config", "preset=plan-test", "--", "rolling_study"],
                        cwd=ROOT, capture_output=True, text=True)

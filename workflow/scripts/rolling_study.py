@@ -18,6 +18,7 @@ import pandas as pd
 
 sys.path.insert(0, snakemake.scriptdir if "snakemake" in globals() else str(Path(__file__).parent))  # noqa: F821
 import rolling_plan  # noqa: E402
+import run_times  # noqa: E402
 import triaxial_metrics  # noqa: E402
 
 
@@ -30,12 +31,12 @@ def table(runs, series, times):
     rows = []
     for run, csv, tsv in zip(runs, series, times):
         r = rolling_plan.parse(run)
-        series = pd.read_csv(csv)
-        m = triaxial_metrics.curve_metrics(series)
+        curve = pd.read_csv(csv)
+        m = triaxial_metrics.curve_metrics(curve)
         wall = float("nan")
         if tsv and Path(tsv).is_file():
-            wall = float(pd.read_csv(tsv, sep="\t")["s"].iloc[0])
-        q = series["q"]
+            wall = run_times.whole_run(tsv)[0]  # all sittings of a resumed run
+        q = curve["q"]
         rows.append({"run": run, "inertial": r["inertial"], "damping": r["damping"],
                      "mu_r": float("nan") if r["lock"] else r["mu_r"], "lock": r["lock"],
                      "peak_q_MPa": m["peak_q"] / 1e6, "strain_at_peak": m["strain_at_peak"],

@@ -1,31 +1,14 @@
 """Snakemake script: summary table of all runs (CSV + Markdown) and wall times."""
-import math
-import re
 import sys
 from pathlib import Path
 
 import pandas as pd
 
+sys.path.insert(0, snakemake.scriptdir if "snakemake" in globals() else str(Path(__file__).parent))  # noqa: F821
+from run_times import from_log, log_of, whole_run  # noqa: E402
+
 COLUMNS = ["sample", "variant", "k", "delta", "participation", "S_h", "hydrates", "peak_q", "phi_peak_deg",
            "strain_at_peak", "stiffness_E01", "max_dilatancy", "eps_a_end", "eps_v_end", "porosity_end", "inertial_number"]
-
-
-DEEPEST = re.compile(r"deepest overlap: ([0-9.eE+-]+) of the smaller radius.*watchdog limit ([0-9.eE+-]+)\)")
-EARLIER = re.compile(r"whole run: (\d+) sittings; earlier sittings ([0-9.eE+-]+) s wall, ([0-9.eE+-]+) s CPU")
-
-
-def from_log(log):
-    """What `hydem triaxial` reports at the end of its log: the deepest overlap and the
-    watchdog limit that applied (NaN if none: a log from before 2026-12-16; a resumed run
-    reports only its own part) and, for a run resumed from a checkpoint, its sittings and
-    their wall and CPU time up to it."""
-    p = Path(log)
-    text = p.read_text(errors="replace") if p.is_file() else ""
-    deep = DEEPEST.findall(text)
-    earlier = EARLIER.findall(text)
-    sittings, wall, cpu = earlier[-1] if earlier else (1, 0.0, 0.0)
-    deepest, limit = (float(deep[-1][0]), float(deep[-1][1])) if deep else (math.nan, math.nan)
-    return deepest, limit, int(sittings), float(wall), float(cpu)
 
 
 def main(metric_files, timing_files, out_csv, out_md, out_timing):
@@ -33,13 +16,11 @@ def main(metric_files, timing_files, out_csv, out_md, out_timing):
     df.to_csv(out_csv, index=False, float_format="%.10g")
     times = []
     for p in timing_files:
-        t = pd.read_csv(p, sep="\t")
         parts = Path(p).parts
-        deepest, limit, sittings, earlier_wall, earlier_cpu = from_log(str(p).replace(".time.tsv", ".log"))
-        # Snakemake measures this sitting; earlier sittings of a resumed run come from its log.
+        deepest, limit, *_ = from_log(log_of(p))
+        wall, cpu, sittings = whole_run(p)
         times.append({"sample": parts[-2], "variant": Path(p).name.replace(".time.tsv", ""),
-                      "wall_s": float(t["s"].iloc[0]) + earlier_wall, "cpu_s": float(t["cpu_time"].iloc[0]) + earlier_cpu,
-                      "sittings": sittings, "deepest_overlap": deepest,
+                      "wall_s": wall, "cpu_s": cpu, "sittings": sittings, "deepest_overlap": deepest,
                       "watchdog_limit": limit})
     tdf = pd.DataFrame(times)
     tdf.to_csv(out_timing, index=False, float_format="%.4g")

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <iomanip>
 #include <sstream>
 
@@ -19,6 +20,8 @@
 #include "core/format.hpp"
 #include "core/parallel.hpp"
 #include "core/spatial_order.hpp"
+#include "io/atomic_output.hpp"
+#include "io/state_file.hpp"
 #include "io/xyzr_text.hpp"
 #include "observables/sample_state.hpp"
 #include "protocols/random_insertion.hpp"
@@ -109,7 +112,8 @@ std::function<int()> register_bench(CLI::App& app) {
   auto* cmd = app.add_subcommand("bench", "throughput benchmark: clean packing and packing + small spheres");
   static std::string packing, scene_path, seeded_scene_path;
   static std::vector<double> seeded_k = {0.2, 0.15};
-  static bool skip_seeded = false;
+  static bool skip_seeded = false, seeded_only = false;
+  static std::string write_seeded;
   static std::uint64_t steps = 2000, warmup = 200, seed = 1;
   static std::size_t hydrates = 23000;
   static double hydrate_radius = 2.0e-5;
@@ -123,6 +127,10 @@ std::function<int()> register_bench(CLI::App& app) {
       ->delimiter(',')
       ->check(CLI::Range(0.01, 1.0));
   cmd->add_flag("--skip-seeded", skip_seeded, "measure scenes (a) and (b) only");
+  cmd->add_flag("--seeded-only", seeded_only, "measure the seeded samples only")->excludes("--skip-seeded");
+  cmd->add_option("--write-seeded", write_seeded,
+                  "also save each seeded sample as a state file DIR/seeded_k<k>.h5, to run the same spheres in "
+                  "another code (bench/liggghts_side_by_side.sh); an existing file is never replaced");
   cmd->add_option("--seeded-scene", seeded_scene_path,
                   "scene of the seeded samples (default: the shipped bench_seeded.yaml; the hydrate friction is set to "
                   "each seeding's delta for 50 % participation)");
@@ -179,11 +187,28 @@ std::function<int()> register_bench(CLI::App& app) {
         char label[160];
         std::snprintf(label, sizeof label, "(s%g) seeded k = %g, delta = %.4f (P = 50 %%), %zu hydrates", k, k, delta,
                       st.hydrates);
+        if (!write_seeded.empty()) {
+          char name[64];
+          std::snprintf(name, sizeof name, "/seeded_k%g.h5", k);
+          const std::string out = write_seeded + name;
+          std::filesystem::create_directories(write_seeded);
+          refuse_overwrite(out, false);
+          check_writable(out);
+          meta.provenance.hydem_version = hydem_version();
+          meta.provenance.command = command_line();
+          meta.provenance.protocol = "seed";
+          meta.protocol["k"] = k;
+          meta.protocol["hydrates"] = static_cast<double>(st.hydrates);
+          meta.protocol["delta_p50"] = delta;  // the hydrate friction this sample is measured with
+          save_state(out, s, meta);
+          std::printf("seeded sample written: %s (k = %g, hydrate friction %s)\n", out.c_str(), k,
+                      exact_number(delta).c_str());
+        }
         cases.push_back({label, std::move(s), load_scene(seeded_scene_path, ov)});
       }
     }
-    cases.push_back({"(a) sand packing", a, scene});
-    if (hydrates > 0) {
+    if (!seeded_only) cases.push_back({"(a) sand packing", a, scene});
+    if (hydrates > 0 && !seeded_only) {
       World b = a;
       const auto ins = insert_random_spheres(b, hydrates, hydrate_radius, hydrate_radius, static_cast<std::uint16_t>(hyd),
                                              seed, 200 * hydrates);

@@ -116,6 +116,63 @@ def test_liggghts_deck_carries_the_bench_scene(tmp_path):
     assert "thermo_style custom step atoms c_contact_sum" in deck
 
 
+SEEDED_STRAIN_PATH = SCENES / "bench_seeded_strain_path.yaml"
+
+
+def seeded_bench_args(folder):
+    return ("bench", "--seeded", 0.2, "--seeded-only", "--seeded-scene", SEEDED_STRAIN_PATH, "--hydrates", 0,
+            "--steps", 2, "--warmup", 0, "--threads", 1, "--write-seeded", folder)
+
+
+def write_seeded(folder):
+    """The seeded k = 0.2 sample the bench saves: (bench output, path, hydrate friction, particles)."""
+    out = hydem(*seeded_bench_args(folder)).stdout
+    m = re.search(r"^seeded sample written: (\S+) \(k = 0.2, hydrate friction (\S+)\)$", out, re.M)
+    assert m, out
+    n = int(re.search(r"^\(s0.2\) seeded k = 0.2, delta = (\S+) .*: (\d+) particles$", out, re.M).group(2))
+    return out, m.group(1), float(m.group(2)), n
+
+
+def test_bench_saves_the_seeded_sample_it_measures_and_never_replaces_it(tmp_path):
+    folder = tmp_path / "new"  # made if missing
+    out, path, _, n = write_seeded(folder)
+    assert path == str(folder / "seeded_k0.2.h5"), out
+    assert "(a) sand packing" not in out  # --seeded-only
+    info = hydem("info", path).stdout
+    assert str(n) in info, info
+    again = run_hydem(*seeded_bench_args(folder))
+    assert again.returncode != 0 and "refusing to overwrite" in again.stderr and "seeded_k0.2.h5" in again.stderr
+
+
+def test_liggghts_deck_of_a_seeded_state_has_one_type_per_group(tmp_path):
+    _, state, delta, n = write_seeded(tmp_path)
+    r = subprocess.run([sys.executable, str(ROOT / "bench" / "liggghts_deck.py"), "--state", state,
+                        "--scene", str(SEEDED_STRAIN_PATH), "--friction", f"hydrate={delta!r}", "--dt", "2e-8",
+                        "--skin", "1e-5", "--steps", "100", "--out", str(tmp_path / "deck")],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    deck = (tmp_path / "deck" / "in.bench").read_text()
+    data = (tmp_path / "deck" / "sand.data").read_text()
+    assert f"{n} atoms\n2 atom types" in data
+    atoms = [l.split() for l in data.split("Atoms\n\n", 1)[1].splitlines()]
+    assert len(atoms) == n
+    scene = yaml.safe_load(SEEDED_STRAIN_PATH.read_text())
+    sand, hyd = (scene["materials"][m] for m in ("sand", "hydrate"))
+    scale = float(scene["effects"]["mass_scaling"]["hydrate"])
+    # The hydrates are type 2 with the scene's mass scaling in their density, as hydem
+    # scales both mass and inertia; the sand keeps its own.
+    densities = {a[1]: float(a[3]) for a in atoms}
+    assert densities == {"1": approx(float(sand["density"])), "2": approx(scale * float(hyd["density"]))}
+    assert sum(a[1] == "1" for a in atoms) == 1300
+    young = [float(v) for v in re.search(r"youngsModulus peratomtype (\S+) (\S+)", deck).groups()]
+    assert young == [approx(2 * float(m["shear_modulus"]) * (1 + float(m["poisson"]))) for m in (sand, hyd)]
+    # Pair friction: the smaller of the two, with the hydrate's at the bench's delta.
+    mu = [float(v) for v in re.search(r"coefficientFriction peratomtypepair 2 (.*)$", deck, re.M).group(1).split()]
+    assert mu == [approx(float(sand["friction"])), approx(delta), approx(delta), approx(delta)]
+    box = [float(l.split()[1]) for l in data.splitlines() if l.endswith("hi")]
+    assert all(0 <= float(a[4 + d]) < box[d] for a in atoms for d in range(3))  # wrapped into the box
+
+
 def test_thread_busy_splits_each_stage_by_thread():
     out = hydem("bench", "--skip-seeded", "--packing", PACKING, "--scene", SCENE, "--steps", 50, "--warmup", 5,
                 "--hydrates", 0, "--threads", "1,2", "--thread-busy").stdout

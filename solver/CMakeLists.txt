@@ -34,3 +34,8 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/config/scenes/ DESTINATION share/hydem/s
 install(FILES ${PROJECT_SOURCE_DIR}/data/sand1300_loose.txt ${PROJECT_SOURCE_DIR}/data/README.md
         DESTINATION share/hydem/data)
 set_target_properties(hydem PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# The contact batch's loop is vectorised across pairs: these let the compiler evaluate both
+# sides of a select and use vector sqrt. Neither changes a result (no trap handlers, errno
+# unread).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/effects/contact_batch.cpp PROPERTIES
+  COMPILE_OPTIONS "-fno-trapping-math;-fno-math-errno")

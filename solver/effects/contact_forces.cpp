@@ -7,7 +7,7 @@
 #include "core/clumps.hpp"
 #include "core/parallel.hpp"
 #include "core/world.hpp"
-#include "effects/coulomb_friction.hpp"
+#include "effects/contact_batch.hpp"
 #include "effects/force_gather.hpp"
 #include "observables/stress.hpp"
 
@@ -52,6 +52,7 @@ void kernel_blocks(World& w, const std::vector<hertz_mindlin::PairConstants>& ta
   // core wrote; at 1 thread there is nothing for it to hide.
   const bool prefetch_motion = parallel::threads() > 1;
   const std::size_t q_last = std::min(n_pairs, b1 * block);
+  ContactBatch batch;  // this thread's, on its stack
   for (std::size_t blk = b0; blk < b1; ++blk) {
     // Summed in memory, not registers: a 12-double accumulator held in registers across
     // the pair loop would crowd out the kernel's own values. In this
@@ -97,77 +98,98 @@ void kernel_blocks(World& w, const std::vector<hertz_mindlin::PairConstants>& ta
         }
       }
     }
-    for (std::size_t k = 0; k < n_touching; ++k) {
-      if constexpr (Friction)
-        if (prefetch_motion && k + motion_ahead < n_touching) {
-          const std::size_t ahead = touching_q[k + motion_ahead];
-          prefetch(&p.v[c.j[ahead]]);
-          prefetch(&p.v[c.i[ahead]]);
+    // Pass 2 evaluates the touching pairs in batches: gather each pair's inputs, run the
+    // contact law across the batch (effects/contact_batch.hpp), scatter its results.
+    for (std::size_t k0 = 0; k0 < n_touching; k0 += ContactBatch::capacity) {
+      const std::size_t k1 = std::min(n_touching, k0 + ContactBatch::capacity);
+      batch.size = k1 - k0;
+      for (std::size_t k = k0; k < k1; ++k) {
+        if constexpr (Friction)
+          if (prefetch_motion && k + motion_ahead < n_touching) {
+            const std::size_t ahead = touching_q[k + motion_ahead];
+            prefetch(&p.v[c.j[ahead]]);
+            prefetch(&p.v[c.i[ahead]]);
+            if constexpr (Rotation) {
+              prefetch(&p.omega[c.j[ahead]]);
+              prefetch(&p.omega[c.i[ahead]]);
+            }
+          }
+        const std::size_t q = touching_q[k], b = k - k0;
+        const Index i = c.i[q], j = c.j[q];
+        const Vec3& d = touching_d[k];
+        const auto& pc = table[p.material[i] * n_mat + p.material[j]];
+        batch.dx[b] = d.x();
+        batch.dy[b] = d.y();
+        batch.dz[b] = d.z();
+        batch.ri[b] = p.radius[i];
+        batch.rj[b] = p.radius[j];
+        batch.e_star[b] = pc.e_star;
+        batch.g_star[b] = pc.g_star;
+        batch.mu[b] = pc.friction;
+        if constexpr (Friction) {
+          // Velocity of j relative to i at the contact point, affine part of the image
+          // pair included (of the clump centres for clump members).
+          const Vec3 v = p.v[j] - p.v[i] + L * carried_branch(d, i, j, carriers.clump_of, carriers.arm);
+          batch.vx[b] = v.x();
+          batch.vy[b] = v.y();
+          batch.vz[b] = v.z();
+          const Vec3& ft = c.ft[q];
+          const Vec3& n_old = c.normal[q];
+          batch.ftx[b] = ft.x();
+          batch.fty[b] = ft.y();
+          batch.ftz[b] = ft.z();
+          batch.nx[b] = n_old.x();
+          batch.ny[b] = n_old.y();
+          batch.nz[b] = n_old.z();
           if constexpr (Rotation) {
-            prefetch(&p.omega[c.j[ahead]]);
-            prefetch(&p.omega[c.i[ahead]]);
+            const Vec3& wi = p.omega[i];
+            const Vec3& wj = p.omega[j];
+            batch.wix[b] = wi.x();
+            batch.wiy[b] = wi.y();
+            batch.wiz[b] = wi.z();
+            batch.wjx[b] = wj.x();
+            batch.wjy[b] = wj.y();
+            batch.wjz[b] = wj.z();
           }
         }
-      const std::size_t q = touching_q[k];
-      const Index i = c.i[q], j = c.j[q];
-      const Vec3 d = touching_d[k];
-      const double ri = p.radius[i], rj = p.radius[j];
-      const double sum_r = ri + rj;
-      const double dist2 = d.squaredNorm();
-      // Branch vectors are read only where fn > 0 (stress, fabric, guards): writing them
-      // for separated pairs would double the kernel's memory traffic in hydrate scenes.
-      c.branch[q] = d;
-      const double dist = std::sqrt(dist2);
-      const Vec3 nrm = d / dist;
-      const double overlap = sum_r - dist;
-      const auto& pc = table[p.material[i] * n_mat + p.material[j]];
-      const hertz_mindlin::Normal hz = hertz_mindlin::normal(pc, hertz_mindlin::effective_radius(ri, rj), overlap);
-      const double kn_old = c.kn[q];
-      c.fn[q] = hz.fn;
-      c.kn[q] = hz.kn;
-      Vec3 force = -hz.fn * nrm;
-      if constexpr (Friction) {
-        Vec3 ft = c.ft[q];
-        const Vec3& n_old = c.normal[q];
-        const double li = hertz_mindlin::lever(ri, overlap), lj = hertz_mindlin::lever(rj, overlap);
-        if (n_old.squaredNorm() > 0) {
-          if constexpr (SpringRotates)
-            ft = coulomb_friction::carry_rotated(ft, n_old, nrm, Rotation,
-                                                 Rotation ? 0.5 * dt * (p.omega[i] + p.omega[j]).dot(nrm) : 0.0);
-          else
-            ft = coulomb_friction::carry_projected(ft, nrm);
-        }
-        // Velocity of j relative to i at the contact point, affine part of the image
-        // pair included (of the clump centres for clump members).
-        Vec3 vrel = p.v[j] - p.v[i] + L * carried_branch(d, i, j, carriers.clump_of, carriers.arm);
-        if constexpr (Rotation) vrel -= (li * p.omega[i] + lj * p.omega[j]).cross(nrm);
-        const Vec3 vt = vrel - vrel.dot(nrm) * nrm;
-        const double kt = hertz_mindlin::tangential_stiffness(pc, hz.a);
-        if (spring)  // spring energy before this step's increment minus last step's
-          spring[q] = hertz_mindlin::tangential_energy(ft.squaredNorm(), kt) -
-                      (kn_old > 0 ? hertz_mindlin::tangential_energy_from_kn(pc, c.ft[q].squaredNorm(), kn_old) : 0.0);
-        const coulomb_friction::Spring sp = coulomb_friction::increment_and_cap(ft, vt, kt, dt, pc.friction * hz.fn);
-        if (loss && sp.sliding) loss[q] = sp.loss;  // energy ledger: work lost to sliding
-        c.sliding[q] = sp.sliding;
-        c.ft[q] = sp.ft;
-        c.normal[q] = nrm;
-        force += sp.ft;
-        if constexpr (Rotation) {
-          const coulomb_friction::Torques tq = coulomb_friction::torques(nrm, sp.ft, li, lj);
-          c.torque_i[q] = tq.on_i;
-          c.torque_j[q] = tq.on_j;
-        }
-      } else {
-        c.sliding[q] = 0;
-        if constexpr (Rotation) {
-          c.torque_i[q].setZero();
-          c.torque_j[q].setZero();
-        }
       }
-      c.force[q] = force;
-      // The full pass skips fn <= 0 (a touching pair whose force rounds to zero).
-      if constexpr (Stress)
-        if (!(hz.fn <= 0)) add_pair_stress(*stress, force, d, d, hz.kn);
+      evaluate_contact_batch<Friction, Rotation, SpringRotates>(batch, dt);
+      for (std::size_t k = k0; k < k1; ++k) {
+        const std::size_t q = touching_q[k], b = k - k0;
+        const Vec3& d = touching_d[k];
+        // Branch vectors are read only where fn > 0 (stress, fabric, guards): writing them
+        // for separated pairs would double the kernel's memory traffic in hydrate scenes.
+        c.branch[q] = d;
+        const double kn_old = c.kn[q];
+        c.fn[q] = batch.fn[b];
+        c.kn[q] = batch.kn[b];
+        const Vec3 force(batch.fx[b], batch.fy[b], batch.fz[b]);
+        if constexpr (Friction) {
+          if (spring) {  // spring energy before this step's increment minus last step's
+            const auto& pc = table[p.material[c.i[q]] * n_mat + p.material[c.j[q]]];
+            spring[q] = hertz_mindlin::tangential_energy(batch.carried2[b], batch.kt[b]) -
+                        (kn_old > 0 ? hertz_mindlin::tangential_energy_from_kn(pc, c.ft[q].squaredNorm(), kn_old) : 0.0);
+          }
+          if (loss && batch.sliding[b]) loss[q] = batch.loss[b];  // energy ledger: work lost to sliding
+          c.sliding[q] = batch.sliding[b];
+          c.ft[q] = Vec3(batch.ftx[b], batch.fty[b], batch.ftz[b]);
+          c.normal[q] = Vec3(batch.nx[b], batch.ny[b], batch.nz[b]);
+          if constexpr (Rotation) {
+            c.torque_i[q] = Vec3(batch.tix[b], batch.tiy[b], batch.tiz[b]);
+            c.torque_j[q] = Vec3(batch.tjx[b], batch.tjy[b], batch.tjz[b]);
+          }
+        } else {
+          c.sliding[q] = 0;
+          if constexpr (Rotation) {
+            c.torque_i[q].setZero();
+            c.torque_j[q].setZero();
+          }
+        }
+        c.force[q] = force;
+        // The full pass skips fn <= 0 (a touching pair whose force rounds to zero).
+        if constexpr (Stress)
+          if (!(batch.fn[b] <= 0)) add_pair_stress(*stress, force, d, d, batch.kn[b]);
+      }
     }
     if constexpr (Stress) ks.blocks[blk] = block_sum;
     // On a step with an overlap check: the guard's own loop over the block's slots, just

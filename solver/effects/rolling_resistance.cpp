@@ -62,7 +62,7 @@ void RollingResistance::run(World& w) {
       const double kr = k * r_star * r_star;
       const Vec3 w_rel = p.omega[i] - p.omega[j];
       const Vec3 w_roll = w_rel - w_rel.dot(n) * n;
-      Vec3 moment = coulomb_friction::carry_projected(s.head<3>(), n);
+      Vec3 moment = coulomb_friction::carry_projected<Vec3>(s.head<3>(), n);
       if (change) change[q] += 0.5 * moment.squaredNorm() / kr - spring_energy(s);
       moment -= (kr * dt) * w_roll;
       const double cap = mu_r * r_star * c.fn[q];

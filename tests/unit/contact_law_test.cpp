@@ -56,7 +56,7 @@ TEST(ContactLaw, TheSpringIsElasticBelowTheCapAndSlidesAtIt) {
   // Trial force 5e-4 N against a cap of 2e-4 N: capped along the trial direction, and the
   // work lost is the spring's release from the trial to the cap, (|trial| - cap) cap / k_t.
   const Vec3 start(5e-4, 0, 0);
-  const auto slide = coulomb_friction::increment_and_cap(start, Vec3::Zero(), kt, dt, 2e-4);
+  const auto slide = coulomb_friction::increment_and_cap(start, Vec3(Vec3::Zero()), kt, dt, 2e-4);
   EXPECT_TRUE(slide.sliding);
   EXPECT_NEAR(slide.ft.norm(), 2e-4, 1e-18);
   EXPECT_NEAR(slide.ft.normalized().dot(start.normalized()), 1.0, 1e-15);

@@ -13,6 +13,7 @@ struct Material {
   double poisson = 0;        // nu [-], in (-1, 0.5)
   double density = 0;        // rho [kg/m^3]
   double friction = 0;       // mu [-]
+  double mass_scale = 1;     // inertial mass factor (effect mass_scaling), >= 1
   double young() const { return 2.0 * shear_modulus * (1.0 + poisson); }
   // Rayleigh wave time of a sphere of this material: pi r sqrt(rho/G) / (0.1631 nu + 0.8766),
   // with rho the inertial density (mass scaling included).

@@ -17,8 +17,7 @@ std::pair<double, int> smallest_rayleigh(const World& w) {
   int mat = -1;
   for (std::size_t k = 0; k < p.size(); ++k) {
     const Material& m = w.table.materials[p.material[k]];
-    const double scale = p.material[k] < w.mass_scale.size() ? w.mass_scale[p.material[k]] : 1.0;
-    const double tk = m.rayleigh_time(p.radius[k], m.density * scale);
+    const double tk = m.rayleigh_time(p.radius[k], m.density * m.mass_scale);
     if (tk < t) {
       t = tk;
       mat = p.material[k];

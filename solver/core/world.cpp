@@ -14,7 +14,7 @@ void assign_masses(World& w) {
     const int m = p.material[k];
     const double r = p.radius[k];
     const double mass = w.table.materials[m].density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
-    const double scale = m < static_cast<int>(w.mass_scale.size()) ? w.mass_scale[m] : 1.0;
+    const double scale = w.table.materials[m].mass_scale;
     p.mass[k] = mass;
     p.inv_mass[k] = 1.0 / (mass * scale);
     if (p.has_rotation()) p.inv_inertia[k] = 1.0 / (0.4 * mass * scale * r * r);
@@ -22,7 +22,7 @@ void assign_masses(World& w) {
 }
 
 void rebuild_neighbors(World& w) {
-  w.neighbors.rebuild(w.particles, w.cell, w.pairs, w.rotation, w.has_clumps() ? &w.clump_of : nullptr);
+  w.neighbors.rebuild(w.particles, w.cell, w.pairs, w.particles.has_rotation(), w.has_clumps() ? &w.clump_of : nullptr);
   if (!w.clumps.empty()) w.clumps.rewrap(w.particles, w.cell);
 }
 

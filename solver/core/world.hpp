@@ -27,16 +27,6 @@ struct World {
   double dt = 0;            // [s], fixed for a run (chosen at setup, stored, reused on resume)
   std::uint64_t step = 0;   // steps done since the state was created
 
-  // Set from the declared effects at pipeline assembly; the contact kernel is
-  // specialised on these at compile time.
-  bool friction = false;
-  bool rotation = false;
-  // How a stored tangential spring is carried to this step's contact plane
-  // (coulomb_friction.spring_frame): true = rigid rotation with the plane plus the twist
-  // of the pair's mean spin (SPEC, default); false = projection onto the new plane with
-  // the magnitude kept (cheaper, blind to twist; docs/modelling-choices.md).
-  bool spring_rotates = true;
-
   // True while a run continues from its own checkpoint (initial conditions of
   // effects, such as a starting velocity gradient, are then not re-applied).
   bool resumed = false;
@@ -59,9 +49,6 @@ struct World {
     if (!has_clumps() || body_offset.size() != particles.size()) return {};
     return {clump_of.data(), body_offset.data()};
   }
-
-  // Per-material inertial mass factor (mass scaling effect; 1 = none).
-  std::vector<double> mass_scale;
 
   // Energy bookkeeping, active only when the scene declares the energy_ledger effect.
   EnergyLedger ledger;

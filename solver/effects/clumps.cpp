@@ -30,7 +30,7 @@ void ClumpDynamics::setup(World& w) {
   w.body_offset.assign(p.size(), Vec3::Zero());
   for (std::size_t k = 0; k < c.size(); ++k) {
     const int mat = p.material[c.member[c.start[k]]];
-    const double scale = mat < static_cast<int>(w.mass_scale.size()) ? w.mass_scale[mat] : 1.0;
+    const double scale = w.table.materials[mat].mass_scale;
     c.inv_mass[k] = 1.0 / (c.mass[k] * scale);
     c.inv_inertia[k] = (c.inertia[k] * scale).cwiseInverse();
     const Mat3 R = c.q[k].toRotationMatrix();
@@ -42,7 +42,7 @@ void ClumpDynamics::run(World& w) {
   Particles& p = w.particles;
   Clumps& c = w.clumps;
   const double dt = w.dt, damping = local_damping_;
-  const bool torques = w.rotation;
+  const bool torques = p.has_rotation();
   const Mat3 H = w.cell.H;
   // The energy ledger books the damping force and torque of each clump.
   Vec3Array* const damp_f = w.ledger.clump_damping_force.size() == c.size() ? &w.ledger.clump_damping_force : nullptr;

@@ -6,6 +6,7 @@
 
 #include "core/clumps.hpp"
 #include "core/parallel.hpp"
+#include "core/pipeline.hpp"
 #include "core/world.hpp"
 #include "effects/contact_batch.hpp"
 #include "effects/force_gather.hpp"
@@ -256,33 +257,40 @@ std::vector<hertz_mindlin::PairConstants> ContactForces::pair_table(const World&
 
 void ContactForces::setup(World& w) { table_ = pair_table(w); }
 
-void ContactForces::evaluate_pairs(World& w, const std::vector<hertz_mindlin::PairConstants>& table,
+void ContactForces::evaluate_pairs(World& w, const ContactLaw& law,
+                                   const std::vector<hertz_mindlin::PairConstants>& table,
                                    parallel::RunBalance& balance) {
-  if (w.ledger.active && w.friction) {
+  const bool friction = law.friction, rotation = w.particles.has_rotation(), spring_rotates = law.spring_rotates;
+  if (w.ledger.active && friction) {
     w.ledger.friction_loss.resize(w.pairs.size(), 0.0);
     w.ledger.pair_spring_change.resize(w.pairs.size(), 0.0);
   }
   // The spring's frame matters only with friction (no spring otherwise).
-  if (w.friction && w.rotation && w.spring_rotates)
+  if (friction && rotation && spring_rotates)
     pair_kernel_for<true, true, true>(w, table, balance);
-  else if (w.friction && w.rotation)
+  else if (friction && rotation)
     pair_kernel_for<true, true, false>(w, table, balance);
-  else if (w.friction && w.spring_rotates)
+  else if (friction && spring_rotates)
     pair_kernel_for<true, false, true>(w, table, balance);
-  else if (w.friction)
+  else if (friction)
     pair_kernel_for<true, false, false>(w, table, balance);
-  else if (w.rotation)
+  else if (rotation)
     pair_kernel_for<false, true, true>(w, table, balance);
   else
     pair_kernel_for<false, false, true>(w, table, balance);
 }
 
-void ContactForces::evaluate(World& w, const std::vector<hertz_mindlin::PairConstants>& table) {
+void ContactForces::evaluate(World& w, const ContactLaw& law, const std::vector<hertz_mindlin::PairConstants>& table) {
   parallel::RunBalance even;
-  evaluate_pairs(w, table, even);
+  evaluate_pairs(w, law, table, even);
   gather_pair_forces(w);
 }
 
-void ContactForces::run(World& w) { evaluate_pairs(w, table_, pair_balance_); }
+ContactLaw contact_law_of(const Pipeline& pipeline) {
+  const auto* contacts = dynamic_cast<const ContactForces*>(pipeline.find("contact_forces"));
+  return contacts ? contacts->law() : ContactLaw{};
+}
+
+void ContactForces::run(World& w) { evaluate_pairs(w, law_, table_, pair_balance_); }
 
 }  // namespace hydem

@@ -8,11 +8,13 @@
 
 #include "core/run_balance.hpp"
 #include "core/stage.hpp"
+#include "effects/contact_law.hpp"
 #include "effects/hertz_mindlin.hpp"
 
 namespace hydem {
 
 struct World;
+class Pipeline;
 
 class ContactForces final : public Stage {
  public:
@@ -21,16 +23,24 @@ class ContactForces final : public Stage {
   void setup(World& w) override;
   void run(World& w) override;  // the pair loop
 
-  // Exposed for tests: evaluate all pairs and gather, using the world's flags.
-  static void evaluate(World& w, const std::vector<hertz_mindlin::PairConstants>& table);
+  // The declared law (assembly sets it from coulomb_friction).
+  void set_law(const ContactLaw& law) { law_ = law; }
+  const ContactLaw& law() const { return law_; }
+
+  // Exposed for tests: evaluate all pairs and gather.
+  static void evaluate(World& w, const ContactLaw& law, const std::vector<hertz_mindlin::PairConstants>& table);
   // The pair loop alone: every pair's slot, no gather; its runs cut by balance.
-  static void evaluate_pairs(World& w, const std::vector<hertz_mindlin::PairConstants>& table,
+  static void evaluate_pairs(World& w, const ContactLaw& law, const std::vector<hertz_mindlin::PairConstants>& table,
                              parallel::RunBalance& balance);
   static std::vector<hertz_mindlin::PairConstants> pair_table(const World& w);
 
  private:
+  ContactLaw law_;
   std::vector<hertz_mindlin::PairConstants> table_;
   parallel::RunBalance pair_balance_;  // the pair loop's cut, learnt from its runs' times
 };
+
+// The contact law of an assembled pipeline (frictionless when it has no contact_forces).
+ContactLaw contact_law_of(const Pipeline& pipeline);
 
 }  // namespace hydem

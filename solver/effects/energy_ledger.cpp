@@ -44,11 +44,11 @@ KD clump_kinetic_and_damping(const World& w) {
 }
 }  // namespace
 
-double contact_elastic_energy(const World& w, const std::vector<hertz_mindlin::PairConstants>& table) {
+double contact_elastic_energy(const World& w, bool friction, const std::vector<hertz_mindlin::PairConstants>& table) {
   const Pairs& c = w.pairs;
   const Particles& p = w.particles;
   const std::size_t n_mat = w.table.materials.size();
-  const bool tangential = w.friction && c.ft.size() == c.size();
+  const bool tangential = friction && c.ft.size() == c.size();
   return parallel::reduce(
       c.size(), 0.0,
       [&](std::size_t b, std::size_t e) {
@@ -85,7 +85,7 @@ void EnergyAccounting::run(World& w) {
   const Particles& p = w.particles;
   const Pairs& c = w.pairs;
   const double dt = w.dt;
-  const bool rot = w.rotation && p.has_rotation();
+  const bool rot = p.has_rotation();
   const bool damped = L.damping_force.size() == p.size();
   const bool spin_damped = rot && L.damping_torque.size() == p.size();
   const std::int32_t* const body = w.has_clumps() ? w.clump_of.data() : nullptr;  // members: booked per clump
@@ -133,7 +133,7 @@ void EnergyAccounting::run(World& w) {
   const KD kd_clumps = clump_kinetic_and_damping(w);
   const KD kd{kd_particles.k + kd_clumps.k, kd_particles.d + kd_clumps.d};
 
-  const double elastic = contact_elastic_energy(w, table_) + L.effect_elastic;
+  const double elastic = contact_elastic_energy(w, friction_, table_) + L.effect_elastic;
   if (!L.started) {
     L.started = true;
     L.start_energy = elastic + kd.k;

@@ -16,11 +16,16 @@ class EnergyAccounting final : public Stage {
   void setup(World& w) override;
   void run(World& w) override;
 
+  // Whether the pairs hold tangential springs (coulomb_friction; assembly sets it).
+  void set_friction(bool friction) { friction_ = friction; }
+
  private:
+  bool friction_ = false;
   std::vector<hertz_mindlin::PairConstants> table_;
 };
 
-// Elastic energy stored in the touching pairs (Hertz normal + Mindlin tangential) [J].
-double contact_elastic_energy(const World& w, const std::vector<hertz_mindlin::PairConstants>& table);
+// Elastic energy stored in the touching pairs (Hertz normal, and the Mindlin tangential
+// springs when friction is declared) [J].
+double contact_elastic_energy(const World& w, bool friction, const std::vector<hertz_mindlin::PairConstants>& table);
 
 }  // namespace hydem

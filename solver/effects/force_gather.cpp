@@ -33,7 +33,7 @@ void gather_range(Particles& p, const Pairs& c, std::size_t b, std::size_t e) {
 }  // namespace
 
 void gather_pair_forces_of(World& w, std::size_t b, std::size_t e) {
-  if (w.rotation && !w.pairs.torque_i.empty())
+  if (w.particles.has_rotation() && !w.pairs.torque_i.empty())
     gather_range<true>(w.particles, w.pairs, b, e);
   else
     gather_range<false>(w.particles, w.pairs, b, e);

@@ -27,12 +27,12 @@ Smallest smaller(const Smallest& a, const Smallest& b) {
 
 }  // namespace
 
-StiffnessTimes stiffness_times(const World& w) {
+StiffnessTimes stiffness_times(const World& w, bool friction) {
   const Particles& p = w.particles;
   const Pairs& c = w.pairs;
   const std::size_t n_mat = w.table.materials.size();
   const std::vector<hertz_mindlin::PairConstants> table = ContactForces::pair_table(w);
-  const bool spin = w.friction && w.rotation && p.has_rotation();
+  const bool spin = friction && p.has_rotation();
   // Rolling springs (rolling_resistance) stiffen both spheres' spin by the k_r they were
   // last stored with.
   const bool rolling = spin && c.rolling_spring.size() == c.size();
@@ -85,13 +85,13 @@ StiffnessTimes stiffness_times(const World& w) {
   return {tr.t, rot.t, tr.particle, rot.particle};
 }
 
-double stiffness_time_step(const World& w, const TimeStepSettings& s) {
+double stiffness_time_step(const World& w, bool friction, const TimeStepSettings& s) {
   const double cap = choose_time_step(w, s);  // max_rayleigh x the Rayleigh time
-  return std::min(cap, s.safety * stiffness_times(w).smallest());
+  return std::min(cap, s.safety * stiffness_times(w, friction).smallest());
 }
 
 void StiffnessTimeStep::run(World& w) {
-  if ((w.step + 1) % static_cast<std::uint64_t>(settings_.every) == 0) w.dt = stiffness_time_step(w, settings_);
+  if ((w.step + 1) % static_cast<std::uint64_t>(settings_.every) == 0) w.dt = stiffness_time_step(w, friction_, settings_);
 }
 
 }  // namespace hydem

@@ -26,23 +26,26 @@ struct StiffnessTimes {
 
 // Mass and inertia are the inertial ones (mass scaling included); clump members count as
 // the spheres they are, which a rigid body only makes heavier.
-StiffnessTimes stiffness_times(const World& w);
+// friction: the pairs hold tangential springs (coulomb_friction), whose k_t l^2 stiffens
+// the spin.
+StiffnessTimes stiffness_times(const World& w, bool friction);
 
 // safety x the estimate, never above max_rayleigh x the Rayleigh time.
-double stiffness_time_step(const World& w, const TimeStepSettings& s);
+double stiffness_time_step(const World& w, bool friction, const TimeStepSettings& s);
 
 // Runs last in the step: from the positions the next step starts from, sets the dt it
 // will use, after every `every` steps (by step number, so a resumed run recomputes on
 // the same steps as an uninterrupted one; the dt in between is stored in the state).
 class StiffnessTimeStep final : public Stage {
  public:
-  explicit StiffnessTimeStep(const TimeStepSettings& s) : settings_(s) {}
+  StiffnessTimeStep(const TimeStepSettings& s, bool friction) : settings_(s), friction_(friction) {}
   std::string name() const override { return "stiffness_time_step"; }
   Phase phase() const override { return Phase::cell; }
   void run(World& w) override;
 
  private:
   TimeStepSettings settings_;
+  bool friction_;
 };
 
 }  // namespace hydem

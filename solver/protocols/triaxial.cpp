@@ -14,6 +14,7 @@
 #include "core/interrupt.hpp"
 #include "core/progress.hpp"
 #include "core/time_step.hpp"
+#include "effects/contact_forces.hpp"
 #include "effects/stiffness_time_step.hpp"
 #include "io/atomic_output.hpp"
 #include "io/csv_series.hpp"
@@ -130,7 +131,7 @@ TriaxialSummary run_triaxial(const TriaxialFiles& f, const std::vector<std::stri
     const TimeStepSettings& ts = sim.scene.timestep;
     const int lim = rayleigh_limiting_material(w);
     if (ts.method == "stiffness") {
-      const StiffnessTimes st = stiffness_times(w);
+      const StiffnessTimes st = stiffness_times(w, contact_law_of(sim.pipeline).friction);
       std::printf("time step %.4g s = safety %.3g x the contacts' estimate (translational %.4g s, rotational %.4g s), "
                   "recomputed every %d steps, at most %.3g x the Rayleigh time of '%s' spheres (%.4g s)",
                   w.dt, ts.safety, st.translational, st.rotational, ts.every, ts.max_rayleigh,
@@ -140,8 +141,8 @@ TriaxialSummary run_triaxial(const TriaxialFiles& f, const std::vector<std::stri
                   ts.method == "fixed" ? "fixed" : ("safety " + std::to_string(ts.safety).substr(0, 5)).c_str(),
                   lim >= 0 ? w.table.materials[lim].name.c_str() : "?", rayleigh_time_step(w));
     }
-    for (std::size_t m = 0; m < w.mass_scale.size(); ++m)
-      if (w.mass_scale[m] != 1.0) std::printf("; mass of '%s' scaled x%.4g", w.table.materials[m].name.c_str(), w.mass_scale[m]);
+    for (const Material& m : w.table.materials)
+      if (m.mass_scale != 1.0) std::printf("; mass of '%s' scaled x%.4g", m.name.c_str(), m.mass_scale);
     std::printf("\n");
     std::fflush(stdout);
   }

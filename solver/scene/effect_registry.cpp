@@ -24,18 +24,17 @@ namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
-std::unique_ptr<Stage> make_mass_scaling(Params& p, World& w) {
+std::unique_ptr<Stage> make_mass_scaling(Params& p, World& w, ContactLaw&) {
   // Keys are material names; values the factor on inertial mass (>= 1).
-  w.mass_scale.assign(w.table.materials.size(), 1.0);
   for (const auto& key : p.keys()) {
     const int m = w.table.material_index(key);
     if (m < 0) throw input_error(p.file(), p.key_path(key), "not a material of this scene");
-    w.mass_scale[m] = p.number(key, 1.0, 1.0, 1e12);
+    w.table.materials[m].mass_scale = p.number(key, 1.0, 1.0, 1e12);
   }
   return nullptr;
 }
 
-std::unique_ptr<Stage> make_servo(Params& p, World&) {
+std::unique_ptr<Stage> make_servo(Params& p, World&, ContactLaw&) {
   ServoSettings s;
   Params st = p.child("stress");
   const char* axes[3] = {"x", "y", "z"};
@@ -52,7 +51,7 @@ std::unique_ptr<Stage> make_servo(Params& p, World&) {
   return std::make_unique<ServoControl>(s);
 }
 
-std::unique_ptr<Stage> make_rolling_resistance(Params& p, World& w) {
+std::unique_ptr<Stage> make_rolling_resistance(Params& p, World& w, ContactLaw&) {
   // Every material's coefficient, so that no contact's is left to a silent default.
   RollingSettings s;
   Params mu = p.child("coefficient");
@@ -69,7 +68,7 @@ std::unique_ptr<Stage> make_rolling_resistance(Params& p, World& w) {
   return std::make_unique<RollingResistance>(s);
 }
 
-std::unique_ptr<Stage> make_cell_deformation(Params& p, World&) {
+std::unique_ptr<Stage> make_cell_deformation(Params& p, World&, ContactLaw&) {
   const auto m = p.matrix("velocity_gradient", 3, 3);
   Mat3 L = Mat3::Zero();
   for (std::size_t r = 0; r < m.size(); ++r)
@@ -83,17 +82,17 @@ const std::vector<EffectRow>& effect_table() {
   static const std::vector<EffectRow> rows = {
       {"neighbor_list", "neighbor", {}, "pair store, incidence list, reference positions",
        "Verlet list with per-size-class grids; skin = skin * smallest radius",
-       [](Params& p, World&) { return std::make_unique<NeighborUpdate>(p.number("skin", 0.5, 0, 10, true)); }},
+       [](Params& p, World&, ContactLaw&) { return std::make_unique<NeighborUpdate>(p.number("skin", 0.5, 0, 10, true)); }},
       {"contact_forces", "force", {"neighbor_list"}, "per-pair force, branch, normal force, stiffness",
        "Hertz normal contact (and the Mindlin tangential spring when coulomb_friction is declared); each "
        "particle's sum of its pairs' forces and torques runs after every pair loop, as stage force_gather",
-       [](Params&, World&) { return std::make_unique<ContactForces>(); }},
+       [](Params&, World&, ContactLaw&) { return std::make_unique<ContactForces>(); }},
       {"coulomb_friction", "setup", {"contact_forces"}, "per-pair tangential force and normal history",
        "Mindlin tangential spring capped at mu F_n (mu = min of the two materials); spring_frame: rotate "
        "(rigid rotation with the contact plane and twist, default) or project (onto the new plane, magnitude kept)",
-       [](Params& p, World& w) {
-         w.friction = true;
-         w.spring_rotates = p.text("spring_frame", "rotate", {"rotate", "project"}) == "rotate";
+       [](Params& p, World&, ContactLaw& law) {
+         law.friction = true;
+         law.spring_rotates = p.text("spring_frame", "rotate", {"rotate", "project"}) == "rotate";
          return std::unique_ptr<Stage>();
        }},
       {"rolling_resistance", "force", {"coulomb_friction", "rotation"}, "per-pair rolling spring (moment, stiffness)",
@@ -105,21 +104,18 @@ const std::vector<EffectRow>& effect_table() {
        "inertial mass x factor per material, e.g. {hydrate: 100}; reported, never silent", make_mass_scaling},
       {"local_damping", "post_force", {"translation"}, "nothing",
        "Cundall local damping, coefficient in [0, 1)",
-       [](Params& p, World&) { return std::make_unique<LocalDamping>(p.number("coefficient", 0.7, 0, 1, false, true)); }},
+       [](Params& p, World&, ContactLaw&) { return std::make_unique<LocalDamping>(p.number("coefficient", 0.7, 0, 1, false, true)); }},
       {"clumps", "integrate", {"translation", "rotation"}, "per-clump centre, momenta, orientation, inverse masses; per-particle body offsets",
        "rigid multi-sphere bodies: gather member forces, rigid-body leapfrog, place members",
-       [](Params&, World&) { return std::make_unique<ClumpDynamics>(); }},
+       [](Params&, World&, ContactLaw&) { return std::make_unique<ClumpDynamics>(); }},
       {"translation", "integrate", {}, "nothing", "leapfrog translation of the fluctuating motion",
-       [](Params&, World&) { return std::make_unique<Translation>(); }},
+       [](Params&, World&, ContactLaw&) { return std::make_unique<Translation>(); }},
       {"rotation", "integrate", {"contact_forces"}, "angular velocity, torque, inertia; per-pair torques",
        "leapfrog rotation of spheres; enables contact torques",
-       [](Params&, World& w) {
-         w.rotation = true;
-         return std::make_unique<Rotation>();
-       }},
+       [](Params&, World&, ContactLaw&) { return std::make_unique<Rotation>(); }},
       {"rotation_lock", "integrate", {"rotation"}, "list of locked particle ids",
        "spheres of the listed groups translate only (omega = 0 every step): groups [names]",
-       [](Params& p, World&) {
+       [](Params& p, World&, ContactLaw&) {
          auto groups = p.texts("groups");
          if (groups.empty())
            throw input_error(p.file(), p.key_path("groups"), "name at least one group to lock, e.g. [hydrate]");
@@ -133,7 +129,7 @@ const std::vector<EffectRow>& effect_table() {
       {"energy_ledger", "cell", {"contact_forces", "translation", "cell_deformation"},
        "per-pair sliding loss, per-particle damping force and torque",
        "books boundary work, elastic and kinetic energy, friction and damping dissipation (series columns)",
-       [](Params&, World&) { return std::make_unique<EnergyAccounting>(); }},
+       [](Params&, World&, ContactLaw&) { return std::make_unique<EnergyAccounting>(); }},
   };
   return rows;
 }
@@ -156,11 +152,7 @@ Pipeline assemble(const Scene& scene, World& w, const AssembleOptions& opt) {
     throw input_error(scene.file, "effects", "the state holds " + std::to_string(w.clumps.size()) +
                                                  " clumps: declare the clumps effect (or its members would move apart)");
   w.table = scene.table;
-  w.friction = false;
-  w.rotation = false;
-  w.spring_rotates = true;
   w.ledger.active = false;
-  w.mass_scale.assign(w.table.materials.size(), 1.0);
   for (std::size_t k = 0; k < w.particles.size(); ++k) {
     if (w.particles.group[k] >= w.table.groups.size())
       throw input_error(scene.file, "groups", "particle " + std::to_string(k) + " is in a group the scene does not define");
@@ -169,6 +161,7 @@ Pipeline assemble(const Scene& scene, World& w, const AssembleOptions& opt) {
 
   Pipeline pipe;
   pipe.guards = scene.guards;
+  ContactLaw law;  // what coulomb_friction declares; handed to the stages that need it below
   // Table order within a phase: the file's order never changes the step.
   for (const auto& row : effect_table()) {
     if (!scene.declares(row.name)) continue;
@@ -176,7 +169,7 @@ Pipeline assemble(const Scene& scene, World& w, const AssembleOptions& opt) {
     for (const auto& d : scene.effects)
       if (d.name == row.name) node = d.params;
     Params params(node, scene.file, std::string("effects.") + row.name);
-    auto stage = row.make(params, w);
+    auto stage = row.make(params, w, law);
     params.finish();
     if (stage) pipe.add(std::move(stage));
     else pipe.add_setup_effect(row.name);
@@ -184,13 +177,15 @@ Pipeline assemble(const Scene& scene, World& w, const AssembleOptions& opt) {
 
   // Every pair loop of the force phase adds to the pairs' slots; the particles then sum them.
   if (scene.declares("contact_forces")) pipe.add(std::make_unique<ForceGather>());
+  if (auto* contacts = dynamic_cast<ContactForces*>(pipe.find("contact_forces"))) contacts->set_law(law);
+  if (auto* ledger = dynamic_cast<EnergyAccounting*>(pipe.find("energy_ledger"))) ledger->set_friction(law.friction);
   // Rigid bodies damp their gathered force and torque with the scene's local damping.
   if (auto* clumps = dynamic_cast<ClumpDynamics*>(pipe.find("clumps"))) {
     const auto* damping = dynamic_cast<const LocalDamping*>(pipe.find("local_damping"));
     clumps->set_local_damping(damping ? damping->coefficient() : 0.0);
   }
   drop_undeclared_history(w.pairs, [&](const char* effect) { return scene.declares(effect); });
-  if (w.rotation) {
+  if (scene.declares("rotation")) {
     if (!w.particles.has_rotation()) w.particles.allocate_rotation();
   } else {
     w.particles.release_rotation();
@@ -198,17 +193,17 @@ Pipeline assemble(const Scene& scene, World& w, const AssembleOptions& opt) {
   assign_masses(w);
   w.resumed = opt.resume;
   const bool stiffness_step = scene.timestep.method == "stiffness";
-  if (stiffness_step) pipe.add(std::make_unique<StiffnessTimeStep>(scene.timestep));  // last of the step
+  if (stiffness_step) pipe.add(std::make_unique<StiffnessTimeStep>(scene.timestep, law.friction));  // last of the step
   if (!opt.resume) w.dt = choose_time_step(w, scene.timestep);
   pipe.setup(w);
   if (scene.declares("neighbor_list")) {
     if (w.particles.size() && !w.neighbors.built)
       rebuild_neighbors(w);
     else
-      NeighborList::finish_pairs(w.particles.size(), w.pairs, w.rotation);
+      NeighborList::finish_pairs(w.particles.size(), w.pairs, w.particles.has_rotation());
   }
   // The first step's from the contacts the state has (a resumed run keeps its stored dt).
-  if (stiffness_step && !opt.resume) w.dt = stiffness_time_step(w, scene.timestep);
+  if (stiffness_step && !opt.resume) w.dt = stiffness_time_step(w, law.friction, scene.timestep);
   return pipe;
 }
 

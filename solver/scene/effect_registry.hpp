@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/pipeline.hpp"
+#include "effects/contact_law.hpp"
 #include "scene/params.hpp"
 
 namespace hydem {
@@ -23,8 +24,9 @@ struct EffectRow {
   const char* allocates;  // human-readable, for `hydem effects` and docs
   const char* summary;
   // Reads parameters (every key must be read, or finish() rejects it) and returns the
-  // stage, or nullptr for setup-only effects (which act on the world right away).
-  std::function<std::unique_ptr<Stage>(Params&, World&)> make;
+  // stage, or nullptr for setup-only effects (which act on the world's materials or on the
+  // declared contact law right away; assembly hands the law to the stages that use it).
+  std::function<std::unique_ptr<Stage>(Params&, World&, ContactLaw&)> make;
 };
 
 const std::vector<EffectRow>& effect_table();
@@ -36,7 +38,7 @@ struct AssembleOptions {
   bool resume = false;
 };
 
-// Validates the declared set (requirements), sets the world's flags and arrays,
+// Validates the declared set (requirements), allocates the world's arrays the effects need,
 // applies setup effects, chooses dt and returns the pipeline (already set up).
 Pipeline assemble(const Scene& scene, World& w, const AssembleOptions& opt = {});
 

@@ -102,12 +102,12 @@ TEST(Seeding, SandContactForcesAreUnchangedBySeeding) {
   const Scene scene = parse_scene(yaml, "test");
   World clean;
   load_state(sample, clean);
-  assemble(scene, clean);
-  ContactForces::evaluate(clean, ContactForces::pair_table(clean));
+  const ContactLaw law = contact_law_of(assemble(scene, clean));
+  ContactForces::evaluate(clean, law, ContactForces::pair_table(clean));
   Seeded s = seed(0.2);
   assemble(scene, s.w);
   s.w.dt = clean.dt;  // hydrates shorten the stable step; compare one identical step
-  ContactForces::evaluate(s.w, ContactForces::pair_table(s.w));
+  ContactForces::evaluate(s.w, law, ContactForces::pair_table(s.w));
   double scale = 0;
   for (const auto& f : clean.pairs.force) scale = std::max(scale, f.norm());
   ASSERT_GT(scale, 0);

@@ -163,7 +163,7 @@ TEST(Clumps, StressUsesLeverArmsFromTheBodyCentre) {
   w.particles.add(Vec3(6e-4, 5e-4 + 2e-4 - 2e-6, 5e-4), 1e-4, 0, 0);  // touches member 1 from +y
   w.clump_of.resize(3, -1);
   Simulation s = make_sim(std::move(w), scene_yaml(clump_effects));
-  ContactForces::evaluate(s.world, ContactForces::pair_table(s.world));
+  ContactForces::evaluate(s.world, contact_law_of(s.pipeline), ContactForces::pair_table(s.world));
   ASSERT_EQ(s.world.pairs.size(), 1u);
   const Vec3 f_member = s.world.pairs.force[0];  // force on the member (i = 1)
   const Vec3 lever = s.world.particles.x[2] - s.world.clumps.X[0];  // sphere centre minus clump centre

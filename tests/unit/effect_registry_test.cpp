@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
+#include "effects/contact_forces.hpp"
 #include "scene/effect_registry.hpp"
 #include "support/test_world.hpp"
 
@@ -32,8 +33,7 @@ TEST(EffectRegistry, SceneWithoutRotationHasNoRotationStageOrSpinArrays) {
   EXPECT_TRUE(s.world.particles.torque.empty());
   EXPECT_TRUE(s.world.particles.inv_inertia.empty());
   EXPECT_TRUE(s.world.pairs.torque_i.empty());
-  EXPECT_FALSE(s.world.rotation);
-  EXPECT_FALSE(s.world.friction);
+  EXPECT_FALSE(contact_law_of(s.pipeline).friction);
   EXPECT_EQ(s.pipeline.describe(), "neighbor:neighbor_list -> force:contact_forces -> gather:force_gather -> integrate:translation");
 }
 
@@ -41,8 +41,7 @@ TEST(EffectRegistry, DeclaredRotationAllocatesSpinArrays) {
   Simulation s = test::make_sim(two_spheres(), scene_yaml(test::all_effects));
   EXPECT_TRUE(s.pipeline.has("rotation"));
   EXPECT_EQ(s.world.particles.omega.size(), 2u);
-  EXPECT_TRUE(s.world.rotation);
-  EXPECT_TRUE(s.world.friction);
+  EXPECT_TRUE(contact_law_of(s.pipeline).friction);
 }
 
 TEST(EffectRegistry, PipelineOrderFollowsPhasesNotFileOrder) {

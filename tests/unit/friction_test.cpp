@@ -32,7 +32,7 @@ Pair touching_pair(double friction, const Vec3& v_rel, bool rotation, const std:
 
 TEST(Friction, SticksBelowTheCoulombLimit) {
   Pair p = touching_pair(0.5, Vec3(0, 1e-4, 0), false);
-  for (int k = 0; k < 10; ++k) ContactForces::evaluate(p.sim.world, p.table);
+  for (int k = 0; k < 10; ++k) ContactForces::evaluate(p.sim.world, contact_law_of(p.sim.pipeline), p.table);
   const Pairs& c = p.sim.world.pairs;
   EXPECT_LT(c.ft[0].norm(), 0.5 * c.fn[0]);
   EXPECT_EQ(c.sliding[0], 0);
@@ -41,7 +41,7 @@ TEST(Friction, SticksBelowTheCoulombLimit) {
 
 TEST(Friction, SlipsAtTheCoulombLimit) {
   Pair p = touching_pair(0.5, Vec3(0, 1.0, 0), false);
-  for (int k = 0; k < 2000; ++k) ContactForces::evaluate(p.sim.world, p.table);
+  for (int k = 0; k < 2000; ++k) ContactForces::evaluate(p.sim.world, contact_law_of(p.sim.pipeline), p.table);
   const Pairs& c = p.sim.world.pairs;
   EXPECT_NEAR(c.ft[0].norm() / (0.5 * c.fn[0]), 1.0, 1e-12);
   EXPECT_EQ(c.sliding[0], 1);
@@ -49,7 +49,7 @@ TEST(Friction, SlipsAtTheCoulombLimit) {
 
 TEST(Friction, ZeroFrictionGivesNoTangentialForce) {
   Pair p = touching_pair(0.0, Vec3(0, 1.0, 0.3), false);
-  for (int k = 0; k < 10; ++k) ContactForces::evaluate(p.sim.world, p.table);
+  for (int k = 0; k < 10; ++k) ContactForces::evaluate(p.sim.world, contact_law_of(p.sim.pipeline), p.table);
   EXPECT_EQ(p.sim.world.pairs.ft[0], Vec3::Zero());
   EXPECT_EQ(p.sim.world.particles.f[0].y(), 0.0);
 }
@@ -68,7 +68,7 @@ Turned rotate_rigidly_with(const Vec3& axis, const std::string& friction_params)
   World& w = p.sim.world;
   // Build a tangential force first (stick), then stop relative motion.
   w.particles.v[1] = Vec3(0, 2e-4, 1e-4);
-  for (int k = 0; k < 5; ++k) ContactForces::evaluate(w, p.table);
+  for (int k = 0; k < 5; ++k) ContactForces::evaluate(w, contact_law_of(p.sim.pipeline), p.table);
   const Vec3 ft0 = w.pairs.ft[0];
   EXPECT_GT(ft0.norm(), 0);
   const double rate = 2.0e4;  // rad/s: 0.18 rad over the test
@@ -84,7 +84,7 @@ Turned rotate_rigidly_with(const Vec3& axis, const std::string& friction_params)
     w.particles.v[0] = rate * a.cross(R * off0);
     w.particles.v[1] = rate * a.cross(R * off1);
     w.particles.omega[0] = w.particles.omega[1] = rate * a;
-    ContactForces::evaluate(w, p.table);
+    ContactForces::evaluate(w, contact_law_of(p.sim.pipeline), p.table);
   }
   return {ft0, w.pairs.ft[0], axis_angle(a, rate * w.dt * steps) * ft0, w.pairs.normal[0]};
 }

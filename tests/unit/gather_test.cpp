@@ -19,7 +19,7 @@ TEST(Gather, EqualsTheAscendingSlotSumBitForBit) {
     const auto table = ContactForces::pair_table(s.world);
     for (int round = 0; round < 6; ++round) {
       s.run_steps(40);  // rebuilds, wrapping, contacts opening and closing
-      ContactForces::evaluate(s.world, table);
+      ContactForces::evaluate(s.world, contact_law_of(s.pipeline), table);
       const Pairs& c = s.world.pairs;
       const Particles& p = s.world.particles;
       std::size_t touching = 0, loaded = 0;

@@ -21,7 +21,7 @@ TEST(HertzMindlin, NormalForceMatchesClosedFormOverSixDecades) {
     const Vec3 c(1e-3, 1e-3, 1e-3);
     World w = cube_world(2e-3, {c, c + Vec3(R1 + R2 - u, 0, 0)}, {R1, R2});
     Simulation s = make_sim(std::move(w), scene_yaml("  neighbor_list: {}\n  contact_forces: {}\n"));
-    ContactForces::evaluate(s.world, ContactForces::pair_table(s.world));
+    ContactForces::evaluate(s.world, contact_law_of(s.pipeline), ContactForces::pair_table(s.world));
     const Material& m = s.world.table.materials[0];
     const double E = 1.0 / (2 * (1 - m.poisson * m.poisson) / m.young());
     const double Rs = R1 * R2 / (R1 + R2);
@@ -61,7 +61,7 @@ TEST(HertzMindlin, TangentialStiffnessIsMindlin) {
   World w = cube_world(2e-3, {c, c + Vec3(2 * R - u, 0, 0)}, {R, R});
   w.particles.v[1] = Vec3(0, 1e-3, 0);
   Simulation s = make_sim(std::move(w), scene_yaml("  neighbor_list: {}\n  contact_forces: {}\n  coulomb_friction: {}\n"));
-  ContactForces::evaluate(s.world, ContactForces::pair_table(s.world));
+  ContactForces::evaluate(s.world, contact_law_of(s.pipeline), ContactForces::pair_table(s.world));
   const Material& m = s.world.table.materials[0];
   const double G = 1.0 / (2 * (2 - m.poisson) / m.shear_modulus);
   const double ue = 2 * R - (s.world.particles.x[1] - s.world.particles.x[0]).norm();
@@ -79,7 +79,7 @@ TEST(HertzMindlin, ForcesAreEqualAndOppositeAndTorquesBalance) {
   Simulation s = make_sim(std::move(w), scene_yaml(test::all_effects));
   s.world.particles.omega[0] = Vec3(30, -10, 5);
   s.world.particles.omega[1] = Vec3(-3, 8, 1);
-  ContactForces::evaluate(s.world, ContactForces::pair_table(s.world));
+  ContactForces::evaluate(s.world, contact_law_of(s.pipeline), ContactForces::pair_table(s.world));
   const Particles& p = s.world.particles;
   EXPECT_EQ(p.f[0] + p.f[1], Vec3::Zero());
   ASSERT_GT(s.world.pairs.ft[0].norm(), 0);

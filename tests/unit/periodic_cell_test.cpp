@@ -55,7 +55,7 @@ TEST(PeriodicCell, ContactAcrossTheFaceUsesTheImageShift) {
   const double edge = 1e-3, R = 1e-4;
   World w = cube_world(edge, {Vec3(0.95e-3, 0.5e-3, 0.5e-3), Vec3(0.05e-3 + 0.0999e-3, 0.5e-3, 0.5e-3)}, {R, R});
   Simulation s = make_sim(std::move(w), scene_yaml("  neighbor_list: {}\n  contact_forces: {}\n"));
-  ContactForces::evaluate(s.world, ContactForces::pair_table(s.world));
+  ContactForces::evaluate(s.world, contact_law_of(s.pipeline), ContactForces::pair_table(s.world));
   ASSERT_EQ(s.world.pairs.size(), 1u);
   EXPECT_EQ(s.world.pairs.shift[0], Vec3i(1, 0, 0));
   EXPECT_LT(s.world.particles.f[0].x(), 0);  // pushed away from the image at +x

@@ -23,7 +23,7 @@ TEST(Stress, LoveWeberOfAHandComputedPair) {
   const double edge = 1e-3, R = 1e-4, u = 2e-6;
   World w = cube_world(edge, {Vec3(5e-4, 5e-4, 5e-4), Vec3(5e-4 + 2 * R - u, 5e-4, 5e-4)}, {R, R});
   Simulation s = make_sim(std::move(w), scene_yaml("  neighbor_list: {}\n  contact_forces: {}\n"));
-  ContactForces::evaluate(s.world, ContactForces::pair_table(s.world));
+  ContactForces::evaluate(s.world, contact_law_of(s.pipeline), ContactForces::pair_table(s.world));
   const double F = s.world.pairs.fn[0];
   const double d = (s.world.particles.x[1] - s.world.particles.x[0]).norm();
   const StressState st = love_weber_stress(s.world);
@@ -43,7 +43,7 @@ TEST(Stress, LoveWeberWithTangentialForceAcrossAFace) {
   World w = cube_world(edge, {a, a + (2 * R - 3e-6) * dir}, {R, R});
   w.particles.v[1] = Vec3(0, 0.01, -0.02);
   Simulation s = make_sim(std::move(w), scene_yaml("  neighbor_list: {}\n  contact_forces: {}\n  coulomb_friction: {}\n"));
-  ContactForces::evaluate(s.world, ContactForces::pair_table(s.world));
+  ContactForces::evaluate(s.world, contact_law_of(s.pipeline), ContactForces::pair_table(s.world));
   const Vec3 fi = s.world.pairs.force[0];
   const Vec3 d = s.world.pairs.branch[0];
   ASSERT_NEAR(d.norm(), 2 * R - 3e-6, 1e-12);
@@ -65,7 +65,7 @@ TEST(Stress, KernelBlockSumsEqualTheFullPassBitForBit) {
     const auto table = ContactForces::pair_table(s.world);
     for (int round = 0; round < 4; ++round) {
       s.run_steps(60);
-      ContactForces::evaluate(s.world, table);
+      ContactForces::evaluate(s.world, contact_law_of(s.pipeline), table);
       ASSERT_TRUE(kernel_stress_current(s.world));
       ASSERT_GT(s.world.kernel_stress.blocks.size(), 4u) << "want several reduction blocks";
       const StressState fused = stress_of_this_step(s.world);
@@ -98,7 +98,7 @@ TEST(Stress, KernelGivesTheSameBitsForAnyCut) {
     parallel::RunBalance balance;
     balance.share = std::move(share);
     w.kernel_overlap.wanted_step = w.step;
-    ContactForces::evaluate_pairs(w, table, balance);
+    ContactForces::evaluate_pairs(w, contact_law_of(s.pipeline), table, balance);
     gather_pair_forces(w);
     EXPECT_TRUE(kernel_stress_current(w));
     EXPECT_TRUE(w.kernel_overlap.filled);
@@ -132,7 +132,7 @@ TEST(Stress, KernelGivesTheSameBitsForAnyCut) {
 
 TEST(Stress, KernelFormsNoSumsUnlessTheServoIsDeclared) {
   Simulation s = make_sim(test::random_gas(200, 0.35, 5), test::scene_yaml(test::all_effects));
-  ContactForces::evaluate(s.world, ContactForces::pair_table(s.world));
+  ContactForces::evaluate(s.world, contact_law_of(s.pipeline), ContactForces::pair_table(s.world));
   EXPECT_FALSE(s.world.kernel_stress.requested);
   EXPECT_FALSE(kernel_stress_current(s.world));
   EXPECT_TRUE(s.world.kernel_stress.blocks.empty());
@@ -144,7 +144,7 @@ TEST(SampleState, PorosityCoordinationAndEnergy) {
                        {R, R, R});
   w.particles.v[2] = Vec3(0.1, 0, 0);
   Simulation s = make_sim(std::move(w), scene_yaml("  neighbor_list: {}\n  contact_forces: {}\n"));
-  ContactForces::evaluate(s.world, ContactForces::pair_table(s.world));
+  ContactForces::evaluate(s.world, contact_law_of(s.pipeline), ContactForces::pair_table(s.world));
   EXPECT_NEAR(porosity(s.world), 1 - 3 * 4.0 / 3.0 * std::numbers::pi * R * R * R / 1e-9, 1e-15);
   const ContactCounts cc = count_contacts(s.world);
   EXPECT_EQ(cc.contacts, 1u);

@@ -191,7 +191,9 @@ std::function<int()> register_bench(CLI::App& app) {
           char name[64];
           std::snprintf(name, sizeof name, "/seeded_k%g.h5", k);
           const std::string out = write_seeded + name;
-          std::filesystem::create_directories(write_seeded);
+          std::error_code made;
+          std::filesystem::create_directories(write_seeded, made);
+          if (made) throw io_error(write_seeded, "--write-seeded: cannot make the folder (" + made.message() + ")");
           refuse_overwrite(out, false);
           check_writable(out);
           meta.provenance.hydem_version = hydem_version();

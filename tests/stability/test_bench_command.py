@@ -144,6 +144,14 @@ def test_bench_saves_the_seeded_sample_it_measures_and_never_replaces_it(tmp_pat
     assert again.returncode != 0 and "refusing to overwrite" in again.stderr and "seeded_k0.2.h5" in again.stderr
 
 
+def test_bench_names_the_option_and_folder_it_cannot_write_to(tmp_path):
+    blocker = tmp_path / "a_file"
+    blocker.write_text("")
+    r = run_hydem(*seeded_bench_args(blocker / "sub"))
+    assert r.returncode != 0
+    assert "--write-seeded" in r.stderr and str(blocker / "sub") in r.stderr, r.stderr
+
+
 def test_liggghts_deck_of_a_seeded_state_has_one_type_per_group(tmp_path):
     _, state, delta, n = write_seeded(tmp_path)
     r = subprocess.run([sys.executable, str(ROOT / "bench" / "liggghts_deck.py"), "--state", state,

@@ -36,6 +36,13 @@ struct ContactBatch {
   double carried2[capacity];           // |spring carried to this plane|^2, before the increment [N^2]
   double loss[capacity];               // work lost to sliding [J]
   std::uint8_t sliding[capacity];      // the cap acted
+
+  // Pair b's entry of the component arrays x, y, z.
+  static void put(double* x, double* y, double* z, std::size_t b, double vx, double vy, double vz) {
+    x[b] = vx;
+    y[b] = vy;
+    z[b] = vz;
+  }
 };
 
 // Evaluates the batch's pairs: Friction adds the Mindlin spring (coulomb_friction),

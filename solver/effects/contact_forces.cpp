@@ -119,9 +119,7 @@ void kernel_blocks(World& w, const std::vector<hertz_mindlin::PairConstants>& ta
         const Index i = c.i[q], j = c.j[q];
         const Vec3& d = touching_d[k];
         const auto& pc = table[p.material[i] * n_mat + p.material[j]];
-        batch.dx[b] = d.x();
-        batch.dy[b] = d.y();
-        batch.dz[b] = d.z();
+        ContactBatch::put(batch.dx, batch.dy, batch.dz, b, d.x(), d.y(), d.z());
         batch.ri[b] = p.radius[i];
         batch.rj[b] = p.radius[j];
         batch.e_star[b] = pc.e_star;
@@ -131,26 +129,16 @@ void kernel_blocks(World& w, const std::vector<hertz_mindlin::PairConstants>& ta
           // Velocity of j relative to i at the contact point, affine part of the image
           // pair included (of the clump centres for clump members).
           const Vec3 v = p.v[j] - p.v[i] + L * carried_branch(d, i, j, carriers.clump_of, carriers.arm);
-          batch.vx[b] = v.x();
-          batch.vy[b] = v.y();
-          batch.vz[b] = v.z();
+          ContactBatch::put(batch.vx, batch.vy, batch.vz, b, v.x(), v.y(), v.z());
           const Vec3& ft = c.ft[q];
           const Vec3& n_old = c.normal[q];
-          batch.ftx[b] = ft.x();
-          batch.fty[b] = ft.y();
-          batch.ftz[b] = ft.z();
-          batch.nx[b] = n_old.x();
-          batch.ny[b] = n_old.y();
-          batch.nz[b] = n_old.z();
+          ContactBatch::put(batch.ftx, batch.fty, batch.ftz, b, ft.x(), ft.y(), ft.z());
+          ContactBatch::put(batch.nx, batch.ny, batch.nz, b, n_old.x(), n_old.y(), n_old.z());
           if constexpr (Rotation) {
             const Vec3& wi = p.omega[i];
             const Vec3& wj = p.omega[j];
-            batch.wix[b] = wi.x();
-            batch.wiy[b] = wi.y();
-            batch.wiz[b] = wi.z();
-            batch.wjx[b] = wj.x();
-            batch.wjy[b] = wj.y();
-            batch.wjz[b] = wj.z();
+            ContactBatch::put(batch.wix, batch.wiy, batch.wiz, b, wi.x(), wi.y(), wi.z());
+            ContactBatch::put(batch.wjx, batch.wjy, batch.wjz, b, wj.x(), wj.y(), wj.z());
           }
         }
       }

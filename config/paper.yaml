@@ -27,7 +27,9 @@ triaxial:
   end_strain: 0.15         # paper figures run to 15 %
   record_every: 0.001      # 0.1 % axial strain
   checkpoint_every: 0.01
-  safety: 0.3              # time-step safety on the Rayleigh time (docs/clean-sand.md)
+  timestep: {method: stiffness, safety: 1.0}   # the stiffness-based step (YADE's, PFC's):
+                           # at 1.0 it is as accurate as the Rayleigh rule at 0.3 was and
+                           # takes fewer steps (docs/accuracy-timestep.md, docs/performance.md)
   damping: 0.7             # local damping (PFC's default; the paper used PFC3D)
   hydrate_mass_scaling: 10 # from the accuracy-cost study (docs/performance.md): at the default
                            # rate x10 stays within the hydrate noise floor (peak q +1.0 %, E +0.9 %)
@@ -66,6 +68,8 @@ figures:
   fig12:                   # Rowe plots of the Fig. 10 hydrate runs (50 % and 0 % pore filling)
     {density: clumped, stress_mpa: 1, participation: 0.5}
 rolling_study:             # `snakemake --cores 2 rolling_study` (docs/rolling-resistance.md); not in `all`
+  timestep: {method: rayleigh, safety: 0.3}   # the step the study was run with (the
+                           # preset's before it moved to the stiffness rule)
   sample: loose_1MPa       # the accuracy-rate study's hydrate case (docs/accuracy-rate.md)
   variant: k0.2_d0.63
   end_strain: 0.05         # past every peak of that study

@@ -12,7 +12,7 @@ triaxial:
   end_strain: 0.015
   record_every: 0.001
   checkpoint_every: 0.005
-  safety: 0.3
+  timestep: {method: stiffness, safety: 1.0}   # the paper preset's step rule
   damping: 0.7
   hydrate_mass_scaling: 1
 extra_runs: []

@@ -117,3 +117,35 @@ def test_watchdog_limit_follows_the_confining_stress():
         m = re.search(r"guards\.max_overlap=([0-9.]+)", cmd)
         limits[float(stress)] = float(m.group(1)) if m else None
     assert limits == {0.5e6: None, 1e6: None, 2e6: 0.794, 4e6: 0.9}, limits
+
+
+def test_triaxial_runs_take_the_presets_step_rule_and_the_rolling_study_keeps_its_own():
+    """The paper preset's triaxial runs use the stiffness-based step at its safety; the
+    rolling study declares the Rayleigh rule it was run with, passed as the safety alone
+    (the command its runs had before the preset changed)."""
+    res = "results/plan-test"
+    r = subprocess.run(["snakemake", "-n", "-p", "--cores", "2", "--config", "preset=plan-test", "--",
+                        f"{res}/triaxial/loose_1MPa/k0.2_d0.63.csv", "rolling_study"],
+                       cwd=ROOT, capture_output=True, text=True)
+    assert r.returncode == 0, r.stdout + r.stderr
+    tx = PAPER["triaxial"]["timestep"]
+    assert tx["method"] == "stiffness"
+    steps = {re.search(r"--out (\S+)", c).group(1): re.findall(r"--set (timestep\.\S+)", c)
+             for c in re.findall(r"^build/hydem triaxial .*$", r.stdout, flags=re.M)}
+    assert steps.pop(f"{res}/triaxial/loose_1MPa/k0.2_d0.63.h5") == [
+        "timestep.method=stiffness", f"timestep.safety={tx['safety']}"]
+    assert steps and all(s == ["timestep.safety=0.3"] for s in steps.values()), steps
+
+
+@pytest.mark.parametrize("rule, ok", [({"method": "stiffness", "safety": 1.4}, True),
+                                      ({"method": "rayleigh", "safety": 1.4}, False),
+                                      ({"method": "stiff", "safety": 1.0}, False),
+                                      ({"method": "stiffness", "safety": 2.0}, False)])
+def test_schema_checks_the_step_rule(tmp_path, rule, ok):
+    overlay = tmp_path / "step.yaml"
+    overlay.write_text(yaml.safe_dump({"triaxial": {**PAPER["triaxial"], "timestep": rule}}))
+    r = subprocess.run(["snakemake", "-n", "--cores", "1", "--configfile", "config/paper.yaml", str(overlay),
+                        "--config", "preset=plan-test"], cwd=ROOT, capture_output=True, text=True)
+    assert (r.returncode == 0) == ok, r.stdout + r.stderr
+    if not ok:
+        assert "is not valid under any of the given schemas" in r.stdout + r.stderr, r.stdout + r.stderr

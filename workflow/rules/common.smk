@@ -173,9 +173,18 @@ def watchdog_limit(sample):
     return None if lim == SOLVER_MAX_OVERLAP else lim
 
 
+def timestep_sets(ts):
+    """A config `timestep` as --set values. The Rayleigh rule is the scenes' own method, so
+    only its safety is passed (the command a Rayleigh run had before the preset moved to
+    the stiffness rule, so that its finished jobs stay valid)."""
+    if ts["method"] == "rayleigh":
+        return [f"timestep.safety={ts['safety']}"]
+    return [f"timestep.method={ts['method']}", f"timestep.safety={ts['safety']}"]
+
+
 def triaxial_sets(w, input):
     m = VARIANT.match(w.variant)
-    sets = [f"timestep.safety={TX['safety']}", f"effects.local_damping.coefficient={TX['damping']}"]
+    sets = timestep_sets(TX["timestep"]) + [f"effects.local_damping.coefficient={TX['damping']}"]
     lim = watchdog_limit(w.sample)
     if lim is not None:
         sets.append(f"guards.max_overlap={lim}")

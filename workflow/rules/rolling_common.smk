@@ -15,8 +15,8 @@ def rs_inputs(w):
 def rs_sets(w):
     run = rolling_plan.parse(w.run)
     delta = VARIANT.match(RS["variant"]).group("d")
-    sets = [f"timestep.safety={TX['safety']}", f"effects.local_damping.coefficient={fmt(run['damping'])}",
-            f"materials.hydrate.friction={delta}"]
+    sets = timestep_sets(RS.get("timestep", TX["timestep"])) + [
+        f"effects.local_damping.coefficient={fmt(run['damping'])}", f"materials.hydrate.friction={delta}"]
     lim = watchdog_limit(RS["sample"])
     if lim is not None:
         sets.append(f"guards.max_overlap={lim}")

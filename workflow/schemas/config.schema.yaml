@@ -5,6 +5,20 @@ additionalProperties: false
 required: [preset, threads, sand, packing, densities, triaxial, figures]
 definitions:
   pos: {type: number, exclusiveMinimum: 0}
+  timestep:      # a run's step rule, as the scene's `timestep` (hydem checks the same ranges)
+    oneOf:
+      - type: object
+        additionalProperties: false
+        required: [method, safety]
+        properties:
+          method: {const: rayleigh}
+          safety: {type: number, exclusiveMinimum: 0, maximum: 1}
+      - type: object
+        additionalProperties: false
+        required: [method, safety]
+        properties:
+          method: {const: stiffness}
+          safety: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 2}
   ac_settings:   # the settings of one accuracy-cost run
     type: object
     additionalProperties: false
@@ -72,13 +86,13 @@ properties:
   triaxial:
     type: object
     additionalProperties: false
-    required: [strain_rate, end_strain, record_every, checkpoint_every, safety, damping, hydrate_mass_scaling]
+    required: [strain_rate, end_strain, record_every, checkpoint_every, timestep, damping, hydrate_mass_scaling]
     properties:
       strain_rate: {$ref: "#/definitions/pos"}
       end_strain: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
       record_every: {$ref: "#/definitions/pos"}
       checkpoint_every: {$ref: "#/definitions/pos"}
-      safety: {type: number, exclusiveMinimum: 0, maximum: 1}
+      timestep: {$ref: "#/definitions/timestep"}
       damping: {type: number, minimum: 0, exclusiveMaximum: 1}
       hydrate_mass_scaling: {type: number, minimum: 1}
   watchdog_overlap:
@@ -147,6 +161,7 @@ properties:
       rolling_friction: {type: array, minItems: 1, items: {type: number, minimum: 0, maximum: 1}}
       damping: {type: array, minItems: 1, items: {type: number, minimum: 0, exclusiveMaximum: 1}}
       lock: {type: boolean}
+      timestep: {$ref: "#/definitions/timestep"}
   extra_runs:
     type: array
     items: {type: array, items: {type: string}, minItems: 2, maxItems: 2}

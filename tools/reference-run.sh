@@ -14,6 +14,9 @@
 # commit whose workflow passes new parameters to jobs that already finished).
 # A sitting that stops is resumed by giving the command again (the main job resumes its
 # runs from their checkpoints); what is collected is whatever has finished.
+# `bash tools/reference-run.sh --collect` runs nothing: it collects what has finished so
+# far (e.g. from a second shell while a long joined target runs, to commit each figure as
+# it appears) and lists it in targets.txt as "collected while running".
 set -euo pipefail
 cd "$(dirname "$0")/.."
 targets=("$@")
@@ -55,6 +58,14 @@ collect() {
     echo '```'
   } > "$REF/PROVENANCE.md"
 }
+
+if [ "${targets[0]:-}" = "--collect" ]; then
+  mkdir -p "$REF"
+  echo "| (collected while running: $(cd "$RES/figures" 2> /dev/null && ls ./*.png 2> /dev/null | sed 's|./||; s|.png||' | tr '\n' ' ')) | $(git rev-parse --short HEAD) | $(date -u '+%Y-%m-%d %H:%M UTC') |" >> "$REF/targets.txt"
+  collect
+  echo "reference-run: collected what has finished"
+  exit 0
+fi
 
 for t in "${targets[@]}"; do
   echo "reference-run: target $t ($(date -u '+%H:%M:%S'))"

@@ -42,7 +42,7 @@ collect() {
     echo "- checkout when collected: $(git rev-parse HEAD)$(git diff --quiet HEAD -- solver workflow config paper_figures || echo ' (with local changes)')"
     echo "- collected: $(date -u '+%Y-%m-%d %H:%M UTC')"
     echo "- machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(awk '/MemTotal/ {printf "%.0f GiB", $2 / 1048576}' /proc/meminfo)"
-    echo "- command: \`bash tools/reference-run.sh ${targets[*]}\` (each target through \`bash tools/run-main.sh <target>\`)${REFERENCE_SNAKEMAKE_ARGS:+, with snakemake arguments \`$REFERENCE_SNAKEMAKE_ARGS\`}"
+    sed 's/^/- command: /' "$REF/commands.txt"   # one line per sitting whose command differed
     echo "- figures present: $(cd "$REF/figures" && ls ./*.png 2> /dev/null | sed 's|./||; s|.png||' | tr '\n' ' ')"
     echo
     echo "Each target, the commit that made it and when it finished:"
@@ -67,6 +67,9 @@ if [ "${targets[0]:-}" = "--collect" ]; then
   exit 0
 fi
 
+mkdir -p "$REF"
+command="\`bash tools/reference-run.sh ${targets[*]}\` (each target through \`bash tools/run-main.sh <target>\`)${REFERENCE_SNAKEMAKE_ARGS:+, with snakemake arguments \`$REFERENCE_SNAKEMAKE_ARGS\`}"
+grep -qxF -- "$command" "$REF/commands.txt" 2> /dev/null || echo "$command" >> "$REF/commands.txt"
 for t in "${targets[@]}"; do
   echo "reference-run: target $t ($(date -u '+%H:%M:%S'))"
   # shellcheck disable=SC2086  # both split on purpose: '+' joins targets, the args are words

@@ -30,6 +30,9 @@ collect() {
   for csv in "$RES"/triaxial/*/*.csv; do
     [ -e "$csv" ] || continue
     local sample; sample=$(basename "$(dirname "$csv")")
+    # only finished runs (Snakemake writes a job's benchmark file when the job ends); a
+    # running one's series is still growing
+    [ -e "$RES/logs/triaxial/$sample/$(basename "$csv" .csv).time.tsv" ] || continue
     mkdir -p "$REF/series/$sample"
     cp -p "$csv" "$REF/series/$sample/"
   done

@@ -28,8 +28,9 @@ triaxial:
   record_every: 0.001      # 0.1 % axial strain
   checkpoint_every: 0.01
   timestep: {method: stiffness, safety: 1.0}   # the stiffness-based step (YADE's, PFC's):
-                           # at 1.0 it is as accurate as the Rayleigh rule at 0.3 was and
-                           # takes fewer steps (docs/accuracy-timestep.md, docs/performance.md)
+                           # it follows the stiffest mode (the small hydrates' spin), is a
+                           # little more accurate than the Rayleigh rule at 0.3 and costs the
+                           # same over the paper (docs/accuracy-timestep.md, docs/performance.md)
   damping: 0.7             # local damping (PFC's default; the paper used PFC3D)
   hydrate_mass_scaling: 10 # from the accuracy-cost study (docs/performance.md): at the default
                            # rate x10 stays within the hydrate noise floor (peak q +1.0 %, E +0.9 %)

@@ -8,7 +8,8 @@ spanned, i.e. the union of their [end - s, end] intervals (end = the benchmark f
 modification time), so two jobs side by side count once and idle gaps between sittings
 not at all. A triaxial run resumed from a checkpoint has a benchmark of its last sitting
 only; the earlier sittings' wall time (from the run's log, as in the summary table) is
-printed apart. The accuracy-cost studies' runs are left out: they are not part of `all`.
+printed apart. The studies' runs (accuracy-cost, rolling resistance) are left out: they are
+not part of `all`.
 """
 import argparse
 import csv
@@ -21,12 +22,17 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "workflow" / "scrip
 from summary import from_log  # noqa: E402
 
 
+# Log folders of the studies beside the paper (not part of `all`): accuracy_cost and the
+# named accuracy studies (accuracy_rate, ...), and the rolling-resistance study.
+STUDY_LOGS = ("accuracy", "rolling_study")
+
+
 def jobs(root):
     """(rule folder, path, wall s, cpu s, end time) of every benchmark under root/logs."""
     out = []
     for p in sorted((root / "logs").rglob("*.time.tsv")):
         rel = p.relative_to(root / "logs")
-        if rel.parts[0].startswith("accuracy"):
+        if rel.parts[0].startswith(STUDY_LOGS):
             continue
         with p.open() as f:
             row = next(csv.DictReader(f, delimiter="\t"))

@@ -109,3 +109,21 @@ def test_the_workflow_declares_rolling_resistance_only_where_mu_r_is_positive():
             assert float(declared.group(1)) == float(declared.group(2)) == s["mu_r"]
         assert ("triaxial_hydrate_locked.yaml" in c) == s["lock"]
         assert f"local_damping.coefficient={s['damping']:g}" in c
+
+
+def test_the_studys_runs_are_not_counted_in_the_papers_job_time(tmp_path):
+    """tools/main_job_time.py times the paper (`all`): a rolling study or an accuracy study
+    run in the same results folder adds nothing to it."""
+    res = tmp_path / "results" / "timing-test"
+    head = "s\th:m:s\tmax_rss\tmax_vms\tmax_uss\tmax_pss\tio_in\tio_out\tmean_load\tcpu_time\n"
+    for folder, wall in (("triaxial/loose_1MPa/clean", 100.0), ("rolling_study/I0.00025_mur0_c0.7", 5000.0),
+                         ("accuracy_cost/clean/sf0.3", 7000.0)):
+        f = res / "logs" / f"{folder}.time.tsv"
+        f.parent.mkdir(parents=True)
+        f.write_text(head + f"{wall}\t0:00:00\t1\t1\t1\t1\t0\t0\t99\t{wall}\n")
+    r = subprocess.run(["/usr/bin/python3", str(ROOT / "tools/main_job_time.py"), "--preset", "timing-test"],
+                       cwd=tmp_path, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert re.search(r"^triaxial\s+1\s", r.stdout, re.M), r.stdout
+    assert "rolling_study" not in r.stdout and "accuracy" not in r.stdout, r.stdout
+    assert "1 jobs with a benchmark file" in r.stdout, r.stdout

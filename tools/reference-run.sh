@@ -24,6 +24,10 @@ targets=("$@")
 RES=results/paper
 REF=results/reference/paper
 
+figures_in() {  # the figure names (fig04 ...) of the PNGs in a folder, on one line
+  (cd "$1" 2> /dev/null && ls ./*.png 2> /dev/null | sed 's|./||; s|.png||' | tr '\n' ' ') || true
+}
+
 collect() {
   mkdir -p "$REF/figures" "$REF/series" "$REF/postprocess"
   cp -p "$RES"/figures/*.png "$REF/figures/" 2> /dev/null || true
@@ -46,7 +50,7 @@ collect() {
     echo "- collected: $(date -u '+%Y-%m-%d %H:%M UTC')"
     echo "- machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(awk '/MemTotal/ {printf "%.0f GiB", $2 / 1048576}' /proc/meminfo)"
     sed 's/^/- command: /' "$REF/commands.txt"   # one line per sitting whose command differed
-    echo "- figures present: $(cd "$REF/figures" && ls ./*.png 2> /dev/null | sed 's|./||; s|.png||' | tr '\n' ' ')"
+    echo "- figures present: $(figures_in "$REF/figures")"
     echo
     echo "Each target, the commit that made it and when it finished:"
     echo
@@ -64,7 +68,7 @@ collect() {
 
 if [ "${targets[0]:-}" = "--collect" ]; then
   mkdir -p "$REF"
-  echo "| (collected while running: $(cd "$RES/figures" 2> /dev/null && ls ./*.png 2> /dev/null | sed 's|./||; s|.png||' | tr '\n' ' ')) | $(git rev-parse --short HEAD) | $(date -u '+%Y-%m-%d %H:%M UTC') |" >> "$REF/targets.txt"
+  echo "| (collected while running: $(figures_in "$RES/figures")) | $(git rev-parse --short HEAD) | $(date -u '+%Y-%m-%d %H:%M UTC') |" >> "$REF/targets.txt"
   collect
   echo "reference-run: collected what has finished"
   exit 0
@@ -77,7 +81,6 @@ for t in "${targets[@]}"; do
   echo "reference-run: target $t ($(date -u '+%H:%M:%S'))"
   # shellcheck disable=SC2086  # both split on purpose: '+' joins targets, the args are words
   bash tools/run-main.sh ${t//+/ } ${REFERENCE_SNAKEMAKE_ARGS:-}
-  mkdir -p "$REF"
   echo "| $t | $(git rev-parse --short HEAD) | $(date -u '+%Y-%m-%d %H:%M UTC') |" >> "$REF/targets.txt"
   collect
   echo "reference-run: collected after $t"

@@ -90,8 +90,10 @@ accuracy_cost:             # `snakemake --cores 2 accuracy_cost` (docs/accuracy-
   cases:
     clean: {variant: clean}
     hydrate: {variant: k0.2_d0.63}   # the issue's hydrate case (delta = the paper's 50 % value)
-  defaults:                # the paper preset's triaxial settings (inertial 2.5e-4 = 24.5 /s,
-                           # hydrate mass x10 = triaxial.hydrate_mass_scaling above)
+  defaults:                # the paper preset's triaxial settings when the studies ran, with the
+                           # Rayleigh step at 0.3 the preset used until 2026-12-23 (the step study
+                           # sweeps the stiffness rule around it); inertial 2.5e-4 = 24.5 /s,
+                           # hydrate mass x10 = triaxial.hydrate_mass_scaling above
     {safety: 0.3, stiffness: 0, mass_scaling: 10, inertial: 2.5e-4, damping: 0.7, skin: 0.5, grains: 1300,
      threads: 2, seed: 1}    # stiffness 0: the Rayleigh rule (its sweep: config/accuracy-timestep.yaml)
   sweeps:

@@ -47,10 +47,10 @@ def ac_strain_rate(settings, scene):
 def ac_command_sets(w, input):
     s = ac_settings(w)
     variant = accuracy_plan.case_variant(AC["cases"][w.case])
-    step_rule = ({"method": "stiffness", "safety": s["stiffness"]} if s["stiffness"] > 0
-                 else {"method": "rayleigh", "safety": s["safety"]})
-    sets = timestep_sets(step_rule) + [f"effects.local_damping.coefficient={s['damping']}",
-                                       f"effects.neighbor_list.skin={s['skin']}"]
+    step = ({"method": "stiffness", "safety": s["stiffness"]} if s["stiffness"] > 0
+            else {"method": "rayleigh", "safety": s["safety"]})
+    sets = timestep_sets(step) + [f"effects.local_damping.coefficient={s['damping']}",
+                                  f"effects.neighbor_list.skin={s['skin']}"]
     if variant != "clean":
         m = VARIANT.match(variant)
         delta = m.group("d") if m.group("d") is not None else f"$(cat {input.delta})"

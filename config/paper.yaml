@@ -74,6 +74,8 @@ rolling_study:             # `snakemake --cores 2 rolling_study` (docs/rolling-r
   sample: loose_1MPa       # the accuracy-rate study's hydrate case (docs/accuracy-rate.md)
   variant: k0.2_d0.63
   end_strain: 0.05         # past every peak of that study
+  stop_after_peak: 0.02    # the page reads peak q only: each run stops 2 % past its highest q
+                           # (docs/modelling-choices.md, stopping a run past its peak)
   record_every: 0.001
   checkpoint_every: 0.01
   inertial: [2.5e-4, 1.0e-4, 3.0e-5]

@@ -79,7 +79,9 @@ def test_gaps_trends_and_sentences_follow_the_numbers(tmp_path):
     assert "-10.0 % per 3x slower" in text and "it has stopped falling" in text
     assert "still harden" not in text  # every synthetic peak is at 2 %, before the end
     page = rolling_study.page(df, "test", PAPER)
-    assert "| 0.0003 | 0.2 | mu_r = 0.1 | 1.800 |" in page
+    assert "| 0.0003 | 0.2 | mu_r = 0.1 | 1.800 | 0.0200 | 0.0500 |" in page
+    assert f"each run stops {PAPER['stop_after_peak']:g} past its highest q" in page
+    assert "stops" not in rolling_study.page(df, "test", {k: v for k, v in PAPER.items() if k != "stop_after_peak"})
 
 
 def test_a_resumed_run_counts_the_wall_time_of_every_sitting(tmp_path):
@@ -109,6 +111,7 @@ def test_the_workflow_declares_rolling_resistance_only_where_mu_r_is_positive():
             assert float(declared.group(1)) == float(declared.group(2)) == s["mu_r"]
         assert ("triaxial_hydrate_locked.yaml" in c) == s["lock"]
         assert f"local_damping.coefficient={s['damping']:g}" in c
+        assert f"--stop-after-peak {PAPER['stop_after_peak']:g} " in c  # the page reads peak q only
 
 
 def test_the_studys_runs_are_not_counted_in_the_papers_job_time(tmp_path):

@@ -5,7 +5,8 @@
 #   snakemake --cores 2 rolling_study --configfile config/smoke.yaml
 
 rule rolling_run:
-    """One point of the rolling-resistance study: a triaxial test to the study's end strain."""
+    """One point of the rolling-resistance study: a triaxial test to the study's end strain, or
+    stop_after_peak past its peak if the study sets one."""
     input:
         unpack(rs_inputs),
     output:
@@ -23,11 +24,12 @@ rule rolling_run:
         rate=lambda w, input: strain_rate_for(rolling_plan.parse(w.run)["inertial"], RS["sample"], input.scene),
         sigma3=lambda w: sample_params(RS["sample"])[1],
         end=RS["end_strain"] if RS else 0,
+        stop=RS.get("stop_after_peak", 0) if RS else 0,
         record=RS["record_every"] if RS else 0,
         checkpoint=RS["checkpoint_every"] if RS else 0,
     shell:
         "{input.hydem} triaxial --scene {input.scene} --in {input.state} --sigma3 {params.sigma3} "
-        "--strain-rate {params.rate} --end-strain {params.end} --record-every {params.record} "
+        "--strain-rate {params.rate} --end-strain {params.end} --stop-after-peak {params.stop} --record-every {params.record} "
         "--checkpoint-every {params.checkpoint} {params.sets} --threads {threads} --resume --overwrite "
         "--out {output.state} --series {output.series} > {log} 2>&1"
 

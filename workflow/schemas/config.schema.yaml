@@ -155,6 +155,7 @@ properties:
       sample: {type: string, pattern: "^[a-z]+_[0-9.]+MPa$"}
       variant: {type: string, pattern: "^k[0-9.]+_d[0-9.]+$"}
       end_strain: {type: number, exclusiveMinimum: 0, maximum: 1}
+      stop_after_peak: {type: number, minimum: 0, exclusiveMaximum: 1}
       record_every: {type: number, exclusiveMinimum: 0, maximum: 1}
       checkpoint_every: {type: number, exclusiveMinimum: 0, maximum: 1}
       inertial: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0, maximum: 1}}

@@ -229,7 +229,7 @@ std::function<int()> register_bench(CLI::App& app) {
       std::printf("%8s %14s %14s %10s %12s %10s %s\n", "threads", "particle-st/s", "contacts/s", "contacts",
                   "wall [s]", "speed-up", "stages [us/step]");
       double base = 0, dt = 0, skin = 0;
-      std::size_t rebuilds = 0;
+      std::size_t rebuilds = 0, pairs = 0;
       bool identical = true;
       // Rounds interleave the thread counts, so that a slow spell of the machine falls on
       // all of them; each thread count's row is then its median run (by wall time).
@@ -249,6 +249,7 @@ std::function<int()> register_bench(CLI::App& app) {
           dt = r.dt;
           skin = r.skin;
           rebuilds = r.rebuilds;
+          pairs = r.pairs;
         }
         std::ostringstream st;
         for (const auto& [n, us] : r.per_step_us) st << n << " " << static_cast<int>(us + 0.5) << "  ";
@@ -281,7 +282,8 @@ std::function<int()> register_bench(CLI::App& app) {
       }
       // Printed so that another code can run the same scene with the same step (bench/liggghts_side_by_side.sh).
       std::printf("time step %.6e s, neighbor skin %.6e m\n", dt, skin);
-      std::printf("neighbor-list rebuilds in the timed steps (first thread count): %zu\n", rebuilds);
+      std::printf("neighbor-list rebuilds in the timed steps (first thread count): %zu; listed pairs at the end: %zu\n",
+                  rebuilds, pairs);
       std::printf("final states bit-identical across thread counts: %s\n", identical ? "yes" : "NO");
       std::printf("peak memory so far: %.1f MiB\n", peak_rss_kib() / 1024.0);
       if (!identical) return static_cast<int>(ExitCode::runtime);

@@ -7,26 +7,29 @@ namespace hydem {
 
 namespace {
 
-// Skips separated pairs (exactly zero force and torque: fn = 0 implies both) and their
-// 24-byte reads, most of the gather's traffic in hydrate scenes, where few entries touch.
+// Particle k's force is the sum of its touching pairs' forces in ascending pair order,
+// whatever the thread count: the thread that owns particles [b, e) walks every pair in
+// order and adds the sides that fall in its range. The walk reads the pair arrays in
+// order, where a walk through each particle's incidence list would read them at random;
+// separated pairs (fn = 0: exactly zero force and torque) cost one read.
 template <bool Torques>
 void gather_range(Particles& p, const Pairs& c, std::size_t b, std::size_t e) {
-  for (std::size_t k = b; k < e; ++k) {
-    Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-    for (Index s = c.offset[k]; s < c.offset[k + 1]; ++s) {
-      const Index entry = c.incident[s];
-      const Index q = entry & ~Pairs::j_side;
-      if (c.fn[q] == 0) continue;
-      if (entry & Pairs::j_side) {
-        f -= c.force[q];
-        if constexpr (Torques) t += c.torque_j[q];
-      } else {
-        f += c.force[q];
-        if constexpr (Torques) t += c.torque_i[q];
-      }
+  for (std::size_t k = b; k < e; ++k) p.f[k].setZero();
+  if constexpr (Torques)
+    for (std::size_t k = b; k < e; ++k) p.torque[k].setZero();
+  const std::size_t n = c.size();
+  const Index lo = static_cast<Index>(b), hi = static_cast<Index>(e);
+  for (std::size_t q = 0; q < n; ++q) {
+    if (c.fn[q] == 0) continue;
+    const Index i = c.i[q], j = c.j[q];
+    if (i >= lo && i < hi) {
+      p.f[i] += c.force[q];
+      if constexpr (Torques) p.torque[i] += c.torque_i[q];
     }
-    p.f[k] = f;
-    if constexpr (Torques) p.torque[k] = t;
+    if (j >= lo && j < hi) {
+      p.f[j] -= c.force[q];
+      if constexpr (Torques) p.torque[j] += c.torque_j[q];
+    }
   }
 }
 

@@ -15,16 +15,20 @@ LINE_STYLES = ["--", "-", ":", "-."]
 
 
 def figure(df, png, pdf, preset):
-    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    fig, ax = plt.subplots(figsize=(6.4, 5.2))
     dampings = sorted(df["damping"].unique())
     for k, (name, g) in enumerate(groups(df)):
         for c, ls in zip(dampings, LINE_STYLES):
             at = g[g["damping"] == c].sort_values("inertial")
             ax.plot(at["inertial"], at["peak_q_MPa"], ls, marker="o", color=f"C{k}", label=f"{name}, damping {c:g}")
     ax.set_xscale("log")
-    ax.set_xlabel("inertial number I")
+    rates = sorted(df["inertial"].unique())
+    ax.set_xticks(rates, [f"{x:g}" for x in rates])  # the study's rates, not decades
+    ax.minorticks_off()
+    ax.set_xlabel("inertial number I (slower loading to the left)")
     ax.set_ylabel("peak q [MPa]")
-    ax.legend(ncol=2)
+    # Below the axes: inside, the legend would cover the curves.
+    ax.legend(ncol=2, fontsize="small", loc="upper center", bbox_to_anchor=(0.5, -0.16))
     save(fig, png, pdf, title=f"Rolling resistance and the loading rate ({preset} preset)")
 
 

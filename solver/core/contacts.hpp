@@ -1,8 +1,8 @@
 // Pair store (structure of arrays). Every Verlet-list pair (i < j, image shift n so that
 // j's image sits at x_j + H n) has a slot; a slot is a *contact* while the spheres
 // overlap. Slots are sorted by (i, j). Each slot is written only by the force kernel
-// for that pair; particles gather their slots through the incidence list (CSR) in
-// ascending slot order, which makes force sums independent of thread count.
+// for that pair; each particle sums its slots in ascending slot order (the force gather
+// walks the slots in order), which makes force sums independent of thread count.
 #pragma once
 #include <cstdint>
 
@@ -46,8 +46,9 @@ struct Pairs {
   std::vector<std::uint8_t> sliding;  // 1 when |F_t| was capped at mu F_n
   Vec3Array torque_i, torque_j;       // allocated only when rotation is declared
 
-  // Incidence list: for particle p, slots incident[offset[p] .. offset[p+1]); the top
-  // bit of an entry marks that p is the pair's j.
+  // Incidence list (for the per-particle readers: the stiffness step, sample state,
+  // seeding): for particle p, slots incident[offset[p] .. offset[p+1]); the top bit of an
+  // entry marks that p is the pair's j.
   std::vector<Index> offset;
   std::vector<Index> incident;
   static constexpr Index j_side = Index(1) << 31;

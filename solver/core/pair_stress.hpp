@@ -38,10 +38,11 @@ inline PairStressSum add_blocks(const PairStressSum& x, const PairStressSum& y) 
   return r;
 }
 
-// The block sums the contact kernel formed at `step` over `pairs` slots. Filled only
-// while `requested` (set by the stress servo's setup) and the scene has no clumps: a
-// clump member's carried branch uses its arm, which moves in the integrate phase before
-// the servo runs, so clumped scenes take the full pass.
+// The block sums the contact kernel formed at `step` over `pairs` slots; the contact
+// stage owns them. Filled only while `requested` (assembly sets it when a stress servo
+// reads them) and the scene has no clumps: a clump member's carried branch uses its arm,
+// which moves in the integrate phase before the servo runs, so clumped scenes take the
+// full pass.
 struct KernelStress {
   bool requested = false;
   bool filled = false;

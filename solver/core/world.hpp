@@ -10,7 +10,6 @@
 #include "core/guards.hpp"
 #include "core/materials.hpp"
 #include "core/neighbor_list.hpp"
-#include "core/pair_stress.hpp"
 #include "core/particles.hpp"
 #include "core/periodic_cell.hpp"
 
@@ -53,8 +52,6 @@ struct World {
   // Energy bookkeeping, active only when the scene declares the energy_ledger effect.
   EnergyLedger ledger;
 
-  // The stress sum the contact kernel formed this step, for the stress servo.
-  KernelStress kernel_stress;
   // The deepest overlap per block the kernel formed, for the guards' overlap check.
   KernelOverlap kernel_overlap;
 };

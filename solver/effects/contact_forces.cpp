@@ -34,8 +34,8 @@ inline void prefetch([[maybe_unused]] const void* line) {
 // through references into the calling thread's stack frame, whose lines that thread
 // keeps writing.
 template <bool Friction, bool Rotation, bool Stress, bool SpringRotates>
-void kernel_blocks(World& w, const std::vector<hertz_mindlin::PairConstants>& table, std::size_t b0, std::size_t b1,
-                   bool track_overlap) {
+void kernel_blocks(World& w, const std::vector<hertz_mindlin::PairConstants>& table, KernelStress& ks, std::size_t b0,
+                   std::size_t b1, bool track_overlap) {
   Particles& p = w.particles;
   Pairs& c = w.pairs;
   const Mat3 H = w.cell.H;
@@ -47,7 +47,6 @@ void kernel_blocks(World& w, const std::vector<hertz_mindlin::PairConstants>& ta
   const World::Carriers carriers = w.carriers();
   const std::size_t n_pairs = c.size();
   constexpr std::size_t block = parallel::reduction_block;
-  KernelStress& ks = w.kernel_stress;
   KernelOverlap& ko = w.kernel_overlap;
   // Pass 2's motion prefetch is for 2+ threads, where touching pairs read lines the other
   // core wrote; at 1 thread there is nothing for it to hide.
@@ -197,11 +196,11 @@ void kernel_blocks(World& w, const std::vector<hertz_mindlin::PairConstants>& ta
 // reduction blocks for that reason; each thread runs whole blocks, so the sums are the
 // same for any thread count.
 template <bool Friction, bool Rotation, bool Stress, bool SpringRotates>
-void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& table, parallel::RunBalance& balance) {
+void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& table, parallel::RunBalance& balance,
+                 KernelStress& ks) {
   const std::size_t n_pairs = w.pairs.size();
   constexpr std::size_t block = parallel::reduction_block;
   const std::size_t n_blocks = (n_pairs + block - 1) / block;
-  KernelStress& ks = w.kernel_stress;
   if constexpr (Stress) ks.blocks.resize(n_blocks);
   KernelOverlap& ko = w.kernel_overlap;
   const bool track_overlap = ko.wanted_step == w.step;  // an overlap check is due
@@ -209,7 +208,7 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
   // One run of whole blocks per thread, cut where the last steps' times say the runs take
   // equal time (pairs are sorted by i, so a thread's pairs are mostly its own particles').
   parallel::for_balanced_runs(n_blocks, balance, [&](std::size_t b0, std::size_t b1) {
-    kernel_blocks<Friction, Rotation, Stress, SpringRotates>(w, table, b0, b1, track_overlap);
+    kernel_blocks<Friction, Rotation, Stress, SpringRotates>(w, table, ks, b0, b1, track_overlap);
   });
   ko.filled = track_overlap;
   ko.step = w.step;
@@ -223,14 +222,16 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
 
 template <bool Friction, bool Rotation, bool SpringRotates>
 void pair_kernel_for(World& w, const std::vector<hertz_mindlin::PairConstants>& table,
-                     parallel::RunBalance& balance) {
+                     parallel::RunBalance& balance, KernelStress* sums) {
+  KernelStress unused;
+  KernelStress& ks = sums ? *sums : unused;
   // Clump members' carried branches move before the servo reads the sums: full pass then.
-  const bool stress = w.kernel_stress.requested && !w.has_clumps();
-  w.kernel_stress.filled = false;
+  const bool stress = ks.requested && !w.has_clumps();
+  ks.filled = false;
   if (stress)
-    pair_kernel<Friction, Rotation, true, SpringRotates>(w, table, balance);
+    pair_kernel<Friction, Rotation, true, SpringRotates>(w, table, balance, ks);
   else
-    pair_kernel<Friction, Rotation, false, SpringRotates>(w, table, balance);
+    pair_kernel<Friction, Rotation, false, SpringRotates>(w, table, balance, ks);
 }
 
 }  // namespace
@@ -247,7 +248,7 @@ void ContactForces::setup(World& w) { table_ = pair_table(w); }
 
 void ContactForces::evaluate_pairs(World& w, const ContactLaw& law,
                                    const std::vector<hertz_mindlin::PairConstants>& table,
-                                   parallel::RunBalance& balance) {
+                                   parallel::RunBalance& balance, KernelStress* sums) {
   const bool friction = law.friction, rotation = w.particles.has_rotation(), spring_rotates = law.spring_rotates;
   if (w.ledger.active && friction) {
     w.ledger.friction_loss.resize(w.pairs.size(), 0.0);
@@ -255,22 +256,23 @@ void ContactForces::evaluate_pairs(World& w, const ContactLaw& law,
   }
   // The spring's frame matters only with friction (no spring otherwise).
   if (friction && rotation && spring_rotates)
-    pair_kernel_for<true, true, true>(w, table, balance);
+    pair_kernel_for<true, true, true>(w, table, balance, sums);
   else if (friction && rotation)
-    pair_kernel_for<true, true, false>(w, table, balance);
+    pair_kernel_for<true, true, false>(w, table, balance, sums);
   else if (friction && spring_rotates)
-    pair_kernel_for<true, false, true>(w, table, balance);
+    pair_kernel_for<true, false, true>(w, table, balance, sums);
   else if (friction)
-    pair_kernel_for<true, false, false>(w, table, balance);
+    pair_kernel_for<true, false, false>(w, table, balance, sums);
   else if (rotation)
-    pair_kernel_for<false, true, true>(w, table, balance);
+    pair_kernel_for<false, true, true>(w, table, balance, sums);
   else
-    pair_kernel_for<false, false, true>(w, table, balance);
+    pair_kernel_for<false, false, true>(w, table, balance, sums);
 }
 
-void ContactForces::evaluate(World& w, const ContactLaw& law, const std::vector<hertz_mindlin::PairConstants>& table) {
+void ContactForces::evaluate(World& w, const ContactLaw& law, const std::vector<hertz_mindlin::PairConstants>& table,
+                             KernelStress* sums) {
   parallel::RunBalance even;
-  evaluate_pairs(w, law, table, even);
+  evaluate_pairs(w, law, table, even, sums);
   gather_pair_forces(w);
 }
 
@@ -279,6 +281,6 @@ ContactLaw contact_law_of(const Pipeline& pipeline) {
   return contacts ? contacts->law() : ContactLaw{};
 }
 
-void ContactForces::run(World& w) { evaluate_pairs(w, law_, table_, pair_balance_); }
+void ContactForces::run(World& w) { evaluate_pairs(w, law_, table_, pair_balance_, &stress_sums_); }
 
 }  // namespace hydem

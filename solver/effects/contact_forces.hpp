@@ -6,6 +6,7 @@
 #pragma once
 #include <vector>
 
+#include "core/pair_stress.hpp"
 #include "core/run_balance.hpp"
 #include "core/stage.hpp"
 #include "effects/contact_law.hpp"
@@ -27,17 +28,25 @@ class ContactForces final : public Stage {
   void set_law(const ContactLaw& law) { law_ = law; }
   const ContactLaw& law() const { return law_; }
 
-  // Exposed for tests: evaluate all pairs and gather.
-  static void evaluate(World& w, const ContactLaw& law, const std::vector<hertz_mindlin::PairConstants>& table);
+  // This step's Love–Weber block sums, formed on the way through the pairs once a reader
+  // (the stress servo, wired at assembly) has asked for them.
+  void request_stress_sums() { stress_sums_.requested = true; }
+  const KernelStress& stress_sums() const { return stress_sums_; }
+
+  // Exposed for tests: evaluate all pairs and gather; the block sums into *sums when given
+  // and requested.
+  static void evaluate(World& w, const ContactLaw& law, const std::vector<hertz_mindlin::PairConstants>& table,
+                       KernelStress* sums = nullptr);
   // The pair loop alone: every pair's slot, no gather; its runs cut by balance.
   static void evaluate_pairs(World& w, const ContactLaw& law, const std::vector<hertz_mindlin::PairConstants>& table,
-                             parallel::RunBalance& balance);
+                             parallel::RunBalance& balance, KernelStress* sums = nullptr);
   static std::vector<hertz_mindlin::PairConstants> pair_table(const World& w);
 
  private:
   ContactLaw law_;
   std::vector<hertz_mindlin::PairConstants> table_;
   parallel::RunBalance pair_balance_;  // the pair loop's cut, learnt from its runs' times
+  KernelStress stress_sums_;
 };
 
 // The contact law of an assembled pipeline (frictionless when it has no contact_forces).

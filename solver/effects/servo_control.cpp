@@ -6,10 +6,8 @@
 
 namespace hydem {
 
-void ServoControl::setup(World& w) { w.kernel_stress.requested = true; }
-
 void ServoControl::run(World& w) {
-  last_ = stress_of_this_step(w);
+  last_ = stress_of_this_step(w, sums_);
   for (int k = 0; k < 3; ++k) {
     if (!s_.controlled[k]) continue;
     const double err = last_.sigma(k, k) - s_.target[k];

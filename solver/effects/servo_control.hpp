@@ -26,9 +26,10 @@ class ServoControl final : public Stage {
   explicit ServoControl(const ServoSettings& s) : s_(s) {}
   std::string name() const override { return "servo_control"; }
   Phase phase() const override { return Phase::cell; }
-  // Asks the contact kernel for this step's stress sums (saves a pass over all pairs).
-  void setup(World& w) override;
   void run(World& w) override;
+  // The contact kernel's stress sums, which assembly asks it to form (saves a pass over
+  // all pairs); without them the servo takes the full pass.
+  void read_stress_sums(const KernelStress* sums) { sums_ = sums; }
 
   ServoSettings& settings() { return s_; }
   const StressState& last_stress() const { return last_; }
@@ -36,6 +37,7 @@ class ServoControl final : public Stage {
  private:
   ServoSettings s_;
   StressState last_;
+  const KernelStress* sums_ = nullptr;
 };
 
 }  // namespace hydem

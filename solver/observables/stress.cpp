@@ -39,17 +39,16 @@ StressState love_weber_stress(const World& w) {
   return from_sum(w, total);
 }
 
-bool kernel_stress_current(const World& w) {
-  const KernelStress& k = w.kernel_stress;
+bool kernel_stress_current(const World& w, const KernelStress* sums) {
   // The kernel decides when it fills the sums (not for clumped scenes, whose members' arms
   // move after it runs: effects/contact_forces.cpp); here only whether they are this step's.
-  return k.filled && k.step == w.step && k.pairs == w.pairs.size();
+  return sums && sums->filled && sums->step == w.step && sums->pairs == w.pairs.size();
 }
 
-StressState stress_of_this_step(const World& w) {
-  if (!kernel_stress_current(w)) return love_weber_stress(w);
+StressState stress_of_this_step(const World& w, const KernelStress* sums) {
+  if (!kernel_stress_current(w, sums)) return love_weber_stress(w);
   PairStressSum total;  // the same combination, in block order, as parallel::reduce
-  for (const PairStressSum& b : w.kernel_stress.blocks) total = add_blocks(total, b);
+  for (const PairStressSum& b : sums->blocks) total = add_blocks(total, b);
   return from_sum(w, total);
 }
 

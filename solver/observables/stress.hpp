@@ -27,9 +27,9 @@ StressState love_weber_stress(const World& w);
 void add_slot_stress(const World& w, std::size_t b, std::size_t e, PairStressSum& sum);
 
 // The same value, bit for bit, from the block sums the contact kernel formed this step
-// (core/pair_stress.hpp) when they are current; otherwise the full pass. For stages that
-// run after this step's force phase (the stress servo).
-StressState stress_of_this_step(const World& w);
-bool kernel_stress_current(const World& w);
+// (core/pair_stress.hpp; null: none) when they are current; otherwise the full pass. For
+// stages that run after this step's force phase (the stress servo).
+StressState stress_of_this_step(const World& w, const KernelStress* sums);
+bool kernel_stress_current(const World& w, const KernelStress* sums);
 
 }  // namespace hydem

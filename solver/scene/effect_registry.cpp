@@ -177,7 +177,13 @@ Pipeline assemble(const Scene& scene, World& w, const AssembleOptions& opt) {
 
   // Every pair loop of the force phase adds to the pairs' slots; the particles then sum them.
   if (scene.declares("contact_forces")) pipe.add(std::make_unique<ForceGather>());
-  if (auto* contacts = dynamic_cast<ContactForces*>(pipe.find("contact_forces"))) contacts->set_law(law);
+  if (auto* contacts = dynamic_cast<ContactForces*>(pipe.find("contact_forces"))) {
+    contacts->set_law(law);
+    if (auto* servo = dynamic_cast<ServoControl*>(pipe.find("servo_control"))) {
+      contacts->request_stress_sums();
+      servo->read_stress_sums(&contacts->stress_sums());
+    }
+  }
   if (auto* ledger = dynamic_cast<EnergyAccounting*>(pipe.find("energy_ledger"))) ledger->set_friction(law.friction);
   // Rigid bodies damp their gathered force and torque with the scene's local damping.
   if (auto* clumps = dynamic_cast<ClumpDynamics*>(pipe.find("clumps"))) {

@@ -61,14 +61,17 @@ TEST(Stress, KernelBlockSumsEqualTheFullPassBitForBit) {
     parallel::set_threads(threads);
     // The gas scene declares the servo; skin 0.5 lists pairs for several reduction blocks.
     Simulation s = make_sim(test::random_gas(3000, 0.4, 5), test::gas_scene(), {"effects.neighbor_list.skin=0.5"});
-    ASSERT_TRUE(s.world.kernel_stress.requested);
+    const auto* contacts = dynamic_cast<const ContactForces*>(s.pipeline.find("contact_forces"));
+    ASSERT_TRUE(contacts && contacts->stress_sums().requested) << "assembly asks the kernel for the servo's sums";
     const auto table = ContactForces::pair_table(s.world);
+    KernelStress sums;
+    sums.requested = true;
     for (int round = 0; round < 4; ++round) {
       s.run_steps(60);
-      ContactForces::evaluate(s.world, contact_law_of(s.pipeline), table);
-      ASSERT_TRUE(kernel_stress_current(s.world));
-      ASSERT_GT(s.world.kernel_stress.blocks.size(), 4u) << "want several reduction blocks";
-      const StressState fused = stress_of_this_step(s.world);
+      ContactForces::evaluate(s.world, contact_law_of(s.pipeline), table, &sums);
+      ASSERT_TRUE(kernel_stress_current(s.world, &sums));
+      ASSERT_GT(sums.blocks.size(), 4u) << "want several reduction blocks";
+      const StressState fused = stress_of_this_step(s.world, &sums);
       const StressState full = love_weber_stress(s.world);
       ASSERT_GT(full.sigma.norm(), 0);
       for (int k = 0; k < 9; ++k) EXPECT_EQ(fused.sigma(k), full.sigma(k)) << "threads " << threads << " round " << round;
@@ -76,7 +79,7 @@ TEST(Stress, KernelBlockSumsEqualTheFullPassBitForBit) {
     }
     // The sums belong to the step they were formed in: a later step takes the full pass.
     ++s.world.step;
-    EXPECT_FALSE(kernel_stress_current(s.world));
+    EXPECT_FALSE(kernel_stress_current(s.world, &sums));
   }
   parallel::set_threads(0);
 }
@@ -92,20 +95,22 @@ TEST(Stress, KernelGivesTheSameBitsForAnyCut) {
   const auto table = ContactForces::pair_table(w);
   const Pairs before = w.pairs;
   ASSERT_GT(before.size(), 6 * parallel::reduction_block) << "want several reduction blocks";
+  KernelStress sums;
+  sums.requested = true;
   const auto evaluate = [&](int threads, std::vector<double> share) {
     parallel::set_threads(threads);
     w.pairs = before;
     parallel::RunBalance balance;
     balance.share = std::move(share);
     w.kernel_overlap.wanted_step = w.step;
-    ContactForces::evaluate_pairs(w, contact_law_of(s.pipeline), table, balance);
+    ContactForces::evaluate_pairs(w, contact_law_of(s.pipeline), table, balance, &sums);
     gather_pair_forces(w);
-    EXPECT_TRUE(kernel_stress_current(w));
+    EXPECT_TRUE(kernel_stress_current(w, &sums));
     EXPECT_TRUE(w.kernel_overlap.filled);
   };
   evaluate(1, {});
   const Pairs one = w.pairs;
-  const std::vector<PairStressSum> one_stress = w.kernel_stress.blocks;
+  const std::vector<PairStressSum> one_stress = sums.blocks;
   const std::vector<KernelOverlap::Block> one_overlap = w.kernel_overlap.blocks;
   const Vec3Array one_f = w.particles.f;
   // Even, uneven, nearly all on one thread, an empty run, more threads than CPUs.
@@ -119,10 +124,10 @@ TEST(Stress, KernelGivesTheSameBitsForAnyCut) {
     EXPECT_EQ(w.pairs.ft, one.ft) << at;
     EXPECT_EQ(w.pairs.fn, one.fn) << at;
     EXPECT_EQ(w.particles.f, one_f) << at;
-    ASSERT_EQ(w.kernel_stress.blocks.size(), one_stress.size());
+    ASSERT_EQ(sums.blocks.size(), one_stress.size());
     for (std::size_t b = 0; b < one_stress.size(); ++b) {
-      for (int k = 0; k < 9; ++k) EXPECT_EQ(w.kernel_stress.blocks[b].s(k), one_stress[b].s(k)) << at << " block " << b;
-      for (int k = 0; k < 3; ++k) EXPECT_EQ(w.kernel_stress.blocks[b].k[k], one_stress[b].k[k]) << at << " block " << b;
+      for (int k = 0; k < 9; ++k) EXPECT_EQ(sums.blocks[b].s(k), one_stress[b].s(k)) << at << " block " << b;
+      for (int k = 0; k < 3; ++k) EXPECT_EQ(sums.blocks[b].k[k], one_stress[b].k[k]) << at << " block " << b;
       EXPECT_EQ(w.kernel_overlap.blocks[b].ratio, one_overlap[b].ratio) << at << " block " << b;
       EXPECT_EQ(w.kernel_overlap.blocks[b].pair, one_overlap[b].pair) << at << " block " << b;
     }
@@ -132,10 +137,12 @@ TEST(Stress, KernelGivesTheSameBitsForAnyCut) {
 
 TEST(Stress, KernelFormsNoSumsUnlessTheServoIsDeclared) {
   Simulation s = make_sim(test::random_gas(200, 0.35, 5), test::scene_yaml(test::all_effects));
-  ContactForces::evaluate(s.world, contact_law_of(s.pipeline), ContactForces::pair_table(s.world));
-  EXPECT_FALSE(s.world.kernel_stress.requested);
-  EXPECT_FALSE(kernel_stress_current(s.world));
-  EXPECT_TRUE(s.world.kernel_stress.blocks.empty());
+  auto* contacts = dynamic_cast<ContactForces*>(s.pipeline.find("contact_forces"));
+  ASSERT_TRUE(contacts);
+  contacts->run(s.world);
+  EXPECT_FALSE(contacts->stress_sums().requested);
+  EXPECT_FALSE(kernel_stress_current(s.world, &contacts->stress_sums()));
+  EXPECT_TRUE(contacts->stress_sums().blocks.empty());
 }
 
 TEST(SampleState, PorosityCoordinationAndEnergy) {

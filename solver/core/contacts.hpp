@@ -1,6 +1,6 @@
 // Pair store (structure of arrays). Every Verlet-list pair (i < j, image shift n so that
 // j's image sits at x_j + H n) has a slot; a slot is a *contact* while the spheres
-// overlap. Slots are sorted by (i, j). Each slot is written only by the force kernel
+// overlap. Slots are sorted by (i, j) (checked whenever a store is finished). Each slot is written only by the force kernel
 // for that pair; each particle sums its slots in ascending slot order (the force gather
 // walks the slots in order), which makes force sums independent of thread count.
 #pragma once

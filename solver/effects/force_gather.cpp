@@ -1,5 +1,7 @@
 #include "effects/force_gather.hpp"
 
+#include <algorithm>
+
 #include "core/parallel.hpp"
 #include "core/world.hpp"
 
@@ -8,25 +10,36 @@ namespace hydem {
 namespace {
 
 // Particle k's force is the sum of its touching pairs' forces in ascending pair order,
-// whatever the thread count: the thread that owns particles [b, e) walks every pair in
-// order and adds the sides that fall in its range. The walk reads the pair arrays in
-// order, where a walk through each particle's incidence list would read them at random;
-// separated pairs (fn = 0: exactly zero force and torque) cost one read.
+// whatever the thread count. Slots are sorted by i, with i < j, so the pairs with i in
+// the thread's particles [b, e) are the slots [q_lo, q_hi), and its particles appear in
+// no slot after q_hi. The thread first adds, from each particle's incidence list, the
+// slots before q_lo (where the particle is j), then walks [q_lo, q_hi) in order and adds
+// the sides in its range: each particle gets its terms in ascending slot order. At one
+// thread that is one walk over all slots in order. Separated pairs (fn = 0: exactly zero
+// force and torque) cost one read.
 template <bool Torques>
 void gather_range(Particles& p, const Pairs& c, std::size_t b, std::size_t e) {
-  for (std::size_t k = b; k < e; ++k) p.f[k].setZero();
-  if constexpr (Torques)
-    for (std::size_t k = b; k < e; ++k) p.torque[k].setZero();
-  const std::size_t n = c.size();
   const Index lo = static_cast<Index>(b), hi = static_cast<Index>(e);
-  for (std::size_t q = 0; q < n; ++q) {
+  const auto q_lo = static_cast<Index>(std::lower_bound(c.i.begin(), c.i.end(), lo) - c.i.begin());
+  const auto q_hi = static_cast<std::size_t>(std::lower_bound(c.i.begin() + q_lo, c.i.end(), hi) - c.i.begin());
+  for (std::size_t k = b; k < e; ++k) {
+    Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+    for (Index s = c.offset[k]; s < c.offset[k + 1]; ++s) {
+      const Index q = c.incident[s] & ~Pairs::j_side;
+      if (q >= q_lo) break;  // ascending: the rest are in the walk below
+      if (c.fn[q] == 0) continue;
+      f -= c.force[q];
+      if constexpr (Torques) t += c.torque_j[q];
+    }
+    p.f[k] = f;
+    if constexpr (Torques) p.torque[k] = t;
+  }
+  for (std::size_t q = q_lo; q < q_hi; ++q) {
     if (c.fn[q] == 0) continue;
     const Index i = c.i[q], j = c.j[q];
-    if (i >= lo && i < hi) {
-      p.f[i] += c.force[q];
-      if constexpr (Torques) p.torque[i] += c.torque_i[q];
-    }
-    if (j >= lo && j < hi) {
+    p.f[i] += c.force[q];
+    if constexpr (Torques) p.torque[i] += c.torque_i[q];
+    if (j < hi) {
       p.f[j] -= c.force[q];
       if constexpr (Torques) p.torque[j] += c.torque_j[q];
     }

@@ -124,6 +124,16 @@ def damaged_states(d, sample):
         r[3] = np.nan
         f[key][...] = r
     cases["nan_radius"] = nan_state
+    unsorted = d / "unsorted_contacts.h5"  # every row valid, the rows reversed
+    shutil.copy(sample, unsorted)
+    with h5py.File(unsorted, "r+") as f:
+        rows = f["contacts/i"].shape[0]
+        assert rows > 1, "the sample should hold contacts"
+        for name in f["contacts"]:
+            ds = f["contacts"][name]
+            if ds.shape and ds.shape[0] == rows:
+                ds[...] = ds[()][::-1]
+    cases["unsorted_contacts"] = unsorted
     text = d / "not_hdf5.h5"
     text.write_text("# cell 1 1 1\n0.5 0.5 0.5 0.1\n")
     cases["text_as_state"] = text
@@ -131,7 +141,8 @@ def damaged_states(d, sample):
     return cases
 
 
-@pytest.mark.parametrize("case", ["truncated", "foreign", "newer_format", "nan_radius", "text_as_state", "missing"])
+@pytest.mark.parametrize("case", ["truncated", "foreign", "newer_format", "nan_radius", "unsorted_contacts", "text_as_state",
+                                  "missing"])
 @pytest.mark.parametrize("command", ["triaxial", "info", "seed", "export"])
 def test_damaged_or_foreign_state(case, command, tmp_path, sample):
     bad = damaged_states(tmp_path, sample)[case]
@@ -146,6 +157,8 @@ def test_damaged_or_foreign_state(case, command, tmp_path, sample):
     check(r, [bad.name], out)
     if case == "newer_format":
         assert "format_version" in r.stdout + r.stderr
+    if case == "unsorted_contacts":  # the force gather relies on the pair store's order
+        assert "/contacts row" in r.stdout + r.stderr and "out of order" in r.stdout + r.stderr
 
 
 TEXT_CASES = {

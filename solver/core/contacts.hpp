@@ -1,8 +1,9 @@
 // Pair store (structure of arrays). Every Verlet-list pair (i < j, image shift n so that
 // j's image sits at x_j + H n) has a slot; a slot is a *contact* while the spheres
-// overlap. Slots are sorted by (i, j) (checked whenever a store is finished). Each slot is written only by the force kernel
-// for that pair; each particle sums its slots in ascending slot order (the force gather
-// walks the slots in order), which makes force sums independent of thread count.
+// overlap. Slots are sorted by (i, j), without repeats (first_slot_out_of_order below).
+// Each slot is written only by the force kernel for that pair; each particle sums its
+// slots in ascending slot order (the force gather walks the slots in order), which makes
+// force sums independent of thread count.
 #pragma once
 #include <cstdint>
 
@@ -55,6 +56,17 @@ struct Pairs {
 
   std::size_t size() const { return i.size(); }
 };
+
+// The first slot that breaks the store's order (i < j < n_particles, sorted by (i, j),
+// no repeats), or size() if none does: the order the force gather relies on.
+inline std::size_t first_slot_out_of_order(const Pairs& c, std::size_t n_particles) {
+  for (std::size_t q = 0; q < c.size(); ++q) {
+    const bool ids = c.i[q] < c.j[q] && c.j[q] < n_particles;
+    const bool after = q == 0 || c.i[q - 1] < c.i[q] || (c.i[q - 1] == c.i[q] && c.j[q - 1] < c.j[q]);
+    if (!ids || !after) return q;
+  }
+  return c.size();
+}
 
 // Calls f(name, array, storage) for every history field of the pair store, in the
 // table's order.

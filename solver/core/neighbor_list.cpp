@@ -241,12 +241,11 @@ void NeighborList::rebuild(Particles& p, const PeriodicCell& cell, Pairs& pairs,
 void NeighborList::finish_pairs(std::size_t n_particles, Pairs& pairs, bool with_torques) {
   // Arrays already filled (history, fn) keep their values; new ones start at zero.
   const std::size_t m = pairs.size();
-  // The order the force gather's walk relies on (core/contacts.hpp): every path that
-  // makes a pair store keeps it, so a break is a bug, not bad input.
-  for (std::size_t q = 0; q < m; ++q)
-    if (!(pairs.i[q] < pairs.j[q] && pairs.j[q] < n_particles && (q == 0 || pairs.i[q - 1] <= pairs.i[q])))
-      throw Error(ExitCode::runtime, "pair store out of order at slot " + std::to_string(q) +
-                                         " (want i < j, sorted by i): an internal error");
+  // Every path that makes a pair store keeps its order (state files are checked when
+  // read), so a break here is a bug, not bad input.
+  if (const std::size_t q = first_slot_out_of_order(pairs, n_particles); q < m)
+    throw Error(ExitCode::runtime, "pair store out of order at slot " + std::to_string(q) +
+                                       " (want i < j, sorted by (i, j)): an internal error");
   size_history(pairs, m, pairs);
   pairs.branch.resize(m, Vec3::Zero());
   pairs.sliding.resize(m, 0);

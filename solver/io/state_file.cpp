@@ -268,11 +268,10 @@ StateData load_state(const std::string& path, World& w, const std::vector<std::s
     c.shift[q] = Vec3i(shift[3 * q], shift[3 * q + 1], shift[3 * q + 2]);
     if (c.i[q] >= n || c.j[q] >= n || c.i[q] >= c.j[q])
       throw Error(ExitCode::bad_input, path + ": /contacts row " + std::to_string(q) + " has invalid particle ids");
-    // The force gather relies on the pair store's order (core/contacts.hpp).
-    if (q > 0 && (c.i[q] < c.i[q - 1] || (c.i[q] == c.i[q - 1] && c.j[q] <= c.j[q - 1])))
-      throw Error(ExitCode::bad_input, path + ": /contacts row " + std::to_string(q) +
-                                           " is out of order (rows must be sorted by i, then j, without repeats)");
   }
+  if (const std::size_t q = first_slot_out_of_order(c, n); q < m)  // the order the force gather relies on
+    throw Error(ExitCode::bad_input, path + ": /contacts row " + std::to_string(q) +
+                                         " is out of order (rows must be sorted by i, then j, without repeats)");
   for_each_history(c, [&](const char* name, auto& v, HistoryStorage storage) {
     const std::string dataset = std::string("/contacts/") + name;
     if (storage == HistoryStorage::stored || f.exists(dataset))

@@ -39,12 +39,10 @@ inline PairStressSum add_blocks(const PairStressSum& x, const PairStressSum& y) 
 }
 
 // The block sums the contact kernel formed at `step` over `pairs` slots; the contact
-// stage owns them. Filled only while `requested` (assembly sets it when a stress servo
-// reads them) and the scene has no clumps: a clump member's carried branch uses its arm,
-// which moves in the integrate phase before the servo runs, so clumped scenes take the
-// full pass.
+// stage owns them and forms them once a stress servo reads them (assembly wires the two),
+// unless the scene has clumps: a clump member's carried branch uses its arm, which moves
+// in the integrate phase before the servo runs, so clumped scenes take the full pass.
 struct KernelStress {
-  bool requested = false;
   bool filled = false;
   std::uint64_t step = 0;
   std::size_t pairs = 0;

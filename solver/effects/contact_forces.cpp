@@ -34,7 +34,7 @@ inline void prefetch([[maybe_unused]] const void* line) {
 // through references into the calling thread's stack frame, whose lines that thread
 // keeps writing.
 template <bool Friction, bool Rotation, bool Stress, bool SpringRotates>
-void kernel_blocks(World& w, const std::vector<hertz_mindlin::PairConstants>& table, KernelStress& ks, std::size_t b0,
+void kernel_blocks(World& w, const std::vector<hertz_mindlin::PairConstants>& table, KernelStress* ks, std::size_t b0,
                    std::size_t b1, bool track_overlap) {
   Particles& p = w.particles;
   Pairs& c = w.pairs;
@@ -179,7 +179,7 @@ void kernel_blocks(World& w, const std::vector<hertz_mindlin::PairConstants>& ta
           if (!(batch.fn[b] <= 0)) add_pair_stress(*stress, force, d, d, batch.kn[b]);
       }
     }
-    if constexpr (Stress) ks.blocks[blk] = block_sum;
+    if constexpr (Stress) ks->blocks[blk] = block_sum;
     // On a step with an overlap check: the guard's own loop over the block's slots, just
     // written and still in L1 (the branch stored is the d above). Kept out of the loop
     // above, whose code it would weigh on even on the steps without a check.
@@ -197,11 +197,11 @@ void kernel_blocks(World& w, const std::vector<hertz_mindlin::PairConstants>& ta
 // same for any thread count.
 template <bool Friction, bool Rotation, bool Stress, bool SpringRotates>
 void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& table, parallel::RunBalance& balance,
-                 KernelStress& ks) {
+                 KernelStress* ks) {
   const std::size_t n_pairs = w.pairs.size();
   constexpr std::size_t block = parallel::reduction_block;
   const std::size_t n_blocks = (n_pairs + block - 1) / block;
-  if constexpr (Stress) ks.blocks.resize(n_blocks);
+  if constexpr (Stress) ks->blocks.resize(n_blocks);
   KernelOverlap& ko = w.kernel_overlap;
   const bool track_overlap = ko.wanted_step == w.step;  // an overlap check is due
   if (track_overlap) ko.blocks.assign(n_blocks, KernelOverlap::Block{});
@@ -214,24 +214,21 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
   ko.step = w.step;
   ko.pairs = n_pairs;
   if constexpr (Stress) {
-    ks.filled = true;
-    ks.step = w.step;
-    ks.pairs = n_pairs;
+    ks->filled = true;
+    ks->step = w.step;
+    ks->pairs = n_pairs;
   }
 }
 
 template <bool Friction, bool Rotation, bool SpringRotates>
 void pair_kernel_for(World& w, const std::vector<hertz_mindlin::PairConstants>& table,
                      parallel::RunBalance& balance, KernelStress* sums) {
-  KernelStress unused;
-  KernelStress& ks = sums ? *sums : unused;
+  if (sums) sums->filled = false;
   // Clump members' carried branches move before the servo reads the sums: full pass then.
-  const bool stress = ks.requested && !w.has_clumps();
-  ks.filled = false;
-  if (stress)
-    pair_kernel<Friction, Rotation, true, SpringRotates>(w, table, balance, ks);
+  if (sums && !w.has_clumps())
+    pair_kernel<Friction, Rotation, true, SpringRotates>(w, table, balance, sums);
   else
-    pair_kernel<Friction, Rotation, false, SpringRotates>(w, table, balance, ks);
+    pair_kernel<Friction, Rotation, false, SpringRotates>(w, table, balance, nullptr);
 }
 
 }  // namespace
@@ -281,6 +278,8 @@ ContactLaw contact_law_of(const Pipeline& pipeline) {
   return contacts ? contacts->law() : ContactLaw{};
 }
 
-void ContactForces::run(World& w) { evaluate_pairs(w, law_, table_, pair_balance_, &stress_sums_); }
+void ContactForces::run(World& w) {
+  evaluate_pairs(w, law_, table_, pair_balance_, forms_stress_sums_ ? &stress_sums_ : nullptr);
+}
 
 }  // namespace hydem

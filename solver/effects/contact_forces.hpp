@@ -30,11 +30,11 @@ class ContactForces final : public Stage {
 
   // This step's Love–Weber block sums, formed on the way through the pairs once a reader
   // (the stress servo, wired at assembly) has asked for them.
-  void request_stress_sums() { stress_sums_.requested = true; }
+  void request_stress_sums() { forms_stress_sums_ = true; }
+  bool forms_stress_sums() const { return forms_stress_sums_; }
   const KernelStress& stress_sums() const { return stress_sums_; }
 
-  // Exposed for tests: evaluate all pairs and gather; the block sums into *sums when given
-  // and requested.
+  // Exposed for tests: evaluate all pairs and gather; the block sums into *sums when given.
   static void evaluate(World& w, const ContactLaw& law, const std::vector<hertz_mindlin::PairConstants>& table,
                        KernelStress* sums = nullptr);
   // The pair loop alone: every pair's slot, no gather; its runs cut by balance.
@@ -46,6 +46,7 @@ class ContactForces final : public Stage {
   ContactLaw law_;
   std::vector<hertz_mindlin::PairConstants> table_;
   parallel::RunBalance pair_balance_;  // the pair loop's cut, learnt from its runs' times
+  bool forms_stress_sums_ = false;
   KernelStress stress_sums_;
 };
 

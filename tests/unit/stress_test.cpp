@@ -62,10 +62,9 @@ TEST(Stress, KernelBlockSumsEqualTheFullPassBitForBit) {
     // The gas scene declares the servo; skin 0.5 lists pairs for several reduction blocks.
     Simulation s = make_sim(test::random_gas(3000, 0.4, 5), test::gas_scene(), {"effects.neighbor_list.skin=0.5"});
     const auto* contacts = dynamic_cast<const ContactForces*>(s.pipeline.find("contact_forces"));
-    ASSERT_TRUE(contacts && contacts->stress_sums().requested) << "assembly asks the kernel for the servo's sums";
+    ASSERT_TRUE(contacts && contacts->forms_stress_sums()) << "assembly asks the kernel for the servo's sums";
     const auto table = ContactForces::pair_table(s.world);
     KernelStress sums;
-    sums.requested = true;
     for (int round = 0; round < 4; ++round) {
       s.run_steps(60);
       ContactForces::evaluate(s.world, contact_law_of(s.pipeline), table, &sums);
@@ -96,7 +95,6 @@ TEST(Stress, KernelGivesTheSameBitsForAnyCut) {
   const Pairs before = w.pairs;
   ASSERT_GT(before.size(), 6 * parallel::reduction_block) << "want several reduction blocks";
   KernelStress sums;
-  sums.requested = true;
   const auto evaluate = [&](int threads, std::vector<double> share) {
     parallel::set_threads(threads);
     w.pairs = before;
@@ -140,7 +138,7 @@ TEST(Stress, KernelFormsNoSumsUnlessTheServoIsDeclared) {
   auto* contacts = dynamic_cast<ContactForces*>(s.pipeline.find("contact_forces"));
   ASSERT_TRUE(contacts);
   contacts->run(s.world);
-  EXPECT_FALSE(contacts->stress_sums().requested);
+  EXPECT_FALSE(contacts->forms_stress_sums());
   EXPECT_FALSE(kernel_stress_current(s.world, &contacts->stress_sums()));
   EXPECT_TRUE(contacts->stress_sums().blocks.empty());
 }

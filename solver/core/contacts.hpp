@@ -48,7 +48,7 @@ struct Pairs {
   Vec3Array torque_i, torque_j;       // allocated only when rotation is declared
 
   // Incidence list (for the per-particle readers: the stiffness step, sample state,
-  // seeding): for particle p, slots incident[offset[p] .. offset[p+1]); the top bit of an
+  // seeding, and the force gather's slots before a thread's own): for particle p, slots incident[offset[p] .. offset[p+1]); the top bit of an
   // entry marks that p is the pair's j.
   std::vector<Index> offset;
   std::vector<Index> incident;

@@ -29,7 +29,7 @@ void permute(std::vector<T>& a, const std::vector<Index>& order) {
 
 }  // namespace
 
-std::vector<Index> morton_order(const Particles& p, const PeriodicCell& cell) {
+std::vector<std::uint64_t> morton_codes(const Particles& p, const PeriodicCell& cell) {
   const Mat3 Hinv = cell.inverse();
   std::vector<std::uint64_t> code(p.size());
   for (std::size_t k = 0; k < p.size(); ++k) {
@@ -42,6 +42,11 @@ std::vector<Index> morton_order(const Particles& p, const PeriodicCell& cell) {
     }
     code[k] = c;
   }
+  return code;
+}
+
+std::vector<Index> morton_order(const Particles& p, const PeriodicCell& cell) {
+  const std::vector<std::uint64_t> code = morton_codes(p, cell);
   std::vector<Index> order(p.size());
   std::iota(order.begin(), order.end(), Index(0));
   std::stable_sort(order.begin(), order.end(), [&](Index a, Index b) { return code[a] < code[b]; });
@@ -68,6 +73,7 @@ void apply_order(World& w, const std::vector<Index>& order) {
   std::vector<Index> new_id(order.size());
   for (std::size_t k = 0; k < order.size(); ++k) new_id[order[k]] = static_cast<Index>(k);
   permute(w.clump_of, order);
+  if (w.body_offset.size() == order.size()) permute(w.body_offset, order);
   Clumps& c = w.clumps;
   for (std::size_t b = 0; b < c.size(); ++b) {
     for (Index e = c.start[b]; e < c.start[b + 1]; ++e) c.member[e] = new_id[c.member[e]];

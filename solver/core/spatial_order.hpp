@@ -3,6 +3,7 @@
 // spatial neighbours close in memory, so the pair kernel's random reads stay in cache
 // and each thread's share of particles and pairs stays on one core.
 #pragma once
+#include <cstdint>
 #include <vector>
 
 #include "core/particles.hpp"
@@ -10,11 +11,14 @@
 
 namespace hydem {
 
+// Each particle's Morton code: 20 bits per axis of its wrapped cell coordinates.
+std::vector<std::uint64_t> morton_codes(const Particles& p, const PeriodicCell& cell);
 // Permutation that sorts particles by Morton code (stable: ties keep their order).
 std::vector<Index> morton_order(const Particles& p, const PeriodicCell& cell);
 // Reorders every allocated per-particle array by `order` (new k = old order[k]).
 void apply_order(Particles& p, const std::vector<Index>& order);
-// The same, keeping clump membership (member ids renumbered, ascending per clump).
+// The same, keeping clump membership (member ids renumbered, ascending per clump) and
+// the members' body offsets.
 struct World;
 void apply_order(World& w, const std::vector<Index>& order);
 

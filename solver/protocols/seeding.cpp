@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "core/parallel.hpp"
+#include "core/spatial_order.hpp"
 #include "protocols/hydrate_ring.hpp"
 #include "protocols/ring_arcs.hpp"
 
@@ -96,6 +97,43 @@ double quantile(std::vector<double> v, double q) {
   const std::size_t lo = static_cast<std::size_t>(std::floor(pos));
   const std::size_t hi = std::min(v.size() - 1, lo + 1);
   return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+// Interleaves the hydrates [first, n) with the particles before them by Morton code,
+// keeping those particles' relative order: every stored pair keeps i < j and its slot, so
+// contact history stays as it was. A hydrate then sits in memory among the grains around
+// it, and a thread's range of particles holds its share of the pairs (appended hydrates
+// put most of the pairs in the first half's slots).
+void merge_in_space_order(World& w, StateData& meta, std::size_t first) {
+  const std::size_t n = w.particles.size();
+  const std::vector<std::uint64_t> code = morton_codes(w.particles, w.cell);
+  std::vector<Index> hydrates(n - first);
+  for (std::size_t k = first; k < n; ++k) hydrates[k - first] = static_cast<Index>(k);
+  std::stable_sort(hydrates.begin(), hydrates.end(), [&](Index a, Index b) { return code[a] < code[b]; });
+  std::vector<Index> order;
+  order.reserve(n);
+  std::size_t h = 0;
+  for (std::size_t k = 0; k < first; ++k) {
+    while (h < hydrates.size() && code[hydrates[h]] < code[k]) order.push_back(hydrates[h++]);
+    order.push_back(static_cast<Index>(k));
+  }
+  order.insert(order.end(), hydrates.begin() + static_cast<std::ptrdiff_t>(h), hydrates.end());
+  std::vector<Index> new_id(n);
+  for (std::size_t k = 0; k < n; ++k) new_id[order[k]] = static_cast<Index>(k);
+  apply_order(w, order);
+  Pairs& c = w.pairs;
+  for (std::size_t q = 0; q < c.size(); ++q) {
+    c.i[q] = new_id[c.i[q]];
+    c.j[q] = new_id[c.j[q]];
+  }
+  NeighborList::finish_pairs(n, c, w.particles.has_rotation());
+  for (auto& r : meta.hydrates) {
+    r.particle = new_id[r.particle];
+    r.parent_i = new_id[r.parent_i];
+    r.parent_j = new_id[r.parent_j];
+  }
+  w.neighbors.built = false;
+  w.neighbors.s_ref.clear();
 }
 
 }  // namespace
@@ -256,6 +294,7 @@ SeedingStats seed_hydrates(World& w, StateData& meta, int sand_group, int hydrat
   if (st.hydrates > 0) w.neighbors.built = false;  // the next scene rebuilds, keeping sand history
 
   if (s.remove_pore_filling) st.removed_pore_filling = remove_pore_filling(w, meta, s.delta);
+  merge_in_space_order(w, meta, first);
   st.hydrates = 0;
   std::vector<double> ta;
   for (const auto& h : meta.hydrates) ta.push_back(h.tan_alpha);

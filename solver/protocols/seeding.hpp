@@ -8,7 +8,9 @@
 // rho <= R_hyd holds one hydrate. Nothing overlaps any sand grain or hydrate placed
 // before (periodic images included). Pairs are processed in ascending (i, j) order of
 // sand indices; within a ring, m = 0, +1, -1, +2, -2, ... Sand positions and contact
-// history are not touched; hydrates touch their parents with zero overlap.
+// history are not touched; hydrates touch their parents with zero overlap. The placed
+// hydrates are then merged into the particle order by Morton code (the sand keeps its
+// relative order), so ids follow space as in every sample hydem makes.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -48,7 +50,8 @@ struct SeedingStats {
   std::vector<double> tan_alpha_quantiles;  // at 0, 0.1, 0.25, 0.5, 0.75, 0.9, 1
 };
 
-// Appends hydrates (group `hydrate_group`) to w and their records to meta.hydrates.
+// Adds hydrates (group `hydrate_group`) to w, merged into its order by Morton code, and
+// their records, in placement order, to meta.hydrates.
 SeedingStats seed_hydrates(World& w, StateData& meta, int sand_group, int hydrate_group, const SeedingSettings& s);
 
 // Deletes the hydrates with tan(alpha) > delta, keeping ids of everything else in order

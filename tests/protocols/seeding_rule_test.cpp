@@ -56,6 +56,14 @@ World yade_packing() {
   return w;
 }
 
+// The sand grains' ids after seeding, in their order before it.
+std::vector<Index> sand_ids(const World& w) {
+  std::vector<Index> ids;
+  for (Index k = 0; k < w.particles.size(); ++k)
+    if (w.particles.group[k] == 0) ids.push_back(k);
+  return ids;
+}
+
 // Minimum image in a rectangular cell.
 Vec3 min_image(const World& w, Vec3 d) {
   for (int a = 0; a < 3; ++a) d[a] -= w.cell.H(a, a) * std::round(d[a] / w.cell.H(a, a));
@@ -75,8 +83,10 @@ TEST(SeedingRule, APairJustInsideGammaGetsOnePinTouchingBothGrains) {
     ASSERT_EQ(s.st.hydrates, 1u) << eps;
     EXPECT_EQ(s.st.single_rings, 1u);
     EXPECT_EQ(s.st.on_single_rings, 1u);
-    EXPECT_NEAR(gap(s.w, 2, 0), 0.0, 1e-12 * R);
-    EXPECT_NEAR(gap(s.w, 2, 1), 0.0, 1e-12 * R);
+    const HydrateRecord& h = s.meta.hydrates[0];
+    EXPECT_EQ(s.w.particles.group[h.particle], 1);
+    EXPECT_NEAR(gap(s.w, h.particle, h.parent_i), 0.0, 1e-12 * R);
+    EXPECT_NEAR(gap(s.w, h.particle, h.parent_j), 0.0, 1e-12 * R);
     EXPECT_LT(s.meta.hydrates[0].tan_alpha, 0.1);
   }
 }
@@ -90,17 +100,18 @@ TEST(SeedingRule, AThirdGrainOverOurNearestPointGetsAHydrateTouchingIt) {
   const Vec3 c3 = base + Vec3(R, ring.radius + Rh + R - 0.5 * Rh, 0);
   Seeded s = seed_world(spheres({base, base + Vec3(2 * R, 0, 0), c3}, {R, R, R}), 0.2);
   ASSERT_GT(s.st.hydrates, 0u);
+  const std::vector<Index> sand = sand_ids(s.w);
   const HydrateRecord& first = s.meta.hydrates.front();
-  ASSERT_EQ(first.parent_i, 0u);
-  ASSERT_EQ(first.parent_j, 1u);
-  EXPECT_NEAR(gap(s.w, first.particle, 0), 0.0, 1e-12 * R);
-  EXPECT_NEAR(gap(s.w, first.particle, 1), 0.0, 1e-12 * R);
-  EXPECT_NEAR(gap(s.w, first.particle, 2), 0.0, 1e-12 * R) << "the first hydrate touches the third grain";
+  ASSERT_EQ(first.parent_i, sand[0]);
+  ASSERT_EQ(first.parent_j, sand[1]);
+  EXPECT_NEAR(gap(s.w, first.particle, sand[0]), 0.0, 1e-12 * R);
+  EXPECT_NEAR(gap(s.w, first.particle, sand[1]), 0.0, 1e-12 * R);
+  EXPECT_NEAR(gap(s.w, first.particle, sand[2]), 0.0, 1e-12 * R) << "the first hydrate touches the third grain";
   EXPECT_GE(s.st.touching_third, 1u);
   // Nothing overlaps, and the chain fills the rest of the ring.
-  for (Index h = 3; h < s.w.particles.size(); ++h)
+  for (Index h = 0; h < s.w.particles.size(); ++h)
     for (Index o = 0; o < s.w.particles.size(); ++o)
-      if (o != h) {
+      if (o != h && s.w.particles.group[h] == 1) {
         EXPECT_GT(gap(s.w, h, o), -1e-9 * Rh) << h << " " << o;
       }
   EXPECT_GE(s.st.hydrates, static_cast<std::size_t>(ring.slots) - 2);
@@ -163,7 +174,8 @@ TEST(SeedingRule, OnTheYadePackingAtK02HydratesTouchThirdGrainsAndNoFreePinIsLef
   const double Rh = 0.2 * R;
   const Seeded s = seed_world(yade_packing(), 0.2);
   const Particles& p = s.w.particles;
-  const std::size_t n_sand = 1300;
+  const std::vector<Index> sand = sand_ids(s.w);
+  ASSERT_EQ(sand.size(), 1300u);
   EXPECT_GT(static_cast<double>(s.st.touching_third), 0.05 * static_cast<double>(s.st.hydrates));
   // Brute force: each hydrate touches both parents and overlaps nothing.
   std::size_t third = 0;
@@ -175,7 +187,7 @@ TEST(SeedingRule, OnTheYadePackingAtK02HydratesTouchThirdGrainsAndNoFreePinIsLef
       if (o == h.particle) continue;
       const double g = gap(s.w, h.particle, o);
       ASSERT_GT(g, -1e-9 * Rh) << h.particle << " overlaps " << o;
-      if (o < n_sand && o != h.parent_i && o != h.parent_j && g < 1e-9 * (p.radius[o] + Rh)) touches = true;
+      if (p.group[o] == 0 && o != h.parent_i && o != h.parent_j && g < 1e-9 * (p.radius[o] + Rh)) touches = true;
     }
     third += touches;
   }
@@ -184,8 +196,9 @@ TEST(SeedingRule, OnTheYadePackingAtK02HydratesTouchThirdGrainsAndNoFreePinIsLef
   std::map<std::pair<Index, Index>, int> seeded;
   for (const auto& h : s.meta.hydrates) ++seeded[{h.parent_i, h.parent_j}];
   std::size_t empty = 0;
-  for (Index a = 0; a < n_sand; ++a)
-    for (Index b = a + 1; b < n_sand; ++b) {
+  for (std::size_t ka = 0; ka < sand.size(); ++ka)
+    for (std::size_t kb = ka + 1; kb < sand.size(); ++kb) {
+      const Index a = sand[ka], b = sand[kb];
       const Vec3 d = min_image(s.w, p.x[b] - p.x[a]);
       const hydrate_ring::Ring ring = hydrate_ring::ring(p.x[a], p.radius[a], p.x[a] + d, p.radius[b], Rh);
       if (!ring.exists || !ring.single || seeded.count({a, b})) continue;
@@ -202,6 +215,19 @@ TEST(SeedingRule, OnTheYadePackingAtK02HydratesTouchThirdGrainsAndNoFreePinIsLef
       }
     }
   EXPECT_EQ(empty + s.st.on_single_rings, s.st.single_rings);
+}
+
+// The seeded sample is in Morton order, as every sample hydem makes: the hydrates are
+// merged in among the (Morton-ordered) grains, not appended after them.
+TEST(SeedingRule, TheSeededSampleIsInMortonOrder) {
+  const Seeded s = seed_world(yade_packing(), 0.2);
+  const std::vector<std::uint64_t> code = morton_codes(s.w.particles, s.w.cell);
+  EXPECT_TRUE(std::is_sorted(code.begin(), code.end()));
+  std::size_t hydrates_in_first_half = 0;
+  for (Index k = 0; k < s.w.particles.size() / 2; ++k) hydrates_in_first_half += s.w.particles.group[k] == 1;
+  EXPECT_GT(hydrates_in_first_half, s.st.hydrates / 3);
+  for (std::size_t k = 0; k < s.meta.hydrates.size(); ++k)
+    EXPECT_EQ(s.w.particles.group[s.meta.hydrates[k].particle], 1) << k;
 }
 
 }  // namespace

@@ -39,6 +39,15 @@ Seeded seed(double k, int threads = 2, bool remove = false, double delta = 0.75)
   return s;
 }
 
+// The ids the sand grains have after seeding, in their order before it (hydrates are
+// merged in among them by Morton code).
+std::vector<Index> sand_ids(const World& w) {
+  std::vector<Index> ids;
+  for (Index k = 0; k < w.particles.size(); ++k)
+    if (w.particles.group[k] == 0) ids.push_back(k);
+  return ids;
+}
+
 Vec3 min_image(const World& w, const Vec3& d) {
   Vec3 s = w.cell.inverse() * d;
   for (int a = 0; a < 3; ++a) s[a] -= std::round(s[a]);
@@ -86,10 +95,22 @@ TEST(Seeding, IdenticalAcrossRunsAndThreadCountsAndSandUntouched) {
   EXPECT_EQ(std::memcmp(a.w.particles.x.data(), b.w.particles.x.data(), sizeof(Vec3) * a.w.particles.size()), 0);
   World before;
   load_state(sample, before);
-  for (std::size_t k = 0; k < before.particles.size(); ++k) EXPECT_EQ(a.w.particles.x[k], before.particles.x[k]);
-  EXPECT_EQ(a.w.pairs.i, before.pairs.i);
+  const std::vector<Index> sand = sand_ids(a.w);
+  ASSERT_EQ(sand.size(), before.particles.size());
+  for (std::size_t k = 0; k < before.particles.size(); ++k) EXPECT_EQ(a.w.particles.x[sand[k]], before.particles.x[k]);
+  // The same pairs in the same slots, renamed, with their history.
+  ASSERT_EQ(a.w.pairs.size(), before.pairs.size());
+  for (std::size_t q = 0; q < before.pairs.size(); ++q) {
+    EXPECT_EQ(a.w.pairs.i[q], sand[before.pairs.i[q]]) << q;
+    EXPECT_EQ(a.w.pairs.j[q], sand[before.pairs.j[q]]) << q;
+  }
+  EXPECT_EQ(first_slot_out_of_order(a.w.pairs, a.w.particles.size()), a.w.pairs.size());
   EXPECT_EQ(a.w.pairs.ft, before.pairs.ft);
   EXPECT_EQ(a.w.pairs.fn, before.pairs.fn);
+  // Hydrates are not appended: they sit among the grains.
+  std::size_t hydrates_before_last_grain = 0;
+  for (Index k = 0; k < sand.back(); ++k) hydrates_before_last_grain += a.w.particles.group[k] == 1;
+  EXPECT_GT(hydrates_before_last_grain, a.st.hydrates / 2);
 }
 
 TEST(Seeding, SandContactForcesAreUnchangedBySeeding) {
@@ -112,20 +133,20 @@ TEST(Seeding, SandContactForcesAreUnchangedBySeeding) {
   for (const auto& f : clean.pairs.force) scale = std::max(scale, f.norm());
   ASSERT_GT(scale, 0);
   // Every sand-sand contact force is the same; hydrates add (essentially) nothing.
+  const std::vector<Index> sand = sand_ids(s.w);
   std::size_t q2 = 0, compared = 0;
   for (std::size_t q = 0; q < clean.pairs.size(); ++q) {
     if (clean.pairs.fn[q] <= 0) continue;
-    while (q2 < s.w.pairs.size() && (s.w.pairs.i[q2] < clean.pairs.i[q] ||
-                                     (s.w.pairs.i[q2] == clean.pairs.i[q] && s.w.pairs.j[q2] < clean.pairs.j[q])))
-      ++q2;
+    const Index i = sand[clean.pairs.i[q]], j = sand[clean.pairs.j[q]];
+    while (q2 < s.w.pairs.size() && (s.w.pairs.i[q2] < i || (s.w.pairs.i[q2] == i && s.w.pairs.j[q2] < j))) ++q2;
     ASSERT_LT(q2, s.w.pairs.size());
-    ASSERT_EQ(s.w.pairs.j[q2], clean.pairs.j[q]);
+    ASSERT_EQ(s.w.pairs.j[q2], j);
     EXPECT_LT((s.w.pairs.force[q2] - clean.pairs.force[q]).norm(), 1e-12 * scale) << q;
     ++compared;
   }
   EXPECT_GT(compared, 100u);
   for (std::size_t k = 0; k < clean.particles.size(); ++k)
-    EXPECT_LT((s.w.particles.f[k] - clean.particles.f[k]).norm(), 1e-9 * scale) << k;
+    EXPECT_LT((s.w.particles.f[sand[k]] - clean.particles.f[k]).norm(), 1e-9 * scale) << k;
 }
 
 TEST(Seeding, PoreFillingRemovalKeepsOnlyParticipatingHydrates) {
@@ -146,9 +167,13 @@ TEST(Seeding, NoHydratesAroundTheBondOfAClump) {
   World w;
   StateData meta = load_state(sample, w);
   meta.group_names.push_back("hydrate");
-  // Bond the two grains of the most-seeded pair into a clump, then seed again.
+  // Bond the two grains of the most-seeded pair into a clump, then seed again (pairs
+  // named by the grains' ids before seeding).
+  std::vector<Index> before_seeding(s.w.particles.size());
+  const std::vector<Index> sand = sand_ids(s.w);
+  for (std::size_t k = 0; k < sand.size(); ++k) before_seeding[sand[k]] = static_cast<Index>(k);
   std::map<std::pair<Index, Index>, int> per_pair;
-  for (const auto& h : s.meta.hydrates) ++per_pair[{h.parent_i, h.parent_j}];
+  for (const auto& h : s.meta.hydrates) ++per_pair[{before_seeding[h.parent_i], before_seeding[h.parent_j]}];
   const auto best = std::max_element(per_pair.begin(), per_pair.end(),
                                      [](const auto& a, const auto& b) { return a.second < b.second; });
   ASSERT_GT(best->second, 0);
@@ -157,9 +182,16 @@ TEST(Seeding, NoHydratesAroundTheBondOfAClump) {
   SeedingSettings set;
   set.k = 0.2;
   const SeedingStats bonded = seed_hydrates(w, meta, 0, 1, set);
-  for (const auto& h : meta.hydrates)
-    EXPECT_FALSE(h.parent_i == best->first.first && h.parent_j == best->first.second);
+  const std::vector<Index> bonded_sand = sand_ids(w);
+  const Index a = bonded_sand[best->first.first], b = bonded_sand[best->first.second];
+  for (const auto& h : meta.hydrates) EXPECT_FALSE(h.parent_i == a && h.parent_j == b);
   EXPECT_EQ(w.clump_of.size(), w.particles.size());
+  // The clump keeps its two grains under their new ids.
+  ASSERT_EQ(w.clumps.size(), 1u);
+  EXPECT_EQ(w.clumps.member[0], a);
+  EXPECT_EQ(w.clumps.member[1], b);
+  EXPECT_EQ(w.clump_of[a], 0);
+  EXPECT_EQ(w.clump_of[b], 0);
   // The bond's ring is gone (its space may go to neighbouring rings' chains).
   EXPECT_EQ(bonded.qualifying_pairs + 1, s.st.qualifying_pairs);
 }

@@ -2,6 +2,7 @@
 stress-dilatancy, Fig. 12) recover known values from synthetic triaxial series, and the
 paper-vs-ours rows say "yes" for a cohesionless input and "no" for a cohesive one."""
 import math
+import subprocess
 import sys
 from pathlib import Path
 
@@ -100,3 +101,28 @@ def test_trend_verdict_separates_noise_from_a_reversal():
     assert v([0.95, 0.65, 0.75], False, "max_dilatancy", noise).startswith("no (")
     # no floor configured: strict
     assert v([1.10, 1.09], True, "peak_q", {}) == "no (largest step against it 0.9 %)"
+
+
+def test_compare_summaries_reports_each_runs_difference_by_kind(tmp_path):
+    """tools/compare_summaries.py: the largest difference is the run that moved, clean and
+    hydrate runs apart, and runs in only one summary are left out."""
+    cols = ["peak_q", "stiffness_E01", "phi_peak_deg", "strain_at_peak", "max_dilatancy", "eps_v_end"]
+    old = pd.DataFrame({"sample": ["a", "a", "a", "b"], "variant": ["clean", "k0.2_d0.75", "k0.2_d0.3", "clean"],
+                        **{c: [1.0, 2.0, 4.0, 8.0] for c in cols}})
+    new = old.copy()
+    new.loc[1, "peak_q"] = 2.2      # +10 % on a hydrate run
+    new.loc[0, "eps_v_end"] = 1.5   # +0.5 absolute on a clean run
+    new = new.drop(index=3)         # only in the old summary
+    (tmp_path / "old.csv").write_text(old.to_csv(index=False))
+    (tmp_path / "new.csv").write_text(new.to_csv(index=False))
+    sys.path.insert(0, str(ROOT / "tools"))
+    import compare_summaries
+    t = compare_summaries.table(compare_summaries.differences(old, new)).set_index(["runs", "quantity"])
+    assert t.loc[("hydrate", "peak_q (relative)"), "largest"] == pytest.approx(0.1)
+    assert t.loc[("hydrate", "peak_q (relative)"), "where"] == "a/k0.2_d0.75"
+    assert t.loc[("hydrate", "peak_q (relative)"), "median"] == pytest.approx(0.05)
+    assert t.loc[("clean", "eps_v_end"), "largest"] == pytest.approx(0.5)
+    assert t.loc[("clean", "peak_q (relative)"), "n"] == 1
+    r = subprocess.run(["/usr/bin/python3", str(ROOT / "tools/compare_summaries.py"), str(tmp_path / "old.csv"),
+                        str(tmp_path / "missing.csv")], capture_output=True, text=True)
+    assert r.returncode != 0 and "missing.csv" in r.stderr

@@ -69,9 +69,19 @@ void apply_order(Particles& p, const std::vector<Index>& order) {
 
 void apply_order(World& w, const std::vector<Index>& order) {
   apply_order(w.particles, order);
-  if (w.clump_of.empty()) return;
   std::vector<Index> new_id(order.size());
   for (std::size_t k = 0; k < order.size(); ++k) new_id[order[k]] = static_cast<Index>(k);
+  Pairs& pairs = w.pairs;
+  if (pairs.size() > 0 || !pairs.offset.empty()) {
+    for (std::size_t q = 0; q < pairs.size(); ++q) {
+      pairs.i[q] = new_id[pairs.i[q]];
+      pairs.j[q] = new_id[pairs.j[q]];
+    }
+    NeighborList::finish_pairs(order.size(), pairs, w.particles.has_rotation());  // checks the order
+  }
+  w.neighbors.built = false;
+  w.neighbors.s_ref.clear();
+  if (w.clump_of.empty()) return;
   permute(w.clump_of, order);
   if (w.body_offset.size() == order.size()) permute(w.body_offset, order);
   Clumps& c = w.clumps;

@@ -17,8 +17,11 @@ std::vector<std::uint64_t> morton_codes(const Particles& p, const PeriodicCell& 
 std::vector<Index> morton_order(const Particles& p, const PeriodicCell& cell);
 // Reorders every allocated per-particle array by `order` (new k = old order[k]).
 void apply_order(Particles& p, const std::vector<Index>& order);
-// The same, keeping clump membership (member ids renumbered, ascending per clump) and
-// the members' body offsets.
+// The same for a world: clump membership (member ids renumbered, ascending per clump),
+// the members' body offsets and the pair store's ids (each slot and its history kept). The
+// order must keep every stored pair's i < j and the slots' (i, j) order, as one does that
+// keeps the relative order of all paired particles (seeding's merge); an internal error
+// otherwise. The neighbor list is rebuilt on the next step.
 struct World;
 void apply_order(World& w, const std::vector<Index>& order);
 

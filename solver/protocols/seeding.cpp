@@ -118,22 +118,14 @@ void merge_in_space_order(World& w, StateData& meta, std::size_t first) {
     order.push_back(static_cast<Index>(k));
   }
   order.insert(order.end(), hydrates.begin() + static_cast<std::ptrdiff_t>(h), hydrates.end());
+  apply_order(w, order);  // renames the stored pairs too
   std::vector<Index> new_id(n);
   for (std::size_t k = 0; k < n; ++k) new_id[order[k]] = static_cast<Index>(k);
-  apply_order(w, order);
-  Pairs& c = w.pairs;
-  for (std::size_t q = 0; q < c.size(); ++q) {
-    c.i[q] = new_id[c.i[q]];
-    c.j[q] = new_id[c.j[q]];
-  }
-  NeighborList::finish_pairs(n, c, w.particles.has_rotation());
   for (auto& r : meta.hydrates) {
     r.particle = new_id[r.particle];
     r.parent_i = new_id[r.parent_i];
     r.parent_j = new_id[r.parent_j];
   }
-  w.neighbors.built = false;
-  w.neighbors.s_ref.clear();
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 #include <set>
 #include <tuple>
 
+#include "core/error.hpp"
+#include "core/spatial_order.hpp"
 #include "protocols/random_insertion.hpp"
 #include "support/test_world.hpp"
 
@@ -69,6 +71,28 @@ TEST(NeighborList, RebuildCriterionIncludesCellDeformation) {
   w.particles.x = x0;
   w.particles.x[1].x() += 0.5 * nl.skin;
   EXPECT_TRUE(nl.needs_rebuild(w.particles, w.cell));
+}
+
+// Reordering a world renames its stored pairs (slot and history kept) when the order keeps
+// each pair's i < j, and refuses one that would turn a pair round.
+TEST(PairStore, ReorderingAWorldRenamesItsPairsAndRefusesToTurnOne) {
+  World w;
+  w.cell.H = Mat3::Identity() * 1e-2;
+  for (int k = 0; k < 4; ++k) w.particles.add(Vec3(1e-3 * (1 + 2 * k), 5e-3, 5e-3), 1e-4, 0, 0);
+  w.pairs.i = {0};
+  w.pairs.j = {1};
+  w.pairs.shift = {Vec3i::Zero()};
+  NeighborList::finish_pairs(4, w.pairs, false);
+  w.pairs.ft[0] = Vec3(1, 2, 3);
+  w.neighbors.built = true;
+  apply_order(w, {2, 0, 3, 1});  // 0 -> 1, 1 -> 3: still i < j
+  ASSERT_EQ(w.pairs.size(), 1u);
+  EXPECT_EQ(w.pairs.i[0], 1u);
+  EXPECT_EQ(w.pairs.j[0], 3u);
+  EXPECT_EQ(w.pairs.ft[0], Vec3(1, 2, 3));
+  EXPECT_EQ(w.pairs.offset[2], w.pairs.offset[1] + 1) << "the incidence list names the new ids";
+  EXPECT_FALSE(w.neighbors.built);
+  EXPECT_THROW(apply_order(w, {0, 3, 2, 1}), Error);  // 1 -> 3, 3 -> 1: the pair would turn
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include "io/xyzr_text.hpp"
 #include "protocols/hydrate_ring.hpp"
 #include "protocols/seeding.hpp"
+#include "support/test_world.hpp"
 
 namespace hydem {
 namespace {
@@ -56,14 +57,6 @@ World yade_packing() {
   return w;
 }
 
-// The sand grains' ids after seeding, in their order before it.
-std::vector<Index> sand_ids(const World& w) {
-  std::vector<Index> ids;
-  for (Index k = 0; k < w.particles.size(); ++k)
-    if (w.particles.group[k] == 0) ids.push_back(k);
-  return ids;
-}
-
 // Minimum image in a rectangular cell.
 Vec3 min_image(const World& w, Vec3 d) {
   for (int a = 0; a < 3; ++a) d[a] -= w.cell.H(a, a) * std::round(d[a] / w.cell.H(a, a));
@@ -100,7 +93,7 @@ TEST(SeedingRule, AThirdGrainOverOurNearestPointGetsAHydrateTouchingIt) {
   const Vec3 c3 = base + Vec3(R, ring.radius + Rh + R - 0.5 * Rh, 0);
   Seeded s = seed_world(spheres({base, base + Vec3(2 * R, 0, 0), c3}, {R, R, R}), 0.2);
   ASSERT_GT(s.st.hydrates, 0u);
-  const std::vector<Index> sand = sand_ids(s.w);
+  const std::vector<Index> sand = test::ids_of_group(s.w, 0);
   const HydrateRecord& first = s.meta.hydrates.front();
   ASSERT_EQ(first.parent_i, sand[0]);
   ASSERT_EQ(first.parent_j, sand[1]);
@@ -174,7 +167,7 @@ TEST(SeedingRule, OnTheYadePackingAtK02HydratesTouchThirdGrainsAndNoFreePinIsLef
   const double Rh = 0.2 * R;
   const Seeded s = seed_world(yade_packing(), 0.2);
   const Particles& p = s.w.particles;
-  const std::vector<Index> sand = sand_ids(s.w);
+  const std::vector<Index> sand = test::ids_of_group(s.w, 0);
   ASSERT_EQ(sand.size(), 1300u);
   EXPECT_GT(static_cast<double>(s.st.touching_third), 0.05 * static_cast<double>(s.st.hydrates));
   // Brute force: each hydrate touches both parents and overlaps nothing.

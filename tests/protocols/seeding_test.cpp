@@ -11,6 +11,7 @@
 #include "io/state_file.hpp"
 #include "protocols/hydrate_ring.hpp"
 #include "protocols/seeding.hpp"
+#include "support/test_world.hpp"
 #include "scene/effect_registry.hpp"
 #include "scene/scene.hpp"
 
@@ -37,15 +38,6 @@ Seeded seed(double k, int threads = 2, bool remove = false, double delta = 0.75)
   s.st = seed_hydrates(s.w, s.meta, 0, 1, set);
   parallel::set_threads(0);
   return s;
-}
-
-// The ids the sand grains have after seeding, in their order before it (hydrates are
-// merged in among them by Morton code).
-std::vector<Index> sand_ids(const World& w) {
-  std::vector<Index> ids;
-  for (Index k = 0; k < w.particles.size(); ++k)
-    if (w.particles.group[k] == 0) ids.push_back(k);
-  return ids;
 }
 
 Vec3 min_image(const World& w, const Vec3& d) {
@@ -95,7 +87,7 @@ TEST(Seeding, IdenticalAcrossRunsAndThreadCountsAndSandUntouched) {
   EXPECT_EQ(std::memcmp(a.w.particles.x.data(), b.w.particles.x.data(), sizeof(Vec3) * a.w.particles.size()), 0);
   World before;
   load_state(sample, before);
-  const std::vector<Index> sand = sand_ids(a.w);
+  const std::vector<Index> sand = test::ids_of_group(a.w, 0);
   ASSERT_EQ(sand.size(), before.particles.size());
   for (std::size_t k = 0; k < before.particles.size(); ++k) EXPECT_EQ(a.w.particles.x[sand[k]], before.particles.x[k]);
   // The same pairs in the same slots, renamed, with their history.
@@ -133,7 +125,7 @@ TEST(Seeding, SandContactForcesAreUnchangedBySeeding) {
   for (const auto& f : clean.pairs.force) scale = std::max(scale, f.norm());
   ASSERT_GT(scale, 0);
   // Every sand-sand contact force is the same; hydrates add (essentially) nothing.
-  const std::vector<Index> sand = sand_ids(s.w);
+  const std::vector<Index> sand = test::ids_of_group(s.w, 0);
   std::size_t q2 = 0, compared = 0;
   for (std::size_t q = 0; q < clean.pairs.size(); ++q) {
     if (clean.pairs.fn[q] <= 0) continue;
@@ -170,7 +162,7 @@ TEST(Seeding, NoHydratesAroundTheBondOfAClump) {
   // Bond the two grains of the most-seeded pair into a clump, then seed again (pairs
   // named by the grains' ids before seeding).
   std::vector<Index> before_seeding(s.w.particles.size());
-  const std::vector<Index> sand = sand_ids(s.w);
+  const std::vector<Index> sand = test::ids_of_group(s.w, 0);
   for (std::size_t k = 0; k < sand.size(); ++k) before_seeding[sand[k]] = static_cast<Index>(k);
   std::map<std::pair<Index, Index>, int> per_pair;
   for (const auto& h : s.meta.hydrates) ++per_pair[{before_seeding[h.parent_i], before_seeding[h.parent_j]}];
@@ -182,7 +174,7 @@ TEST(Seeding, NoHydratesAroundTheBondOfAClump) {
   SeedingSettings set;
   set.k = 0.2;
   const SeedingStats bonded = seed_hydrates(w, meta, 0, 1, set);
-  const std::vector<Index> bonded_sand = sand_ids(w);
+  const std::vector<Index> bonded_sand = test::ids_of_group(w, 0);
   const Index a = bonded_sand[best->first.first], b = bonded_sand[best->first.second];
   for (const auto& h : meta.hydrates) EXPECT_FALSE(h.parent_i == a && h.parent_j == b);
   EXPECT_EQ(w.clump_of.size(), w.particles.size());

@@ -27,6 +27,15 @@ inline const char* all_effects =
     "  neighbor_list: {skin: 0.5}\n  contact_forces: {}\n  coulomb_friction: {}\n  rotation: {}\n"
     "  translation: {}\n";
 
+// The ids of a group's particles, ascending: after seeding, the sand grains' ids in their
+// order before it (seeding merges the hydrates in among them).
+inline std::vector<Index> ids_of_group(const World& w, int group) {
+  std::vector<Index> ids;
+  for (Index k = 0; k < w.particles.size(); ++k)
+    if (w.particles.group[k] == group) ids.push_back(k);
+  return ids;
+}
+
 // A cubic cell of edge `edge` holding the given spheres (group 0 = sand).
 inline World cube_world(double edge, const std::vector<Vec3>& x, const std::vector<double>& r,
                         const std::vector<std::uint16_t>& groups = {}) {

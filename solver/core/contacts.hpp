@@ -47,9 +47,9 @@ struct Pairs {
   std::vector<std::uint8_t> sliding;  // 1 when |F_t| was capped at mu F_n
   Vec3Array torque_i, torque_j;       // allocated only when rotation is declared
 
-  // Incidence list (for the per-particle readers: the stiffness step, sample state,
-  // seeding, and the force gather's slots before a thread's own): for particle p, slots incident[offset[p] .. offset[p+1]); the top bit of an
-  // entry marks that p is the pair's j.
+  // Incidence list: for particle p, slots incident[offset[p] .. offset[p+1]); the top
+  // bit of an entry marks that p is the pair's j. Read per particle by the stiffness
+  // step, sample state, seeding and the force gather (for the slots before a thread's own).
   std::vector<Index> offset;
   std::vector<Index> incident;
   static constexpr Index j_side = Index(1) << 31;

@@ -1,9 +1,10 @@
 // The gather half of contact_forces: each particle sums the force (and torque) of its
 // pair slots in ascending slot order, so the sums are thread-count independent by
 // construction; the thread that owns a range of particles walks the slots of its
-// particles' pairs in that order (force_gather.cpp says how). It runs as its own stage, force_gather, after every force-phase pair
-// loop (the contact kernel's, rolling resistance's), so those add to the pairs' slots and
-// the particles' sums are formed once. Assembled whenever contact_forces is declared.
+// particles' pairs in that order (force_gather.cpp says how). It runs as its own stage,
+// force_gather, after every force-phase pair loop (the contact kernel's, rolling
+// resistance's), so those add to the pairs' slots and the particles' sums are formed
+// once. Assembled whenever contact_forces is declared.
 #pragma once
 #include <cstddef>
 

@@ -17,8 +17,9 @@ namespace {
 // True when every double of [d, d + m) is finite: x - x is +0 (all bits clear) for a
 // finite x and NaN for an infinite or NaN one, so the OR of those bit patterns is zero
 // exactly when all are finite. Without branches, so the compiler vectorises it, which a
-// loop of per-element isfinite tests defeats.
-bool all_finite(const double* d, std::size_t m) {
+// loop of per-element isfinite tests defeats; built for AVX2 and the baseline (the loader
+// picks one), since the sweep is bound by its arithmetic, not by memory.
+__attribute__((target_clones("avx2", "default"))) bool all_finite(const double* d, std::size_t m) {
   std::uint64_t bits = 0;
   for (std::size_t k = 0; k < m; ++k) {
     const double z = d[k] - d[k];

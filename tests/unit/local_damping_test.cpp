@@ -1,0 +1,88 @@
+// Local damping: every force and torque component loses c |F_k| against the sign of its
+// velocity (spin) component, and nothing where that component is zero. The vectorised
+// sweep and the per-particle loop (taken with the energy ledger or clumps) give the
+// closed form's bits.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <random>
+
+#include "effects/local_damping.hpp"
+#include "support/test_world.hpp"
+
+namespace hydem {
+namespace {
+
+// Forces, torques, velocities and spins of both signs, with exact zeros (+0 and -0) among
+// the velocity and spin components. 1001 particles: the sweep's chunks and vector tails.
+World moving_world() {
+  std::vector<Vec3> x;
+  std::vector<double> r;
+  for (int k = 0; k < 1001; ++k) {
+    x.emplace_back(1e-4 * (k % 10), 1e-4 * ((k / 10) % 10), 1e-4 * (k / 100));
+    r.push_back(4e-5);
+  }
+  World w = test::cube_world(1e-3, x, r);
+  w.particles.allocate_rotation();
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const auto some = [&](int k, int d) { return (k + d) % 7 == 0 ? 0.0 : (k + d) % 11 == 0 ? -0.0 : u(rng); };
+  Particles& p = w.particles;
+  for (int k = 0; k < 1001; ++k)
+    for (int d = 0; d < 3; ++d) {
+      p.f[k][d] = 3.0 * u(rng);
+      p.torque[k][d] = 1e-4 * u(rng);
+      p.v[k][d] = some(k, d);
+      p.omega[k][d] = 50.0 * some(k, d + 1);
+    }
+  return w;
+}
+
+double damped(double f, double v, double c) {
+  const double sign = v > 0 ? 1.0 : v < 0 ? -1.0 : 0.0;
+  return f - c * std::abs(f) * sign;
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+void expect_closed_form(const World& before, const World& after, double c) {
+  for (std::size_t k = 0; k < before.particles.size(); ++k)
+    for (int d = 0; d < 3; ++d) {
+      const Particles& p = before.particles;
+      ASSERT_TRUE(same_bits(after.particles.f[k][d], damped(p.f[k][d], p.v[k][d], c))) << "force of " << k;
+      ASSERT_TRUE(same_bits(after.particles.torque[k][d], damped(p.torque[k][d], p.omega[k][d], c)))
+          << "torque of " << k;
+    }
+}
+
+TEST(LocalDamping, EachComponentLosesCTimesItsMagnitudeAgainstItsVelocity) {
+  const World before = moving_world();
+  World w = before;
+  LocalDamping damping(0.7);
+  damping.run(w);
+  expect_closed_form(before, w, 0.7);
+  // Spot checks of the law itself: against the motion, and nothing without motion.
+  for (std::size_t k = 0; k < w.particles.size(); ++k)
+    for (int d = 0; d < 3; ++d) {
+      const double f0 = before.particles.f[k][d], v = before.particles.v[k][d];
+      if (v == 0) EXPECT_TRUE(same_bits(w.particles.f[k][d], f0));
+      else EXPECT_LT((w.particles.f[k][d] - f0) * v, 0.0);
+    }
+}
+
+TEST(LocalDamping, TheLedgerPathGivesTheSameBitsAndBooksTheChange) {
+  const World before = moving_world();
+  World w = before;
+  w.ledger.active = true;
+  LocalDamping damping(0.3);
+  damping.run(w);
+  expect_closed_form(before, w, 0.3);
+  for (std::size_t k = 0; k < w.particles.size(); ++k) {
+    EXPECT_EQ(w.ledger.damping_force[k], w.particles.f[k] - before.particles.f[k]);
+    EXPECT_EQ(w.ledger.damping_torque[k], w.particles.torque[k] - before.particles.torque[k]);
+  }
+}
+
+}  // namespace
+}  // namespace hydem

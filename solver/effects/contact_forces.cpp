@@ -98,6 +98,9 @@ void kernel_blocks(World& w, const std::vector<hertz_mindlin::PairConstants>& ta
         }
       }
     }
+    // The block's touching slots, for the force gather.
+    std::copy(touching_q.begin(), touching_q.begin() + n_touching, c.touching.begin() + q_begin);
+    c.n_touching[blk] = static_cast<Index>(n_touching);
     // Pass 2 evaluates the touching pairs in batches: gather each pair's inputs, run the
     // contact law across the batch (effects/contact_batch.hpp), scatter its results.
     for (std::size_t k0 = 0; k0 < n_touching; k0 += ContactBatch::capacity) {
@@ -205,6 +208,9 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
   KernelOverlap& ko = w.kernel_overlap;
   const bool track_overlap = ko.wanted_step == w.step;  // an overlap check is due
   if (track_overlap) ko.blocks.assign(n_blocks, KernelOverlap::Block{});
+  w.pairs.touching.resize(n_pairs);
+  w.pairs.n_touching.resize(n_blocks);
+  w.pairs.touching_step = w.step;
   // One run of whole blocks per thread, cut where the last steps' times say the runs take
   // equal time (pairs are sorted by i, so a thread's pairs are mostly its own particles').
   parallel::for_balanced_runs(n_blocks, balance, [&](std::size_t b0, std::size_t b1) {

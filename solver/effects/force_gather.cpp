@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/error.hpp"
 #include "core/parallel.hpp"
 #include "core/world.hpp"
 
@@ -13,10 +14,11 @@ namespace {
 // whatever the thread count. Slots are sorted by i, with i < j, so the pairs with i in
 // the thread's particles [b, e) are the slots [q_lo, q_hi), and its particles appear in
 // no slot after q_hi. The thread first adds, from each particle's incidence list, the
-// slots before q_lo (where the particle is j), then walks [q_lo, q_hi) in order and adds
-// the sides in its range: each particle gets its terms in ascending slot order. At one
-// thread that is one walk over all slots in order. Separated pairs (fn = 0: exactly zero
-// force and torque) cost one read.
+// slots before q_lo (where the particle is j), then walks the touching slots of
+// [q_lo, q_hi) in order, as the contact kernel listed them, and adds the sides in its
+// range: each particle gets its terms in ascending slot order. At one thread that is one
+// walk over all touching slots in order. Separated pairs have exactly zero force and
+// torque, so leaving them out changes no sum.
 template <bool Torques>
 void gather_range(Particles& p, const Pairs& c, std::size_t b, std::size_t e) {
   const Index lo = static_cast<Index>(b), hi = static_cast<Index>(e);
@@ -34,19 +36,33 @@ void gather_range(Particles& p, const Pairs& c, std::size_t b, std::size_t e) {
     p.f[k] = f;
     if constexpr (Torques) p.torque[k] = t;
   }
-  for (std::size_t q = q_lo; q < q_hi; ++q) {
-    if (c.fn[q] == 0) continue;
-    const Index i = c.i[q], j = c.j[q];
-    p.f[i] += c.force[q];
-    if constexpr (Torques) p.torque[i] += c.torque_i[q];
-    if (j < hi) {
-      p.f[j] -= c.force[q];
-      if constexpr (Torques) p.torque[j] += c.torque_j[q];
+  constexpr std::size_t block = parallel::reduction_block;
+  for (std::size_t blk = q_lo / block; blk * block < q_hi; ++blk) {
+    const Index* const touching = c.touching.data() + blk * block;
+    const Index n = c.n_touching[blk];
+    for (Index s = 0; s < n; ++s) {
+      const Index q = touching[s];
+      if (q < q_lo) continue;
+      if (q >= q_hi) break;
+      const Index i = c.i[q], j = c.j[q];
+      p.f[i] += c.force[q];
+      if constexpr (Torques) p.torque[i] += c.torque_i[q];
+      if (j < hi) {
+        p.f[j] -= c.force[q];
+        if constexpr (Torques) p.torque[j] += c.torque_j[q];
+      }
     }
   }
 }
 
 }  // namespace
+
+void check_touching_listed(const World& w) {
+  const Pairs& c = w.pairs;
+  if (c.touching_step != w.step || c.n_touching.size() * parallel::reduction_block < c.size())
+    throw Error(ExitCode::runtime, "force gather at step " + std::to_string(w.step) +
+                                       " without that step's contact kernel (internal error)");
+}
 
 void gather_pair_forces_of(World& w, std::size_t b, std::size_t e) {
   if (w.particles.has_rotation() && !w.pairs.torque_i.empty())
@@ -56,6 +72,7 @@ void gather_pair_forces_of(World& w, std::size_t b, std::size_t e) {
 }
 
 void gather_pair_forces(World& w) {
+  check_touching_listed(w);
   parallel::for_particles(w.particles.size(), [&](std::size_t b, std::size_t e) { gather_pair_forces_of(w, b, e); });
 }
 

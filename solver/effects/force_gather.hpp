@@ -15,13 +15,16 @@ namespace hydem {
 struct World;
 
 void gather_pair_forces(World& w);
-// Particles [b, e) only.
+// Particles [b, e) only, after check_touching_listed.
 void gather_pair_forces_of(World& w, std::size_t b, std::size_t e);
+// Throws unless the contact kernel listed the touching slots at this step.
+void check_touching_listed(const World& w);
 
 class ForceGather final : public ParticleStage {
  public:
   std::string name() const override { return "force_gather"; }
   Phase phase() const override { return Phase::gather; }
+  void prepare(World& w) override { check_touching_listed(w); }
   void run_particles(World& w, std::size_t b, std::size_t e) override { gather_pair_forces_of(w, b, e); }
 };
 

@@ -2,11 +2,14 @@
 // in ascending slot order, the torque on j being (r_j - u/2) n x F_t. Checked bit for bit
 // against that sum written out plainly (torque on j formed from the pair's stored normal
 // and tangential force), in a frictional, rotating gas after rebuilds and wrapping, at 1
-// and 2 threads.
+// and 2 threads; the contact kernel's list of touching slots, which the gather walks, is
+// exactly the slots with a force.
 #include <gtest/gtest.h>
 
+#include "core/error.hpp"
 #include "core/parallel.hpp"
 #include "effects/contact_forces.hpp"
+#include "effects/force_gather.hpp"
 #include "support/random_gas.hpp"
 
 namespace hydem {
@@ -47,9 +50,38 @@ TEST(Gather, EqualsTheAscendingSlotSumBitForBit) {
       for (std::size_t q = 0; q < c.size(); ++q) touching += c.fn[q] > 0;
       EXPECT_GT(touching, 80u);
       EXPECT_GT(loaded, 160u);
+      // The kernel's list of touching slots, which the gather walks: ascending, each
+      // block's own, and exactly the slots with a force.
+      std::vector<Index> listed;
+      for (std::size_t b = 0; b < c.n_touching.size(); ++b)
+        for (Index s = 0; s < c.n_touching[b]; ++s) {
+          const Index q = c.touching[b * parallel::reduction_block + s];
+          EXPECT_EQ(q / parallel::reduction_block, b);
+          listed.push_back(q);
+        }
+      std::vector<Index> loaded_slots;
+      for (std::size_t q = 0; q < c.size(); ++q)
+        if (c.fn[q] != 0) loaded_slots.push_back(Index(q));
+      EXPECT_EQ(listed, loaded_slots) << "round " << round << " threads " << threads;
     }
   }
   parallel::set_threads(0);
+}
+
+// The gather reads the touching slots the contact kernel listed; it refuses a list from
+// another step instead of summing stale forces.
+TEST(Gather, RefusesATouchingListFromAnotherStep) {
+  Simulation s = test::gas_sim(3000, 0.4, 9);
+  s.run_steps(5);
+  ContactForces::evaluate(s.world, contact_law_of(s.pipeline), ContactForces::pair_table(s.world));
+  EXPECT_NO_THROW(gather_pair_forces(s.world));
+  ++s.world.step;
+  try {
+    gather_pair_forces(s.world);
+    ADD_FAILURE() << "a stale touching list was summed";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("without that step's contact kernel"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

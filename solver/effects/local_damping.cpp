@@ -1,5 +1,6 @@
 #include "effects/local_damping.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/world.hpp"
@@ -20,9 +21,6 @@ __attribute__((target_clones("avx2", "default"))) void damp_components(double* f
   for (std::size_t m = 0; m < n; ++m) f[m] -= damping_of(f[m], v[m], c);
 }
 
-inline void damp(Vec3& f, const Vec3& v, double c) {
-  for (int k = 0; k < 3; ++k) f[k] -= damping_of(f[k], v[k], c);
-}
 }  // namespace
 
 void LocalDamping::prepare(World& w) {
@@ -38,27 +36,26 @@ void LocalDamping::run_particles(World& w, std::size_t b, std::size_t e) {
   Particles& p = w.particles;
   const bool rot = p.has_rotation();
   const double c = c_;
-  if (b >= e) return;
-  if (!w.has_clumps() && !w.ledger.active) {
-    // Every particle damped and nothing booked: the arrays as flat runs of components.
-    damp_components(p.f[b].data(), p.v[b].data(), 3 * (e - b), c);
-    if (rot) damp_components(p.torque[b].data(), p.omega[b].data(), 3 * (e - b), c);
-    return;
-  }
   // Clump members are damped as one rigid body by the clumps effect, after gathering.
   const std::int32_t* body = w.has_clumps() ? w.clump_of.data() : nullptr;
   Vec3* const df = w.ledger.active ? w.ledger.damping_force.data() : nullptr;
   Vec3* const dtq = w.ledger.active && rot ? w.ledger.damping_torque.data() : nullptr;
-  for (std::size_t k = b; k < e; ++k) {
-    if (body && body[k] >= 0) continue;
-    const Vec3 f0 = p.f[k];
-    damp(p.f[k], p.v[k], c);
-    if (df) df[k] = p.f[k] - f0;
-    if (rot) {
-      const Vec3 t0 = p.torque[k];
-      damp(p.torque[k], p.omega[k], c);
-      if (dtq) dtq[k] = p.torque[k] - t0;
+  // Runs of particles that are not clump members (without clumps: all of [b, e)), each
+  // swept as flat arrays of components; the ledger books new minus old.
+  for (std::size_t k = b; k < e;) {
+    if (body && body[k] >= 0) {
+      ++k;
+      continue;
     }
+    std::size_t r = body ? k + 1 : e;
+    while (r < e && body[r] < 0) ++r;
+    if (df) std::copy(p.f.begin() + k, p.f.begin() + r, df + k);
+    if (dtq) std::copy(p.torque.begin() + k, p.torque.begin() + r, dtq + k);
+    damp_components(p.f[k].data(), p.v[k].data(), 3 * (r - k), c);
+    if (rot) damp_components(p.torque[k].data(), p.omega[k].data(), 3 * (r - k), c);
+    for (std::size_t m = k; df && m < r; ++m) df[m] = p.f[m] - df[m];
+    for (std::size_t m = k; dtq && m < r; ++m) dtq[m] = p.torque[m] - dtq[m];
+    k = r;
   }
 }
 

@@ -1,7 +1,7 @@
 // Local damping: every force and torque component loses c |F_k| against the sign of its
 // velocity (spin) component, and nothing where that component is zero. The vectorised
-// sweep and the per-particle loop (taken with the energy ledger or clumps) give the
-// closed form's bits.
+// sweep gives the closed form's bits, over all particles and over the runs between clump
+// members, with and without the energy ledger.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -82,6 +82,30 @@ TEST(LocalDamping, TheLedgerPathGivesTheSameBitsAndBooksTheChange) {
     EXPECT_EQ(w.ledger.damping_force[k], w.particles.f[k] - before.particles.f[k]);
     EXPECT_EQ(w.ledger.damping_torque[k], w.particles.torque[k] - before.particles.torque[k]);
   }
+}
+
+// Clump members are left to the clumps effect (it damps each clump as one body); the runs
+// of other particles between them get the closed form.
+TEST(LocalDamping, ClumpMembersAreLeftAloneAndTheRestDamped) {
+  const World before = moving_world();
+  World w = before;
+  w.clump_of.assign(w.particles.size(), -1);
+  for (std::size_t k = 0; k < w.clump_of.size(); ++k)
+    if (k % 5 < 2 || (k > 400 && k < 460)) w.clump_of[k] = static_cast<std::int32_t>(k / 5);
+  LocalDamping damping(0.7);
+  damping.run(w);
+  std::size_t members = 0;
+  for (std::size_t k = 0; k < w.particles.size(); ++k)
+    for (int d = 0; d < 3; ++d) {
+      const Particles& p = before.particles;
+      const bool member = w.clump_of[k] >= 0;
+      members += member && d == 0;
+      const double f = member ? p.f[k][d] : damped(p.f[k][d], p.v[k][d], 0.7);
+      const double t = member ? p.torque[k][d] : damped(p.torque[k][d], p.omega[k][d], 0.7);
+      ASSERT_TRUE(same_bits(w.particles.f[k][d], f)) << "force of " << k;
+      ASSERT_TRUE(same_bits(w.particles.torque[k][d], t)) << "torque of " << k;
+    }
+  EXPECT_GT(members, 400u);
 }
 
 }  // namespace

@@ -9,3 +9,6 @@ endif()
 find_package(Threads REQUIRED)
 add_executable(core_handoff core_handoff.cpp)
 target_link_libraries(core_handoff PRIVATE Threads::Threads)
+# What writing lines the other core has read costs (the 2-thread boundary, docs/performance.md).
+add_executable(shared_line_writes shared_line_writes.cpp)
+target_link_libraries(shared_line_writes PRIVATE Threads::Threads)

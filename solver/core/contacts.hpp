@@ -7,6 +7,7 @@
 #pragma once
 #include <cstdint>
 
+#include "core/kernel_stamp.hpp"
 #include "core/pair_history.hpp"
 #include "core/types.hpp"
 
@@ -46,13 +47,13 @@ struct Pairs {
   Vec3Array branch;            // x_j + H n - x_i [m]; current only where fn > 0
   std::vector<std::uint8_t> sliding;  // 1 when |F_t| was capped at mu F_n
   Vec3Array torque_i, torque_j;       // allocated only when rotation is declared
-  // The slots whose spheres overlap, ascending, as the force kernel found them at step
-  // touching_step, by reduction block: block b's are touching[b * reduction_block ..
-  // + n_touching[b]). The force gather walks these instead of every slot (most listed
+  // The slots whose spheres overlap, ascending, as the force kernel found them at the
+  // step of touching_stamp, by reduction block: block b's are touching[b * reduction_block
+  // .. + n_touching[b]). The force gather walks these instead of every slot (most listed
   // pairs are apart in hydrate scenes).
   std::vector<Index> touching;
   std::vector<Index> n_touching;
-  std::uint64_t touching_step = ~std::uint64_t(0);
+  KernelStamp touching_stamp;
 
   // Incidence list: for particle p, slots incident[offset[p] .. offset[p+1]); the top
   // bit of an entry marks that p is the pair's j. Read per particle by the stiffness

@@ -109,7 +109,7 @@ DeepestOverlap deepest_overlap(const World& w) {
   };
   const KernelOverlap& ko = w.kernel_overlap;
   Best best;
-  if (ko.filled && ko.step == w.step && ko.pairs == c.size()) {
+  if (ko.stamp.is_for(w.step, c.size())) {
     for (const Best& b : ko.blocks) best = better(best, b);
   } else {
     best = parallel::reduce(

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "core/kernel_stamp.hpp"
 #include "core/types.hpp"
 
 namespace hydem {
@@ -52,9 +53,7 @@ struct KernelOverlap {
     std::size_t pair = guard_none;
   };
   std::uint64_t wanted_step = std::numeric_limits<std::uint64_t>::max();
-  bool filled = false;
-  std::uint64_t step = 0;
-  std::size_t pairs = 0;
+  KernelStamp stamp;  // set only on the steps the blocks were formed
   std::vector<Block> blocks;
 };
 

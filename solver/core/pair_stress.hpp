@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/kernel_stamp.hpp"
 #include "core/types.hpp"
 
 namespace hydem {
@@ -43,9 +44,7 @@ inline PairStressSum add_blocks(const PairStressSum& x, const PairStressSum& y) 
 // unless the scene has clumps: a clump member's carried branch uses its arm, which moves
 // in the integrate phase before the servo runs, so clumped scenes take the full pass.
 struct KernelStress {
-  bool filled = false;
-  std::uint64_t step = 0;
-  std::size_t pairs = 0;
+  KernelStamp stamp;
   std::vector<PairStressSum> blocks;
 };
 

@@ -210,26 +210,23 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
   if (track_overlap) ko.blocks.assign(n_blocks, KernelOverlap::Block{});
   w.pairs.touching.resize(n_pairs);
   w.pairs.n_touching.resize(n_blocks);
-  w.pairs.touching_step = w.step;
   // One run of whole blocks per thread, cut where the last steps' times say the runs take
   // equal time (pairs are sorted by i, so a thread's pairs are mostly its own particles').
   parallel::for_balanced_runs(n_blocks, balance, [&](std::size_t b0, std::size_t b1) {
     kernel_blocks<Friction, Rotation, Stress, SpringRotates>(w, table, ks, b0, b1, track_overlap);
   });
-  ko.filled = track_overlap;
-  ko.step = w.step;
-  ko.pairs = n_pairs;
-  if constexpr (Stress) {
-    ks->filled = true;
-    ks->step = w.step;
-    ks->pairs = n_pairs;
-  }
+  w.pairs.touching_stamp.set(w.step, n_pairs);
+  if (track_overlap)
+    ko.stamp.set(w.step, n_pairs);
+  else
+    ko.stamp.clear();
+  if constexpr (Stress) ks->stamp.set(w.step, n_pairs);
 }
 
 template <bool Friction, bool Rotation, bool SpringRotates>
 void pair_kernel_for(World& w, const std::vector<hertz_mindlin::PairConstants>& table,
                      parallel::RunBalance& balance, KernelStress* sums) {
-  if (sums) sums->filled = false;
+  if (sums) sums->stamp.clear();
   // Clump members' carried branches move before the servo reads the sums: full pass then.
   if (sums && !w.has_clumps())
     pair_kernel<Friction, Rotation, true, SpringRotates>(w, table, balance, sums);

@@ -59,7 +59,7 @@ void gather_range(Particles& p, const Pairs& c, std::size_t b, std::size_t e) {
 
 void check_touching_listed(const World& w) {
   const Pairs& c = w.pairs;
-  if (c.touching_step != w.step || c.n_touching.size() * parallel::reduction_block < c.size())
+  if (!c.touching_stamp.is_for(w.step, c.size()))
     throw Error(ExitCode::runtime, "force gather at step " + std::to_string(w.step) +
                                        " without that step's contact kernel (internal error)");
 }

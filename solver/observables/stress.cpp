@@ -42,7 +42,7 @@ StressState love_weber_stress(const World& w) {
 bool kernel_stress_current(const World& w, const KernelStress* sums) {
   // The kernel decides when it fills the sums (not for clumped scenes, whose members' arms
   // move after it runs: effects/contact_forces.cpp); here only whether they are this step's.
-  return sums && sums->filled && sums->step == w.step && sums->pairs == w.pairs.size();
+  return sums && sums->stamp.is_for(w.step, w.pairs.size());
 }
 
 StressState stress_of_this_step(const World& w, const KernelStress* sums) {

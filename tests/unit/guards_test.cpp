@@ -30,9 +30,9 @@ TEST(Guards, KernelsDeepestOverlapEqualsTheGuardsPass) {
       World& w = sim.world;
       w.kernel_overlap.wanted_step = w.step;
       contacts->run(w);
-      ASSERT_TRUE(w.kernel_overlap.filled);
+      ASSERT_TRUE(w.kernel_overlap.stamp.is_for(w.step, w.pairs.size()));
       const DeepestOverlap from_kernel = deepest_overlap(w);
-      w.kernel_overlap.filled = false;  // the guard's own pass
+      w.kernel_overlap.stamp.clear();  // the guard's own pass
       const DeepestOverlap from_pass = deepest_overlap(w);
       ASSERT_GT(from_pass.ratio, 0.0) << "no touching pair: the test would prove nothing";
       std::uint64_t a, b;

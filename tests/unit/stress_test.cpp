@@ -104,7 +104,7 @@ TEST(Stress, KernelGivesTheSameBitsForAnyCut) {
     ContactForces::evaluate_pairs(w, contact_law_of(s.pipeline), table, balance, &sums);
     gather_pair_forces(w);
     EXPECT_TRUE(kernel_stress_current(w, &sums));
-    EXPECT_TRUE(w.kernel_overlap.filled);
+    EXPECT_TRUE(w.kernel_overlap.stamp.is_for(w.step, w.pairs.size()));
   };
   evaluate(1, {});
   const Pairs one = w.pairs;

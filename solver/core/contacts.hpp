@@ -54,6 +54,17 @@ struct Pairs {
   std::vector<Index> touching;
   std::vector<Index> n_touching;
   KernelStamp touching_stamp;
+  // The touching slots whose j lies in a later thread's particles than i
+  // (parallel::particle_cuts of crossing_cuts), with fn != 0, by reduction block like
+  // touching, and copies of their force and torque on j: the later thread's gather reads
+  // these few lines in order instead of the slots the other core wrote. Valid for the step
+  // of crossing_stamp, which a later pair loop that changes the slots clears (rolling
+  // resistance); the gather then reads the slots.
+  std::vector<Index> crossing, crossing_j;
+  Vec3Array crossing_force, crossing_torque_j;
+  std::vector<Index> n_crossing;
+  std::vector<std::size_t> crossing_cuts;
+  KernelStamp crossing_stamp;
 
   // Incidence list: for particle p, slots incident[offset[p] .. offset[p+1]); the top
   // bit of an entry marks that p is the pair's j. Read per particle by the stiffness

@@ -75,27 +75,47 @@ int threads() {
   return g_threads > 0 ? g_threads : static_cast<int>(tbb::info::default_concurrency());
 }
 
+namespace {
+// How many contiguous pieces for_range cuts [0, n) into: one per thread, none much below a
+// grain, each thread getting the same part of every loop over the same n, step after step;
+// one (run serially) for a loop that fits a grain.
+std::size_t range_pieces(std::size_t n, std::size_t grain) {
+  if (grain == 0) grain = 1;
+  if (n <= grain || threads() == 1) return 1;
+  return std::min<std::size_t>(static_cast<std::size_t>(threads()), (n + grain - 1) / grain);
+}
+}  // namespace
+
 void for_range(std::size_t n, std::size_t grain, const RangeFn& fn) {
   if (n == 0) return;
-  if (grain == 0) grain = 1;
-  if (n <= grain || threads() == 1) {
+  const std::size_t pieces = range_pieces(n, grain);
+  if (pieces == 1) {
     fn(0, n);
     return;
   }
-  // One contiguous piece per thread, none much below a grain: each thread gets the same
-  // part of every loop over the same n, step after step.
-  const std::size_t pieces = std::min<std::size_t>(static_cast<std::size_t>(threads()), (n + grain - 1) / grain);
   run_cut(pieces, [&](std::size_t p) { return n * p / pieces; },
           [&](std::size_t, std::size_t b, std::size_t e) { fn(b, e); });
 }
 
-void for_particles(std::size_t n, const RangeFn& fn) {
-  // for_range over units of particle_unit particles: it runs serially exactly when n
-  // would fit one grain (units <= grain / unit), as a loop over particles would.
+// for_range over units of particle_unit particles: it runs serially exactly when n would
+// fit one grain (units <= grain / unit), as a loop over particles would.
+std::vector<std::size_t> particle_cuts(std::size_t n) {
   const std::size_t units = (n + particle_unit - 1) / particle_unit;
-  for_range(units, particle_grain / particle_unit, [&](std::size_t u0, std::size_t u1) {
-    fn(u0 * particle_unit, std::min(n, u1 * particle_unit));
-  });
+  const std::size_t pieces = units == 0 ? 1 : range_pieces(units, particle_grain / particle_unit);
+  std::vector<std::size_t> cuts(pieces + 1);
+  for (std::size_t p = 0; p <= pieces; ++p) cuts[p] = std::min(n, units * p / pieces * particle_unit);
+  return cuts;
+}
+
+void for_particles(std::size_t n, const RangeFn& fn) {
+  if (n == 0) return;
+  const std::vector<std::size_t> cuts = particle_cuts(n);
+  if (cuts.size() == 2) {
+    fn(0, n);
+    return;
+  }
+  run_cut(cuts.size() - 1, [&](std::size_t p) { return cuts[p]; },
+          [&](std::size_t, std::size_t b, std::size_t e) { fn(b, e); });
 }
 
 void for_balanced_runs(std::size_t n, RunBalance& balance, const RangeFn& work) {

@@ -36,6 +36,10 @@ void for_range(std::size_t n, std::size_t grain, const RangeFn& fn);
 // begin / particle_unit.
 void for_particles(std::size_t n, const RangeFn& fn);
 
+// The chunk starts of for_particles over n at the present thread count, and n: chunk t is
+// [cuts[t], cuts[t+1]) (one chunk, {0, n}, when it runs serially).
+std::vector<std::size_t> particle_cuts(std::size_t n);
+
 // Runs work over [0, n) as one contiguous run per thread, cut by `balance`, which then
 // learns from the runs' times (core/run_balance.hpp). Like every loop here, the result
 // must not depend on the cut.

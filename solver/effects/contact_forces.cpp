@@ -29,6 +29,28 @@ inline void prefetch([[maybe_unused]] const void* line) {
 #endif
 }
 
+// Appends the crossing pairs among a batch's n touching slots (their fn in fn) to the
+// block's list at q_begin, which holds n_crossing: those whose j lies at or past
+// cuts[chunk], the end of i's chunk of the particle loops (chunk follows i, which only
+// grows). Out of line, so that the kernel's loops compile as they do without it.
+template <bool Rotation>
+[[gnu::noinline]] std::size_t list_crossing(Pairs& c, const std::size_t* cuts, const Index* slots,
+                                            const double* fn, std::size_t n, std::size_t q_begin,
+                                            std::size_t n_crossing, std::size_t& chunk) {
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t q = slots[k];
+    const Index i = c.i[q], j = c.j[q];
+    while (i >= cuts[chunk]) ++chunk;
+    if (j < cuts[chunk] || fn[k] == 0) continue;
+    const std::size_t r = q_begin + n_crossing++;
+    c.crossing[r] = Index(q);
+    c.crossing_j[r] = j;
+    c.crossing_force[r] = c.force[q];
+    if constexpr (Rotation) c.crossing_torque_j[r] = c.torque_j[q];
+  }
+  return n_crossing;
+}
+
 // The reduction blocks [b0, b1) of pair_kernel, on the thread that runs them. Every
 // constant the loop reads is this thread's own copy, taken from the world, not read
 // through references into the calling thread's stack frame, whose lines that thread
@@ -52,6 +74,9 @@ void kernel_blocks(World& w, const std::vector<hertz_mindlin::PairConstants>& ta
   // core wrote; at 1 thread there is nothing for it to hide.
   const bool prefetch_motion = parallel::threads() > 1;
   const std::size_t q_last = std::min(n_pairs, b1 * block);
+  // The particle loops' chunk starts (a crossing pair's j lies past its i's chunk).
+  const std::size_t* const cuts = c.crossing_cuts.data();
+  const bool any_crossing = c.crossing_cuts.size() > 2;
   ContactBatch batch;  // this thread's, on its stack
   for (std::size_t blk = b0; blk < b1; ++blk) {
     // Summed in memory, not registers: a 12-double accumulator held in registers across
@@ -101,6 +126,9 @@ void kernel_blocks(World& w, const std::vector<hertz_mindlin::PairConstants>& ta
     // The block's touching slots, for the force gather.
     std::copy(touching_q.begin(), touching_q.begin() + n_touching, c.touching.begin() + q_begin);
     c.n_touching[blk] = static_cast<Index>(n_touching);
+    // The end of the chunk of the pairs' i so far, as an index into cuts (i only grows).
+    std::size_t chunk = 1;
+    std::size_t n_crossing = 0;
     // Pass 2 evaluates the touching pairs in batches: gather each pair's inputs, run the
     // contact law across the batch (effects/contact_batch.hpp), scatter its results.
     for (std::size_t k0 = 0; k0 < n_touching; k0 += ContactBatch::capacity) {
@@ -181,7 +209,11 @@ void kernel_blocks(World& w, const std::vector<hertz_mindlin::PairConstants>& ta
         if constexpr (Stress)
           if (!(batch.fn[b] <= 0)) add_pair_stress(*stress, force, d, d, batch.kn[b]);
       }
+      // The batch's crossing pairs, for a later thread's gather (none at one thread).
+      if (any_crossing)
+        n_crossing = list_crossing<Rotation>(c, cuts, touching_q.data() + k0, batch.fn, k1 - k0, q_begin, n_crossing, chunk);
     }
+    c.n_crossing[blk] = static_cast<Index>(n_crossing);
     if constexpr (Stress) ks->blocks[blk] = block_sum;
     // On a step with an overlap check: the guard's own loop over the block's slots, just
     // written and still in L1 (the branch stored is the d above). Kept out of the loop
@@ -208,14 +240,24 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
   KernelOverlap& ko = w.kernel_overlap;
   const bool track_overlap = ko.wanted_step == w.step;  // an overlap check is due
   if (track_overlap) ko.blocks.assign(n_blocks, KernelOverlap::Block{});
-  w.pairs.touching.resize(n_pairs);
-  w.pairs.n_touching.resize(n_blocks);
+  Pairs& c = w.pairs;
+  c.touching.resize(n_pairs);
+  c.n_touching.resize(n_blocks);
+  c.crossing_cuts = parallel::particle_cuts(w.particles.size());
+  if (c.crossing_cuts.size() > 2) {  // none cross at one thread
+    c.crossing.resize(n_pairs);
+    c.crossing_j.resize(n_pairs);
+    c.crossing_force.resize(n_pairs);
+    if (w.particles.has_rotation()) c.crossing_torque_j.resize(n_pairs);
+  }
+  c.n_crossing.resize(n_blocks);
   // One run of whole blocks per thread, cut where the last steps' times say the runs take
   // equal time (pairs are sorted by i, so a thread's pairs are mostly its own particles').
   parallel::for_balanced_runs(n_blocks, balance, [&](std::size_t b0, std::size_t b1) {
     kernel_blocks<Friction, Rotation, Stress, SpringRotates>(w, table, ks, b0, b1, track_overlap);
   });
-  w.pairs.touching_stamp.set(w.step, n_pairs);
+  c.touching_stamp.set(w.step, n_pairs);
+  c.crossing_stamp.set(w.step, n_pairs);
   if (track_overlap)
     ko.stamp.set(w.step, n_pairs);
   else

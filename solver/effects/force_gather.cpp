@@ -13,17 +13,39 @@ namespace {
 // Particle k's force is the sum of its touching pairs' forces in ascending pair order,
 // whatever the thread count. Slots are sorted by i, with i < j, so the pairs with i in
 // the thread's particles [b, e) are the slots [q_lo, q_hi), and its particles appear in
-// no slot after q_hi. The thread first adds, from each particle's incidence list, the
-// slots before q_lo (where the particle is j), then walks the touching slots of
-// [q_lo, q_hi) in order, as the contact kernel listed them, and adds the sides in its
-// range: each particle gets its terms in ascending slot order. At one thread that is one
-// walk over all touching slots in order. Separated pairs have exactly zero force and
-// torque, so leaving them out changes no sum.
+// no slot after q_hi. The thread first adds the slots before q_lo (where its particle is
+// j, with fn != 0), then walks the touching slots of [q_lo, q_hi) in order, as the
+// contact kernel listed them, and adds the sides in its range: each particle gets its
+// terms in ascending slot order. At one thread that is one walk over all touching slots
+// in order. Separated pairs have exactly zero force and torque, so leaving them out
+// changes no sum.
+//
+// The slots before q_lo come from the kernel's crossing list when it holds them (b is a
+// chunk start of the particle loops the kernel listed for, and no later pair loop changed
+// the slots): a few lines read in order, where the particles' incidence lists reach into
+// slots all over the earlier threads' range, written by the other core this step.
 template <bool Torques>
-void gather_range(Particles& p, const Pairs& c, std::size_t b, std::size_t e) {
-  const Index lo = static_cast<Index>(b), hi = static_cast<Index>(e);
-  const auto q_lo = static_cast<Index>(std::lower_bound(c.i.begin(), c.i.end(), lo) - c.i.begin());
-  const auto q_hi = static_cast<std::size_t>(std::lower_bound(c.i.begin() + q_lo, c.i.end(), hi) - c.i.begin());
+void add_crossing(Particles& p, const Pairs& c, Index lo, Index hi, Index q_lo) {
+  constexpr std::size_t block = parallel::reduction_block;
+  for (std::size_t k = lo; k < hi; ++k) {
+    p.f[k] = Vec3::Zero();
+    if constexpr (Torques) p.torque[k] = Vec3::Zero();
+  }
+  for (std::size_t blk = 0; blk * block < q_lo; ++blk) {
+    const std::size_t base = blk * block;
+    const Index n = c.n_crossing[blk];
+    for (std::size_t r = base; r < base + n; ++r) {
+      if (c.crossing[r] >= q_lo) break;
+      const Index j = c.crossing_j[r];
+      if (j < lo || j >= hi) continue;
+      p.f[j] -= c.crossing_force[r];
+      if constexpr (Torques) p.torque[j] += c.crossing_torque_j[r];
+    }
+  }
+}
+
+template <bool Torques>
+void add_from_incidence(Particles& p, const Pairs& c, std::size_t b, std::size_t e, Index q_lo) {
   for (std::size_t k = b; k < e; ++k) {
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     for (Index s = c.offset[k]; s < c.offset[k + 1]; ++s) {
@@ -36,6 +58,17 @@ void gather_range(Particles& p, const Pairs& c, std::size_t b, std::size_t e) {
     p.f[k] = f;
     if constexpr (Torques) p.torque[k] = t;
   }
+}
+
+template <bool Torques>
+void gather_range(Particles& p, const Pairs& c, std::size_t b, std::size_t e, bool crossing_listed) {
+  const Index lo = static_cast<Index>(b), hi = static_cast<Index>(e);
+  const auto q_lo = static_cast<Index>(std::lower_bound(c.i.begin(), c.i.end(), lo) - c.i.begin());
+  const auto q_hi = static_cast<std::size_t>(std::lower_bound(c.i.begin() + q_lo, c.i.end(), hi) - c.i.begin());
+  if (crossing_listed)
+    add_crossing<Torques>(p, c, lo, hi, q_lo);
+  else
+    add_from_incidence<Torques>(p, c, b, e, q_lo);
   constexpr std::size_t block = parallel::reduction_block;
   for (std::size_t blk = q_lo / block; blk * block < q_hi; ++blk) {
     const Index* const touching = c.touching.data() + blk * block;
@@ -65,10 +98,14 @@ void check_touching_listed(const World& w) {
 }
 
 void gather_pair_forces_of(World& w, std::size_t b, std::size_t e) {
-  if (w.particles.has_rotation() && !w.pairs.torque_i.empty())
-    gather_range<true>(w.particles, w.pairs, b, e);
+  const Pairs& c = w.pairs;
+  const bool crossing_listed = c.crossing_stamp.is_for(w.step, c.size()) &&
+                               c.crossing_cuts == parallel::particle_cuts(w.particles.size()) &&
+                               std::binary_search(c.crossing_cuts.begin(), c.crossing_cuts.end(), b);
+  if (w.particles.has_rotation() && !c.torque_i.empty())
+    gather_range<true>(w.particles, c, b, e, crossing_listed);
   else
-    gather_range<false>(w.particles, w.pairs, b, e);
+    gather_range<false>(w.particles, c, b, e, crossing_listed);
 }
 
 void gather_pair_forces(World& w) {

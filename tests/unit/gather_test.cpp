@@ -6,6 +6,8 @@
 // exactly the slots with a force.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "core/error.hpp"
 #include "core/parallel.hpp"
 #include "effects/contact_forces.hpp"
@@ -65,6 +67,55 @@ TEST(Gather, EqualsTheAscendingSlotSumBitForBit) {
       EXPECT_EQ(listed, loaded_slots) << "round " << round << " threads " << threads;
     }
   }
+  parallel::set_threads(0);
+}
+
+// The kernel's crossing list, from which a later thread's gather takes the slots before its
+// own: exactly the slots with a force whose j lies in a later chunk of the particle loops
+// than i, ascending, each block's own, with copies of the slot's force and torque on j;
+// the gather from the slots themselves (the list cleared, as rolling resistance clears
+// it) gives the same bits.
+TEST(Gather, TheCrossingListHoldsThePairsAcrossTheChunks) {
+  parallel::set_threads(2);
+  Simulation s = test::gas_sim(3000, 0.4, 9);
+  const auto table = ContactForces::pair_table(s.world);
+  std::size_t crossing_seen = 0;
+  for (int round = 0; round < 4; ++round) {
+    s.run_steps(40);
+    World& w = s.world;
+    ContactForces::evaluate(w, contact_law_of(s.pipeline), table);
+    const Pairs& c = w.pairs;
+    const std::vector<std::size_t> cuts = parallel::particle_cuts(w.particles.size());
+    ASSERT_EQ(cuts.size(), 3u) << "the gas must split into two chunks at 2 threads";
+    ASSERT_EQ(c.crossing_cuts, cuts);
+    const auto chunk_of = [&](Index k) { return std::upper_bound(cuts.begin(), cuts.end(), k) - cuts.begin(); };
+    std::vector<Index> expected, listed;
+    for (std::size_t q = 0; q < c.size(); ++q)
+      if (c.fn[q] != 0 && chunk_of(c.j[q]) > chunk_of(c.i[q])) expected.push_back(Index(q));
+    for (std::size_t b = 0; b < c.n_crossing.size(); ++b)
+      for (Index r = 0; r < c.n_crossing[b]; ++r) {
+        const std::size_t at = b * parallel::reduction_block + r;
+        const Index q = c.crossing[at];
+        EXPECT_EQ(q / parallel::reduction_block, b);
+        EXPECT_EQ(c.crossing_j[at], c.j[q]);
+        for (int a = 0; a < 3; ++a) {
+          EXPECT_EQ(c.crossing_force[at][a], c.force[q][a]);
+          EXPECT_EQ(c.crossing_torque_j[at][a], c.torque_j[q][a]);
+        }
+        listed.push_back(q);
+      }
+    EXPECT_EQ(listed, expected) << "round " << round;
+    crossing_seen += listed.size();
+    const Vec3Array f = w.particles.f, t = w.particles.torque;
+    w.pairs.crossing_stamp.clear();
+    gather_pair_forces(w);
+    for (std::size_t k = 0; k < f.size(); ++k)
+      for (int a = 0; a < 3; ++a) {
+        ASSERT_EQ(w.particles.f[k][a], f[k][a]) << "particle " << k;
+        ASSERT_EQ(w.particles.torque[k][a], t[k][a]) << "particle " << k;
+      }
+  }
+  EXPECT_GT(crossing_seen, 20u) << "too few crossing pairs: the test would prove little";
   parallel::set_threads(0);
 }
 

@@ -16,7 +16,11 @@
 #include <thread>
 #include <vector>
 
+#include "pin_cpus.hpp"
+
 namespace {
+
+using probe::pin_to;
 
 struct HandoffLatency {
   bool measured = false;  // false when fewer than two CPUs are allowed
@@ -24,13 +28,6 @@ struct HandoffLatency {
   double median_ns = 0;   // one-way hand-off: half a round trip, median over rounds
   double min_ns = 0, max_ns = 0;
 };
-
-bool pin_to(int cpu) {
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  CPU_SET(cpu, &set);
-  return pthread_setaffinity_np(pthread_self(), sizeof(set), &set) == 0;
-}
 
 // One round: the counter's line bounces between the two cores 2 * round_trips times, or
 // for at most `limit` seconds (a CPU busy with another process would otherwise stall the
@@ -75,12 +72,7 @@ double one_round_ns(int cpu_b, long round_trips, double limit) {
 
 HandoffLatency measure_core_handoff(int rounds, int round_trips) {
   HandoffLatency out;
-  cpu_set_t allowed;
-  CPU_ZERO(&allowed);
-  if (sched_getaffinity(0, sizeof(allowed), &allowed) != 0) return out;
-  std::vector<int> cpus;
-  for (int c = 0; c < CPU_SETSIZE && cpus.size() < 2; ++c)
-    if (CPU_ISSET(c, &allowed)) cpus.push_back(c);
+  const std::vector<int> cpus = probe::first_two_cpus();
   if (cpus.size() < 2) return out;
   // The calling thread is pinned for the measurement only, then given its CPUs back.
   cpu_set_t before;

@@ -21,26 +21,14 @@
 #include <thread>
 #include <vector>
 
+#include "pin_cpus.hpp"
+
 namespace {
 
 constexpr std::size_t doubles_per_line = 8;
 
-bool pin_to(int cpu) {
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  CPU_SET(cpu, &set);
-  return pthread_setaffinity_np(pthread_self(), sizeof(set), &set) == 0;
-}
-
-std::vector<int> first_two_cpus() {
-  cpu_set_t allowed;
-  CPU_ZERO(&allowed);
-  std::vector<int> cpus;
-  if (sched_getaffinity(0, sizeof(allowed), &allowed) != 0) return cpus;
-  for (int c = 0; c < CPU_SETSIZE && cpus.size() < 2; ++c)
-    if (CPU_ISSET(c, &allowed)) cpus.push_back(c);
-  return cpus;
-}
+using probe::first_two_cpus;
+using probe::pin_to;
 
 // The writer's median sweep time [us] over `rounds` turns, with the reader loading the
 // first double of each line in `read` before every sweep.

@@ -97,24 +97,48 @@ void for_range(std::size_t n, std::size_t grain, const RangeFn& fn) {
           [&](std::size_t, std::size_t b, std::size_t e) { fn(b, e); });
 }
 
+namespace {
 // for_range over units of particle_unit particles: it runs serially exactly when n would
-// fit one grain (units <= grain / unit), as a loop over particles would.
+// fit one grain (units <= grain / unit), as a loop over particles would. In closed form,
+// so that the per-particle loops build no vector of cuts each time.
+struct ParticleSplit {
+  std::size_t n, units, pieces;
+  explicit ParticleSplit(std::size_t n_particles)
+      : n(n_particles),
+        units((n + particle_unit - 1) / particle_unit),
+        pieces(units == 0 ? 1 : range_pieces(units, particle_grain / particle_unit)) {}
+  std::size_t cut(std::size_t p) const { return std::min(n, units * p / pieces * particle_unit); }
+};
+}  // namespace
+
+void particle_cuts(std::size_t n, std::vector<std::size_t>& cuts) {
+  const ParticleSplit split(n);
+  cuts.resize(split.pieces + 1);
+  for (std::size_t p = 0; p <= split.pieces; ++p) cuts[p] = split.cut(p);
+}
+
 std::vector<std::size_t> particle_cuts(std::size_t n) {
-  const std::size_t units = (n + particle_unit - 1) / particle_unit;
-  const std::size_t pieces = units == 0 ? 1 : range_pieces(units, particle_grain / particle_unit);
-  std::vector<std::size_t> cuts(pieces + 1);
-  for (std::size_t p = 0; p <= pieces; ++p) cuts[p] = std::min(n, units * p / pieces * particle_unit);
+  std::vector<std::size_t> cuts;
+  particle_cuts(n, cuts);
   return cuts;
+}
+
+bool are_particle_cuts(const std::vector<std::size_t>& cuts, std::size_t n) {
+  const ParticleSplit split(n);
+  if (cuts.size() != split.pieces + 1) return false;
+  for (std::size_t p = 0; p <= split.pieces; ++p)
+    if (cuts[p] != split.cut(p)) return false;
+  return true;
 }
 
 void for_particles(std::size_t n, const RangeFn& fn) {
   if (n == 0) return;
-  const std::vector<std::size_t> cuts = particle_cuts(n);
-  if (cuts.size() == 2) {
+  const ParticleSplit split(n);
+  if (split.pieces == 1) {
     fn(0, n);
     return;
   }
-  run_cut(cuts.size() - 1, [&](std::size_t p) { return cuts[p]; },
+  run_cut(split.pieces, [&](std::size_t p) { return split.cut(p); },
           [&](std::size_t, std::size_t b, std::size_t e) { fn(b, e); });
 }
 

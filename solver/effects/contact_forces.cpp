@@ -243,7 +243,7 @@ void pair_kernel(World& w, const std::vector<hertz_mindlin::PairConstants>& tabl
   Pairs& c = w.pairs;
   c.touching.resize(n_pairs);
   c.n_touching.resize(n_blocks);
-  c.crossing_cuts = parallel::particle_cuts(w.particles.size());
+  parallel::particle_cuts(w.particles.size(), c.crossing_cuts);
   if (c.crossing_cuts.size() > 2) {  // none cross at one thread
     c.crossing.resize(n_pairs);
     c.crossing_j.resize(n_pairs);

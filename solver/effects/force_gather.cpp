@@ -100,7 +100,7 @@ void check_touching_listed(const World& w) {
 void gather_pair_forces_of(World& w, std::size_t b, std::size_t e) {
   const Pairs& c = w.pairs;
   const bool crossing_listed = c.crossing_stamp.is_for(w.step, c.size()) &&
-                               c.crossing_cuts == parallel::particle_cuts(w.particles.size()) &&
+                               parallel::are_particle_cuts(c.crossing_cuts, w.particles.size()) &&
                                std::binary_search(c.crossing_cuts.begin(), c.crossing_cuts.end(), b);
   if (w.particles.has_rotation() && !c.torque_i.empty())
     gather_range<true>(w.particles, c, b, e, crossing_listed);

@@ -2,8 +2,10 @@
 # A/B of two hydem binaries (or one binary with and without options) on `hydem bench`,
 # 1 thread, both pinned to the same core and alternated A, B, A, B ... in short runs, so
 # that this VM's slow phase changes (minutes) fall on both alike; prints the medians and
-# the median and geometric mean of the per-round time ratios B/A. The same binary against
-# itself gave a median of 1.01 (bench/log.md).
+# the median and geometric mean of the per-round time ratios B/A, and each round with the
+# cores' line hand-off before and after it (build/bench/core_handoff, when built: on this
+# VM the pair of cores changes from minute to minute). The same binary against itself
+# gave a median of 1.01 (bench/log.md).
 #   A_ARGS=... B_ARGS=... [THREADS=n] bash bench/ab_alternating.sh BIN_A BIN_B [rounds] [steps] [cores]
 # (THREADS, default 1: the thread count of both sides; cores, default 0: a taskset list
 # such as 0,1 for 2 threads)
@@ -26,14 +28,28 @@ wall() {  # binary, extra args -> wall seconds of the first scene's row
   taskset -c "$CORE" "$1" bench ${BENCH_ARGS:---skip-seeded --hydrates 0} --steps "$STEPS" --threads "${THREADS:-1}" $2 > "$tmp/out.txt"
   bench_field "$tmp/out.txt" "${THREADS:-1}" 5
 }
+handoff() {  # the cores' median line hand-off [ns] now, or - without the probe
+  if [ -x build/bench/core_handoff ]; then
+    build/bench/core_handoff > "$tmp/handoff.txt"
+    bench_handoff "$tmp/handoff.txt"
+  else
+    echo -
+  fi
+}
 for r in $(seq 1 "$ROUNDS"); do
-  echo "$(wall "$A" "${A_ARGS:-}") $(wall "$B" "${B_ARGS:-}")" >> "$tmp/walls"
+  h=$(handoff)
+  echo "$(wall "$A" "${A_ARGS:-}") $(wall "$B" "${B_ARGS:-}") $h $(handoff)" >> "$tmp/walls"
 done
 /usr/bin/python3 - "$tmp/walls" "$A ${A_ARGS:-}" "$B ${B_ARGS:-}" <<'PY'
 import statistics as st, sys
-rows = [tuple(map(float, l.split())) for l in open(sys.argv[1])]
+lines = [l.split() for l in open(sys.argv[1])]
+rows = [(float(l[0]), float(l[1])) for l in lines]
 q = [b / a for a, b in rows]
 print(f"A = {sys.argv[2]}\nB = {sys.argv[3]}")
+# Per round, with the cores' hand-off before and after it (on this VM the pair of cores
+# changes from minute to minute, and 2-thread times with it).
+for k, (l, (a, b)) in enumerate(zip(lines, rows), 1):
+    print(f"  round {k}: A {a:.3f} s, B {b:.3f} s, B/A {b / a:.3f}, hand-off {l[2]} -> {l[3]} ns")
 print(f"wall [s] medians: A {st.median([a for a, _ in rows]):.3f}, B {st.median([b for _, b in rows]):.3f}; "
       f"time ratio B/A per round: median {st.median(q):.3f}, geometric mean {st.geometric_mean(q):.3f}, "
       f"range {min(q):.3f}-{max(q):.3f} ({len(q)} rounds)")

@@ -26,6 +26,14 @@ struct Particles {
   std::size_t size() const { return x.size(); }
   bool has_rotation() const { return !omega.empty(); }
 
+  // Calls visit on every per-particle array, allocated or not: the one list of them for
+  // code that renumbers or drops particles (spatial_order, seeding's pore-filling removal).
+  template <class Visit>
+  void for_each_array(Visit&& visit) {
+    visit(x), visit(v), visit(f), visit(radius), visit(mass), visit(inv_mass), visit(material), visit(group);
+    visit(omega), visit(torque), visit(inv_inertia);
+  }
+
   // Appends a sphere at rest; mass is filled by `assign_masses`.
   void add(const Vec3& pos, double r, std::uint16_t mat, std::uint16_t grp) {
     x.push_back(pos);

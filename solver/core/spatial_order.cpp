@@ -54,17 +54,7 @@ std::vector<Index> morton_order(const Particles& p, const PeriodicCell& cell) {
 }
 
 void apply_order(Particles& p, const std::vector<Index>& order) {
-  permute(p.x, order);
-  permute(p.v, order);
-  permute(p.f, order);
-  permute(p.radius, order);
-  permute(p.mass, order);
-  permute(p.inv_mass, order);
-  permute(p.material, order);
-  permute(p.group, order);
-  permute(p.omega, order);
-  permute(p.torque, order);
-  permute(p.inv_inertia, order);
+  p.for_each_array([&](auto& a) { permute(a, order); });
 }
 
 void apply_order(World& w, const std::vector<Index>& order) {

@@ -327,8 +327,7 @@ std::size_t remove_pore_filling(World& w, StateData& meta, double delta) {
     for (Index k : keep) out.push_back(v[k]);
     v.swap(out);
   };
-  filter(p.x), filter(p.v), filter(p.f), filter(p.radius), filter(p.mass), filter(p.inv_mass);
-  filter(p.material), filter(p.group), filter(p.omega), filter(p.torque), filter(p.inv_inertia);
+  p.for_each_array(filter);
   filter(w.clump_of), filter(w.body_offset);  // only hydrates (never clump members) are removed
   Pairs& c = w.pairs;
   std::vector<std::size_t> kept_pairs;

@@ -117,12 +117,6 @@ void particle_cuts(std::size_t n, std::vector<std::size_t>& cuts) {
   for (std::size_t p = 0; p <= split.pieces; ++p) cuts[p] = split.cut(p);
 }
 
-std::vector<std::size_t> particle_cuts(std::size_t n) {
-  std::vector<std::size_t> cuts;
-  particle_cuts(n, cuts);
-  return cuts;
-}
-
 bool are_particle_cuts(const std::vector<std::size_t>& cuts, std::size_t n) {
   const ParticleSplit split(n);
   if (cuts.size() != split.pieces + 1) return false;

@@ -36,10 +36,10 @@ void for_range(std::size_t n, std::size_t grain, const RangeFn& fn);
 // begin / particle_unit.
 void for_particles(std::size_t n, const RangeFn& fn);
 
-// The chunk starts of for_particles over n at the present thread count, and n: chunk t is
-// [cuts[t], cuts[t+1]) (one chunk, {0, n}, when it runs serially). The second form fills
-// `cuts` in place; are_particle_cuts checks a list against them, allocating nothing.
-std::vector<std::size_t> particle_cuts(std::size_t n);
+// Fills `cuts` with the chunk starts of for_particles over n at the present thread count,
+// and n: chunk t is [cuts[t], cuts[t+1]) (one chunk, {0, n}, when it runs serially), in
+// place, so the per-step caller allocates nothing; are_particle_cuts checks a list
+// against them.
 void particle_cuts(std::size_t n, std::vector<std::size_t>& cuts);
 bool are_particle_cuts(const std::vector<std::size_t>& cuts, std::size_t n);
 

@@ -85,7 +85,8 @@ TEST(Gather, TheCrossingListHoldsThePairsAcrossTheChunks) {
     World& w = s.world;
     ContactForces::evaluate(w, contact_law_of(s.pipeline), table);
     const Pairs& c = w.pairs;
-    const std::vector<std::size_t> cuts = parallel::particle_cuts(w.particles.size());
+    std::vector<std::size_t> cuts;
+    parallel::particle_cuts(w.particles.size(), cuts);
     ASSERT_EQ(cuts.size(), 3u) << "the gas must split into two chunks at 2 threads";
     ASSERT_EQ(c.crossing_cuts, cuts);
     const auto chunk_of = [&](Index k) { return std::upper_bound(cuts.begin(), cuts.end(), k) - cuts.begin(); };

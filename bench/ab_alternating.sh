@@ -12,6 +12,9 @@
 # e.g. B_ARGS="--set effects.coulomb_friction.spring_frame=project" \
 #        bash bench/ab_alternating.sh build/hydem build/hydem 16 5000
 # Both sides get --skip-seeded --hydrates 0 (scene (a)) unless BENCH_ARGS says otherwise.
+# MIN_HANDOFF=ns (2 threads): run a round only when the cores' hand-off is at least that
+# (a distant pair; waits, polling every 10 s, up to 30 minutes a round) and keep it only if
+# it still is after the round.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 A=$1
@@ -36,10 +39,28 @@ handoff() {  # the cores' median line hand-off [ns] now, or - without the probe
     echo -
   fi
 }
-for r in $(seq 1 "$ROUNDS"); do
+distant_now() {  # sets h; true when no MIN_HANDOFF is asked for or the hand-off reaches it
   h=$(handoff)
-  echo "$(wall "$A" "${A_ARGS:-}") $(wall "$B" "${B_ARGS:-}") $h $(handoff)" >> "$tmp/walls"
+  [ -z "${MIN_HANDOFF:-}" ] || { [ "$h" != - ] && [ "$h" -ge "$MIN_HANDOFF" ]; }
+}
+r=0
+while [ "$r" -lt "$ROUNDS" ]; do
+  waited=0
+  until distant_now; do
+    [ "$waited" -ge 1800 ] && { echo "no hand-off >= $MIN_HANDOFF ns in 30 minutes; stopping" >&2; break 2; }
+    sleep 10
+    waited=$((waited + 10))
+  done
+  row="$(wall "$A" "${A_ARGS:-}") $(wall "$B" "${B_ARGS:-}") $h"
+  h_after=$(handoff)
+  if [ -n "${MIN_HANDOFF:-}" ] && { [ "$h_after" = - ] || [ "$h_after" -lt "$MIN_HANDOFF" ]; }; then
+    echo "round dropped: hand-off $h -> $h_after ns" >&2
+    continue
+  fi
+  echo "$row $h_after" >> "$tmp/walls"
+  r=$((r + 1))
 done
+[ -s "$tmp/walls" ] || { echo "no rounds" >&2; exit 1; }
 /usr/bin/python3 - "$tmp/walls" "$A ${A_ARGS:-}" "$B ${B_ARGS:-}" <<'PY'
 import statistics as st, sys
 lines = [l.split() for l in open(sys.argv[1])]

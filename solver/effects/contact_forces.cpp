@@ -7,6 +7,7 @@
 #include "core/clumps.hpp"
 #include "core/parallel.hpp"
 #include "core/pipeline.hpp"
+#include "core/prefetch.hpp"
 #include "core/world.hpp"
 #include "effects/contact_batch.hpp"
 #include "effects/force_gather.hpp"
@@ -21,13 +22,6 @@ namespace {
 // hardware prefetchers cannot follow (how the distances were chosen: bench/log.md).
 constexpr std::size_t positions_ahead = 24;
 constexpr std::size_t motion_ahead = 8;
-
-// A hint only: no result depends on it.
-inline void prefetch([[maybe_unused]] const void* line) {
-#if defined(__GNUC__)
-  __builtin_prefetch(line, 0, 3);
-#endif
-}
 
 // Appends the crossing pairs among a batch's n touching slots (their fn in fn) to the
 // block's list at q_begin, which holds n_crossing: those whose j lies at or past
@@ -97,8 +91,8 @@ void kernel_blocks(World& w, const std::vector<hertz_mindlin::PairConstants>& ta
     std::size_t n_touching = 0;
     for (std::size_t q = q_begin; q < q_end; ++q) {
       if (q + positions_ahead < q_last) {
-        prefetch(&p.x[c.j[q + positions_ahead]]);
-        prefetch(&p.x[c.i[q + positions_ahead]]);
+        prefetch_for_read(&p.x[c.j[q + positions_ahead]]);
+        prefetch_for_read(&p.x[c.i[q + positions_ahead]]);
       }
       const Index i = c.i[q], j = c.j[q];
       const Vec3 d = p.x[j] + H * c.shift[q].cast<double>() - p.x[i];
@@ -138,11 +132,11 @@ void kernel_blocks(World& w, const std::vector<hertz_mindlin::PairConstants>& ta
         if constexpr (Friction)
           if (prefetch_motion && k + motion_ahead < n_touching) {
             const std::size_t ahead = touching_q[k + motion_ahead];
-            prefetch(&p.v[c.j[ahead]]);
-            prefetch(&p.v[c.i[ahead]]);
+            prefetch_for_read(&p.v[c.j[ahead]]);
+            prefetch_for_read(&p.v[c.i[ahead]]);
             if constexpr (Rotation) {
-              prefetch(&p.omega[c.j[ahead]]);
-              prefetch(&p.omega[c.i[ahead]]);
+              prefetch_for_read(&p.omega[c.j[ahead]]);
+              prefetch_for_read(&p.omega[c.i[ahead]]);
             }
           }
         const std::size_t q = touching_q[k], b = k - k0;

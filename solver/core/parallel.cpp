@@ -1,13 +1,16 @@
 #include "core/parallel.hpp"
+#include "core/thread_team.hpp"
 
 #include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/global_control.h>
 #include <oneapi/tbb/info.h>
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/partitioner.h>
+#include <oneapi/tbb/task_arena.h>
 
 #include <algorithm>
 #include <chrono>
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -23,28 +26,64 @@ struct alignas(64) Busy {
   double seconds = 0;
 };
 std::vector<Busy> g_busy;
+std::unique_ptr<ThreadTeam> g_team;
 
-// Runs piece(p, b, e) on the non-empty pieces [b, e) = [cut(p), cut(p+1)) of a region.
-// The static partitioner hands piece p to the same worker every region, so that a thread
-// keeps its particles' and pairs' lines in its own cache step after step.
+// TBB runs the team's helper loops on its workers, in an arena of n slots. The arenas are
+// never destroyed: a helper that is leaving may still be inside one when the team is
+// replaced or the process ends. Nor is their map, so that they stay reachable to the end
+// and LeakSanitizer does not report them (it checks after static destructors have run).
+tbb::task_arena& arena_for(int n) {
+  static auto* const arenas = new std::map<int, tbb::task_arena*>;
+  tbb::task_arena*& a = (*arenas)[n];
+  if (!a) a = new tbb::task_arena(n);
+  return *a;
+}
+
+ThreadTeam& team() {
+  if (!g_team || g_team->members() != threads()) {
+    tbb::task_arena& arena = arena_for(threads());
+    g_team = std::make_unique<ThreadTeam>(threads(), [&arena](std::function<void()> loop) { arena.enqueue(std::move(loop)); });
+  }
+  return *g_team;
+}
+
+// More threads than CPUs this process may use (TBB reads the affinity mask): the team's
+// spinning helpers would hold the CPUs the others need, so such regions go to TBB's
+// parallel_for instead. The same pieces, the same bits.
+bool oversubscribed() {
+  static const int cpus = static_cast<int>(tbb::info::default_concurrency());
+  return threads() > cpus;
+}
+
+// Runs piece(p, b, e) on the non-empty pieces [b, e) = [cut(p), cut(p+1)) of a region,
+// piece p on team member p (TBB's static partitioner does the same when oversubscribed),
+// so that a thread keeps its particles' and pairs' lines in its own cache step after
+// step. The team, not TBB's scheduler, starts the pieces: a region then costs a cache-line
+// hand-off between the cores instead of a worker's wake-up, about 2 µs a region on a
+// distant pair of this VM's cores (docs/performance.md).
 template <class Cut, class Piece>
 void run_cut(std::size_t pieces, const Cut& cut, const Piece& piece) {
   // g_busy has a slot per thread, and a region never has more pieces than threads.
   const bool timed = g_part_timing && pieces <= g_busy.size();
+  auto one = [&](std::size_t p) {
+    const std::size_t b = cut(p), e = cut(p + 1);
+    if (b >= e) return;
+    if (!timed) {
+      piece(p, b, e);
+      return;
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    piece(p, b, e);
+    g_busy[p].seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  if (!oversubscribed()) {
+    team().run(pieces, one);
+    return;
+  }
   tbb::parallel_for(
       tbb::blocked_range<std::size_t>(0, pieces, 1),
       [&](const tbb::blocked_range<std::size_t>& r) {
-        for (std::size_t p = r.begin(); p < r.end(); ++p) {
-          const std::size_t b = cut(p), e = cut(p + 1);
-          if (b >= e) continue;
-          if (!timed) {
-            piece(p, b, e);
-            continue;
-          }
-          const auto t0 = std::chrono::steady_clock::now();
-          piece(p, b, e);
-          g_busy[p].seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        }
+        for (std::size_t p = r.begin(); p < r.end(); ++p) one(p);
       },
       tbb::static_partitioner());
 }
@@ -54,6 +93,7 @@ void set_threads(int n) {
   if (n <= 0) n = tbb::info::default_concurrency();
   g_control = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                     static_cast<std::size_t>(n));
+  g_team.reset();
   g_threads = n;
   g_busy.assign(static_cast<std::size_t>(n), Busy{});
 }

@@ -59,8 +59,8 @@ bool oversubscribed() {
 // piece p on team member p (TBB's static partitioner does the same when oversubscribed),
 // so that a thread keeps its particles' and pairs' lines in its own cache step after
 // step. The team, not TBB's scheduler, starts the pieces: a region then costs a cache-line
-// hand-off between the cores instead of a worker's wake-up, about 2 µs a region on a
-// distant pair of this VM's cores (docs/performance.md).
+// hand-off between the cores instead of a worker's wake-up (what that buys:
+// docs/performance.md).
 template <class Cut, class Piece>
 void run_cut(std::size_t pieces, const Cut& cut, const Piece& piece) {
   // g_busy has a slot per thread, and a region never has more pieces than threads.

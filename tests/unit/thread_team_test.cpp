@@ -144,12 +144,6 @@ TEST(ThreadTeam, IdleHelpersLeaveAndAreStartedAgain) {
   }
 }
 
-}  // namespace
-}  // namespace hydem::parallel
-
-namespace hydem::parallel {
-namespace {
-
 TEST(ThreadTeam, MorePiecesThanMembersAllRun) {
   std::vector<std::function<void()>> never_run;
   ThreadTeam team(2, [&](std::function<void()> loop) { never_run.push_back(std::move(loop)); });

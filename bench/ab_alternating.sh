@@ -43,6 +43,10 @@ distant_now() {  # sets h; true when no MIN_HANDOFF is asked for or the hand-off
   h=$(handoff)
   [ -z "${MIN_HANDOFF:-}" ] || { [ "$h" != - ] && [ "$h" -ge "$MIN_HANDOFF" ]; }
 }
+if [ -n "${MIN_HANDOFF:-}" ] && [ ! -x build/bench/core_handoff ]; then
+  echo "MIN_HANDOFF needs build/bench/core_handoff (build the project first)" >&2
+  exit 2
+fi
 r=0
 while [ "$r" -lt "$ROUNDS" ]; do
   waited=0

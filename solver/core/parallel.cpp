@@ -93,8 +93,7 @@ void set_threads(int n) {
   if (n <= 0) n = tbb::info::default_concurrency();
   g_control = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                     static_cast<std::size_t>(n));
-  g_team.reset();
-  g_threads = n;
+  g_threads = n;  // the next region makes a team of n (team())
   g_busy.assign(static_cast<std::size_t>(n), Busy{});
 }
 

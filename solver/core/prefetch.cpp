@@ -1,5 +1,7 @@
 #include "core/prefetch.hpp"
 
+#include "core/parallel.hpp"
+
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <cpuid.h>
 #endif
@@ -18,5 +20,7 @@ bool can_prefetch_for_write() {
   return true;
 #endif
 }
+
+bool ask_writes_early() { return parallel::threads() > 1 && can_prefetch_for_write(); }
 
 }  // namespace hydem

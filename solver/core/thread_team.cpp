@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cstdint>
 #include <exception>
+#include <memory>
 #include <thread>
 #include <vector>
 
@@ -11,18 +12,28 @@
 #endif
 
 namespace hydem::parallel {
+namespace {
 
+// One pause of a spinning wait.
 void cpu_relax() {
 #if defined(__x86_64__) || defined(__i386__)
   _mm_pause();
 #endif
 }
 
-void wait_until(const std::atomic<std::uint64_t>& value, std::uint64_t wanted) {
-  wait_until([&] { return value.load(std::memory_order_acquire) == wanted; });
-}
+// After this many pauses without news (tens of us on any x86) a waiting thread, caller
+// or helper, yields between looks, so that more threads than cores (a 4-thread test on 2
+// cores) still make progress.
+constexpr std::uint64_t pauses_before_yield = 4096;
 
-namespace {
+// Spins until done() holds, by that rule.
+template <class Done>
+void wait_until(Done done) {
+  for (std::uint64_t k = 0; !done(); ++k) {
+    cpu_relax();
+    if (k >= pauses_before_yield) std::this_thread::yield();
+  }
+}
 
 using clock = std::chrono::steady_clock;
 

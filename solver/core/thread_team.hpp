@@ -11,35 +11,13 @@
 // is slow to start, or never starts, costs time, never a hang or a different result (each
 // piece writes its own slots; who runs it does not matter).
 #pragma once
-#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <cstddef>
 #include <functional>
 #include <memory>
-#include <thread>
-#include <vector>
 
 namespace hydem::parallel {
-
-// One pause of a spinning wait.
-void cpu_relax();
-
-// After this many pauses without news (tens of us on any x86) a waiting thread, caller
-// or helper, yields between looks, so that more threads than cores (a 4-thread test on 2
-// cores) still make progress.
-inline constexpr std::uint64_t pauses_before_yield = 4096;
-
-// Spins until done() holds, by that rule.
-template <class Done>
-void wait_until(Done done) {
-  for (std::uint64_t k = 0; !done(); ++k) {
-    cpu_relax();
-    if (k >= pauses_before_yield) std::this_thread::yield();
-  }
-}
-// Until value holds wanted (acquire).
-void wait_until(const std::atomic<std::uint64_t>& value, std::uint64_t wanted);
 
 class ThreadTeam {
  public:

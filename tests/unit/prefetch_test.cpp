@@ -24,7 +24,7 @@ TEST(SweepWriting, VisitsEveryIndexOnceInAscendingOrderWithAndWithoutTheHint) {
     for (auto [lo, hi] : std::vector<std::pair<std::size_t, std::size_t>>{
              {0, 0}, {0, 1}, {5, 12}, {0, 8}, {3, 263}, {0, 264}, {0, 265}, {17, 1013}, {0, n}, {1999, n}}) {
       std::vector<std::size_t> seen;
-      sweep_writing<Vec3>(lo, hi, ask, [&](std::size_t k) { seen.push_back(k); }, a.data(), b.data());
+      sweep_writing(lo, hi, ask, [&](std::size_t k) { seen.push_back(k); }, {a.data(), b.data()});
       ASSERT_EQ(seen.size(), hi - lo) << "range [" << lo << ", " << hi << ") ask " << ask;
       for (std::size_t k = 0; k < seen.size(); ++k) ASSERT_EQ(seen[k], lo + k) << "ask " << ask;
     }
@@ -64,6 +64,8 @@ TEST(SweepWriting, IntegrationGivesTheSameBitsAtOneAndTwoThreads) {
   std::vector<World> after;
   for (int threads : {1, 2}) {
     parallel::set_threads(threads);
+    // The stages ask at 2 threads only (where the processor can).
+    EXPECT_EQ(ask_writes_early(), threads > 1 && can_prefetch_for_write());
     World w = start;
     Translation translation;
     Rotation rotation;

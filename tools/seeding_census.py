@@ -1,7 +1,9 @@
 """Census of seeded state files, computed from the states alone (independent of the
 seeding code that made them): hydrates, hydrates on rho <= R_hyd rings (pins),
 hydrates touching a sand grain besides their parents, hydrates with tan(alpha) < 0.5,
-S_h and the delta for 50 % participation. Prints a Markdown table row per file.
+S_h and the delta for 50 % participation. Prints a Markdown table row per file, then
+a second table: how many rings hold 1, 2, ... hydrates (a ring: the hydrates of one
+parent pair).
 
 usage: /usr/bin/python3 tools/seeding_census.py LABEL=STATE.h5 [LABEL=STATE.h5 ...]
 """
@@ -52,16 +54,25 @@ def census(path):
     sh = v[is_h].sum() / (np.prod(box) - v[~is_h].sum())
     q = np.sort(ta)
     d50 = q[int(np.ceil(0.5 * len(q))) - 1]
-    return len(hyd), pins, third, int((ta < 0.5).sum()), sh, d50
+    _, per_ring = np.unique(np.stack([pi, pj], axis=1), axis=0, return_counts=True)
+    return len(hyd), pins, third, int((ta < 0.5).sum()), sh, d50, np.bincount(per_ring)
 
 
 def main():
     print("| seeding | hydrates | on pins (ρ ≤ R_hyd) | touching a third grain | tan α < 0.5 | S_h | δ for 50 % |")
     print("|---|---|---|---|---|---|---|")
+    rings = {}
     for arg in sys.argv[1:]:
         label, path = arg.split("=", 1)
-        n, pins, third, low, sh, d50 = census(path)
+        n, pins, third, low, sh, d50, rings[label] = census(path)
         print(f"| {label} | {n:,} | {pins} | {third:,} ({100 * third / n:.1f} %) | {low:,} | {100 * sh:.1f} % | {d50:.3f} |")
+    most = max(len(c) for c in rings.values())
+    print()
+    print("| hydrates per ring | " + " | ".join(str(m) for m in range(1, most)) + " |")
+    print("|---|" + "---|" * (most - 1))
+    for label, counts in rings.items():
+        cells = [f"{counts[m]:,}" if m < len(counts) else "0" for m in range(1, most)]
+        print(f"| rings, {label} | " + " | ".join(cells) + " |")
 
 
 if __name__ == "__main__":

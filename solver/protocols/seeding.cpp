@@ -221,8 +221,8 @@ SeedingStats seed_hydrates(World& w, StateData& meta, int sand_group, int hydrat
 
   // Phase 2 (sequential, fixed order): theta0 is the free angle nearest the target, free
   // of sand and of hydrates placed before; then a chain each way from theta0 at dtheta,
-  // each direction stopping at its first blocked slot (or, with lattice filling, every
-  // free slot of the lattice theta0 + m dtheta).
+  // each direction going on until its next slot is blocked or the ring is full (or, with
+  // lattice filling, every free slot of the lattice theta0 + m dtheta).
   HydrateHash hash(sand.cell, Rh);
   const std::size_t first = w.particles.size();
   const auto overlaps_sand = [&](const PairRing& pr, const Vec3& h) {
@@ -268,12 +268,22 @@ SeedingStats seed_hydrates(World& w, StateData& meta, int sand_group, int hydrat
     };
     // theta0 is free by construction; the direct check guards the closed form.
     if (!place(theta0)) continue;
-    bool up = true, down = true;
-    for (int c = 1; c < ring.slots; ++c) {
-      const int m = (c % 2 == 1) ? (c + 1) / 2 : -(c / 2);  // +1, -1, +2, -2, ...
-      bool& open = m > 0 ? up : down;
-      if (!open && s.filling == HydrateFilling::chain) continue;
-      if (!place(theta0 + m * ring.dtheta)) open = false;
+    if (s.filling == HydrateFilling::lattice) {
+      for (int c = 1; c < ring.slots; ++c) {
+        const int m = (c % 2 == 1) ? (c + 1) / 2 : -(c / 2);  // +1, -1, +2, -2, ...
+        place(theta0 + m * ring.dtheta);
+      }
+    } else {
+      // Each direction goes on until its next slot is blocked or the ring is full, so a
+      // ring blocked on one side fills around the other (+1, -1, +2, -2, ... while both
+      // are open). The two chains meet as the ring fills: the slot past the last one
+      // overlaps the other chain's end, and `slots` bounds the count anyway.
+      int up = 1, down = -1;
+      bool up_open = true, down_open = true;
+      while ((up_open || down_open) && placed < static_cast<std::size_t>(ring.slots)) {
+        if (up_open) up_open = place(theta0 + (up++) * ring.dtheta);
+        if (down_open && placed < static_cast<std::size_t>(ring.slots)) down_open = place(theta0 + (down--) * ring.dtheta);
+      }
     }
     st.rings_seeded += placed > 0;
   }

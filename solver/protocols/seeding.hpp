@@ -4,7 +4,8 @@
 // an additional soil grain": the ring point nearest the closest third grain, or, where
 // a hydrate there would overlap anything, the nearest free angle, where it touches the
 // obstacle. The others are "in contact with previous hydrate particles": a chain at
-// theta0 +- m dtheta, each direction stopping at its first blocked slot. A ring with
+// theta0 +- m dtheta, each direction going on until its next slot is blocked or the
+// ring is full (a ring blocked on one side fills around the other). A ring with
 // rho <= R_hyd holds one hydrate. Nothing overlaps any sand grain or hydrate placed
 // before (periodic images included). Pairs are processed in ascending (i, j) order of
 // sand indices; within a ring, m = 0, +1, -1, +2, -2, ... Sand positions and contact

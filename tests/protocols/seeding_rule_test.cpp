@@ -142,6 +142,55 @@ TEST(SeedingRule, OnARingEveryHydrateTouchesAnEarlierOneAndLatticeFillingDoesNot
   EXPECT_GT(lattice.st.hydrates, chain.st.hydrates);
 }
 
+// Brute force over the finished sample: the rings whose chain stopped beside a slot that
+// is clear of every particle (sand and hydrates, periodic images) by more than `clear`.
+// A chain ends where its next slot is blocked or the ring is full, so a slot next to a
+// ring's hydrate is either a ring-mate, or blocked by something placed before it.
+std::size_t rings_stopped_at_a_free_slot(const Seeded& s, double Rh, double clear = 1e-6) {
+  const Particles& p = s.w.particles;
+  std::map<std::pair<Index, Index>, std::vector<double>> thetas;
+  for (const auto& h : s.meta.hydrates) thetas[{h.parent_i, h.parent_j}].push_back(h.theta);
+  std::size_t stopped_free = 0;
+  for (const auto& [pair, ring_thetas] : thetas) {
+    const auto [a, b] = pair;
+    const Vec3 d = min_image(s.w, p.x[b] - p.x[a]);
+    const hydrate_ring::Ring ring = hydrate_ring::ring(p.x[a], p.radius[a], p.x[a] + d, p.radius[b], Rh);
+    if (ring.single) continue;
+    std::vector<Index> near;  // every particle that can reach a point of the ring
+    for (Index o = 0; o < p.size(); ++o)
+      if (min_image(s.w, p.x[o] - ring.centre).norm() < ring.radius + Rh + p.radius[o]) near.push_back(o);
+    bool free = false;
+    for (double theta : ring_thetas)
+      for (double side : {-1.0, 1.0}) {
+        const Vec3 x = hydrate_ring::point(ring, theta + side * ring.dtheta);
+        free = free || std::none_of(near.begin(), near.end(), [&](Index o) {
+          return min_image(s.w, p.x[o] - x).norm() < (p.radius[o] + Rh) * (1 - clear);
+        });
+      }
+    stopped_free += free;
+  }
+  return stopped_free;
+}
+
+TEST(SeedingRule, NoChainOnTheYadePackingStopsAtAFreeSlot) {
+  for (double k : {0.15, 0.2}) {
+    const Seeded s = seed_world(yade_packing(), k);
+    EXPECT_EQ(rings_stopped_at_a_free_slot(s, k * R), 0u) << "k = " << k;
+  }
+}
+
+TEST(SeedingRule, ARingBlockedOnOneSideFillsAroundTheOther) {
+  // A third grain reaching half a hydrate radius into the ring's nearest point: the first
+  // hydrate touches it, so one direction is blocked at once and the other goes round.
+  const double Rh = 0.2 * R;
+  const hydrate_ring::Ring ring = hydrate_ring::ring(Vec3::Zero(), R, Vec3(2 * R, 0, 0), R, Rh);
+  const Vec3 base(5e-4, 5e-4, 5e-4);
+  const Vec3 c3 = base + Vec3(R, ring.radius + Rh + R - 0.5 * Rh, 0);
+  const Seeded s = seed_world(spheres({base, base + Vec3(2 * R, 0, 0), c3}, {R, R, R}), 0.2);
+  EXPECT_EQ(rings_stopped_at_a_free_slot(s, Rh), 0u);
+  EXPECT_GT(s.st.hydrates, static_cast<std::size_t>(ring.slots) / 2 + 1) << "the chain went past half a ring";
+}
+
 TEST(SeedingRule, SingleRingCountMatchesABruteForceCountOnTheYadePacking) {
   const World sand = yade_packing();
   const Particles& p = sand.particles;

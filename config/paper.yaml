@@ -7,7 +7,8 @@ sand:
   count: 1300              # paper 3.1
   d_min: 1.5e-4            # diameters uniform in [0.15, 0.25] mm (paper 3.1) [m]
   d_max: 2.5e-4
-  seed: 1                  # not given by the paper; one sample per density and stress
+  seed: 1                  # not given by the paper; realization r packs with seed r
+realizations: 5            # independent packings; every figure and claim carries their scatter
 packing:
   initial_porosity: 0.7    # "high porosity" random gas (paper 3.1 gives no value)
 densities:                 # name -> target porosity at the sample's stress (paper 3.1, 3.3.4)
@@ -40,10 +41,6 @@ watchdog_overlap:          # triaxial overlap watchdog: measured deepest overlap
   {at_1mpa: 0.5, max: 0.9} # 0.30 (free), 0.42 (locked hydrates); x sigma^(2/3): 0.79 at 2 MPa, 0.9 at
                            # 4 MPa (docs/robustness.md). Outside `triaxial` so that it is not part
                            # of the runs' params (1 MPa runs, where it is the solver's default, keep theirs)
-trend_noise:               # paper-vs-ours: a step against a trend smaller than this is sample noise,
-  {peak_q: 0.025, stiffness_E01: 0.0, max_dilatancy: 0.041}   # not a reversal. Measured: the
-                           # hydrate case's skin-sweep noise floor (docs/accuracy-safety.md: bit-level
-                           # perturbations move peak q 2.5 %, the max dilatancy rate 0.041, E 0.0 %)
 extra_runs:                # runs not in a figure but in the paper's text
   - [dense_1MPa, clean]    # phi ~ 32 deg for dense spheres (paper 3.3.4)
 figures:

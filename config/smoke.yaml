@@ -3,7 +3,8 @@
 preset: smoke
 threads: 1                 # two jobs side by side on the 2 CI cores
 build_dir: build
-sand: {count: 200, d_min: 1.5e-4, d_max: 2.5e-4, seed: 3}
+sand: {count: 200, d_min: 1.5e-4, d_max: 2.5e-4, seed: 3}   # realizations pack with seeds 3 and 4
+realizations: 2
 packing: {initial_porosity: 0.7}
 densities: {loose: 0.42, dense: 0.37, clumped: 0.45}
 clump_fraction: {clumped: 0.88}

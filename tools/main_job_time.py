@@ -1,5 +1,5 @@
 """How long a preset's jobs took, from the workflow's own benchmark files
-(results/<preset>/logs/**/*.time.tsv: one per job, written by Snakemake's `benchmark:`).
+(results/<preset>/logs/[r<N>/]**/*.time.tsv: one per job, written by Snakemake's `benchmark:`).
 
 Run under Debian's interpreter:  /usr/bin/python3 tools/main_job_time.py [--preset paper]
 
@@ -13,6 +13,7 @@ not part of `all`.
 """
 import argparse
 import csv
+import re
 import sys
 from collections import defaultdict
 from pathlib import Path
@@ -34,6 +35,8 @@ def jobs(root):
         rel = p.relative_to(root / "logs")
         if rel.parts[0].startswith(STUDY_LOGS):
             continue
+        if re.fullmatch(r"r[0-9]+", rel.parts[0]):  # a realization's jobs: logs/r<N>/<rule folder>/...
+            rel = Path(*rel.parts[1:])
         with p.open() as f:
             row = next(csv.DictReader(f, delimiter="\t"))
         cpu = row.get("cpu_time", "NA")

@@ -2,10 +2,10 @@
 # The paper-scale reference run, figure by figure: for each figure target (default: all of
 # them, cheapest first) it runs the README's main job for that target, then copies what
 # the figure is made of into results/reference/paper/ (tracked by git): the figure PNGs,
-# every finished run's series CSV at its recorded resolution, the summary and
-# paper-vs-ours once `all` has run, and PROVENANCE.md (commit, date, machine, command and
-# the wall time read from the workflow's own benchmark files). No state files: they are
-# large and regenerate from the same commit bit for bit.
+# every finished run's series CSV at its recorded resolution (series/r<N>/<sample>/), the
+# summary, ensemble and paper-vs-ours once `all` has run, and PROVENANCE.md (commit, date,
+# machine, command and the wall time read from the workflow's own benchmark files). No
+# state files: they are large and regenerate from the same commit bit for bit.
 #
 # Usage: bash tools/reference-run.sh [target ...]     (targets: fig04 ... fig12, all)
 # A target may join several with '+' (fig11+fig10+fig12): they run in one invocation, so a
@@ -31,16 +31,17 @@ figures_in() {  # the figure names (fig04 ...) of the PNGs in a folder, on one l
 collect() {
   mkdir -p "$REF/figures" "$REF/series" "$REF/postprocess"
   cp -p "$RES"/figures/*.png "$REF/figures/" 2> /dev/null || true
-  for csv in "$RES"/triaxial/*/*.csv; do
+  for csv in "$RES"/r*/triaxial/*/*.csv; do
     [ -e "$csv" ] || continue
-    local sample; sample=$(basename "$(dirname "$csv")")
+    local sample r; sample=$(basename "$(dirname "$csv")")
+    r=$(basename "$(dirname "$(dirname "$(dirname "$csv")")")")
     # only finished runs (Snakemake writes a job's benchmark file when the job ends); a
     # running one's series is still growing
-    [ -e "$RES/logs/triaxial/$sample/$(basename "$csv" .csv).time.tsv" ] || continue
-    mkdir -p "$REF/series/$sample"
-    cp -p "$csv" "$REF/series/$sample/"
+    [ -e "$RES/logs/$r/triaxial/$sample/$(basename "$csv" .csv).time.tsv" ] || continue
+    mkdir -p "$REF/series/$r/$sample"
+    cp -p "$csv" "$REF/series/$r/$sample/"
   done
-  for f in summary.csv summary.md paper-vs-ours.md; do
+  for f in summary.csv ensemble.csv summary.md paper-vs-ours.md; do
     [ -e "$RES/postprocess/$f" ] && cp -p "$RES/postprocess/$f" "$REF/postprocess/"
   done
   {

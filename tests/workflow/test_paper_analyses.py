@@ -1,6 +1,7 @@
 """The paper's two cohesion analyses (Mohr-Coulomb of peak states, Fig. 9; Rowe
 stress-dilatancy, Fig. 12) recover known values from synthetic triaxial series, and the
-paper-vs-ours rows say "yes" for a cohesionless input and "no" for a cohesive one."""
+paper-vs-ours claims over realizations say "holds" for a cohesionless input and "fails"
+for a cohesive one, and trends are judged by paired differences."""
 import math
 import subprocess
 import sys
@@ -43,19 +44,46 @@ def test_mohr_coulomb_fit_recovers_the_envelope_of_the_peak_circles():
 
 
 def rows_for(frames):
+    """paper_vs_ours' Mohr-Coulomb rows of frames keyed 'variant/sigma3/r'."""
     paths = list(frames)
-    labels = [f"loose_{p.split('/')[1]}/{p.split('/')[0]}" for p in paths]
+    labels = [f"r{p.split('/')[2]}/loose_{p.split('/')[1]}/{p.split('/')[0]}" for p in paths]
     return paper_vs_ours.mohr_coulomb_rows(paths, labels, read=frames.__getitem__)
 
 
+def realizations_of(phi_deg, c, variant, scatter):
+    """Three realizations whose friction angles scatter by +-scatter degrees about phi."""
+    out = {}
+    for r, dphi in zip((1, 2, 3), (-scatter, 0.0, scatter)):
+        out.update({f"{k}/{r}": v for k, v in mohr_coulomb_frames(phi_deg + dphi, c, variant).items()})
+    return out
+
+
 def test_mohr_coulomb_rows_hold_for_frictional_strength_and_fail_for_cohesion():
-    numbers, trends = rows_for({**mohr_coulomb_frames(22.0, 0.0, "clean"), **mohr_coulomb_frames(30.0, 0.0, "k0.2_d0.75")})
-    assert len(numbers) == 2 and "φ = 30.0°, c = +0 kPa" in numbers[1]
-    assert all(t.rstrip().endswith("|") for t in trends)
-    assert "| yes |" in trends[0] and "| yes (below 10 %) |" in trends[1]
-    # cohesion instead of friction: same clean sand, hydrates add c = 300 kPa at 22°
-    _, trends = rows_for({**mohr_coulomb_frames(22.0, 0.0, "clean"), **mohr_coulomb_frames(22.0, 300e3, "k0.2_d0.75")})
-    assert "| no |" in trends[0] and "| no (below 10 %) |" in trends[1]
+    frames = {**realizations_of(22.0, 0.0, "clean", 0.5), **realizations_of(30.0, 0.0, "k0.2_d0.75", 0.7)}
+    numbers, claims = rows_for(frames)
+    assert len(numbers) == 2 and "φ = 30" in numbers[1]
+    assert all(t.rstrip().endswith("|") for t in claims)
+    raise_phi = [c for c in claims if "raise the apparent friction" in c]
+    assert len(raise_phi) == 1 and raise_phi[0].endswith("**holds** |") and "| 3 |" in raise_phi[0]
+    intercepts = [c for c in claims if "meets the origin" in c]
+    assert len(intercepts) == 2 and all(c.endswith("**holds** |") for c in intercepts)
+    # cohesion instead of friction: same clean sand, hydrates add c = 200-400 kPa at 22°
+    coh = {}
+    for r, c in zip((1, 2, 3), (200e3, 300e3, 400e3)):
+        coh.update({f"{k}/{r}": v for k, v in mohr_coulomb_frames(22.0 + 0.1 * r, c, "k0.2_d0.75").items()})
+    _, claims = rows_for({**realizations_of(22.0, 0.0, "clean", 0.5), **coh})
+    hyd_c = [c for c in claims if "c of k0.2_d0.75 − 0" in c]
+    assert hyd_c[0].endswith("**fails** |")
+    added = [c for c in claims if "add no cohesion" in c]
+    assert added[0].endswith("**fails** |")
+    assert [c for c in claims if "raise the apparent friction" in c][0].endswith("**not resolved** |")
+
+
+def test_one_realization_resolves_nothing():
+    numbers, claims = rows_for({**{f"{k}/1": v for k, v in mohr_coulomb_frames(22.0, 0.0, "clean").items()},
+                                **{f"{k}/1": v for k, v in mohr_coulomb_frames(30.0, 0.0, "k0.2").items()}})
+    assert all(c.endswith("**not resolved** |") for c in claims), claims
+    assert "(R = 1)" in numbers[0]
 
 
 def rowe_series(K, b, s3=1e6, n=41, peak_at=25):
@@ -78,29 +106,38 @@ def test_rowe_fit_recovers_slope_intercept_and_phi_cs():
 
 
 def test_rowe_rows_hold_through_the_origin_and_fail_with_an_intercept():
-    frames = {"a": rowe_series(2.5, 0.0), "b": rowe_series(2.5, 0.0), "c": rowe_series(2.5, 1.2), "d": rowe_series(2.5, 1.2)}
-    labels = ["clumped_1MPa/k0.2_p0.5", "clumped_1MPa/k0.15_p0.5", "clumped_1MPa/k0.2_p0.5_pf0", "clumped_1MPa/k0.15_p0.5_pf0"]
+    frames, labels = {}, []
+    for r, db in zip((1, 2, 3), (-0.02, 0.0, 0.02)):
+        for name, b, variant in (("a", 0.0, "k0.2_p0.5"), ("c", 1.2, "k0.2_p0.5_pf0")):
+            frames[f"{name}{r}"] = rowe_series(2.5, b + db)
+            labels.append(f"r{r}/clumped_1MPa/{variant}")
     rows = paper_vs_ours.rowe_rows(list(frames), labels, read=frames.__getitem__)
     assert len(rows) == 2
-    assert "with pore filling" in rows[0] and rows[0].endswith("| yes (below 10 %) |")
-    assert "0 % pore filling" in rows[1] and rows[1].endswith("| no (below 10 %) |")
-    assert "K = 2.50" in rows[1] and "intercept +1.20" in rows[1]
+    assert "with pore filling" in rows[0] and rows[0].endswith("**holds** |")
+    assert "0 % pore filling" in rows[1] and rows[1].endswith("**fails** |")
+    assert "K = 2.5" in rows[1] and "| 3 | 1.2 [" in rows[1]
 
 
-def test_trend_verdict_separates_noise_from_a_reversal():
-    noise = {"peak_q": 0.025, "max_dilatancy": 0.041}
-    v = paper_vs_ours.trend_verdict
-    assert v([1.0, 1.1, 1.3], True, "peak_q", noise) == "yes"
-    # a 1.8 % dip inside a rising series, against a 2.5 % floor
-    assert v([1.10, 1.11, 1.09, 1.31], True, "peak_q", noise) == \
-        "yes, within noise (largest step against it 1.8 %, noise floor 2.5 %)"
-    assert v([1.0, 0.9, 1.3], True, "peak_q", noise).startswith("no (largest step against it 10.0 %")
-    # decreasing trend, absolute floor for the dilatancy rate
-    assert v([0.95, 0.65, 0.69], False, "max_dilatancy", noise) == \
-        "yes, within noise (largest step against it 0.04, noise floor 0.041)"
-    assert v([0.95, 0.65, 0.75], False, "max_dilatancy", noise).startswith("no (")
-    # no floor configured: strict
-    assert v([1.10, 1.09], True, "peak_q", {}) == "no (largest step against it 0.9 %)"
+def summary_of(values):
+    """A summary.csv frame: {variant: [peak_q per realization]} on sample 's'."""
+    rows = [{"sample": "s", "variant": v, "realization": r + 1, "peak_q": q}
+            for v, qs in values.items() for r, q in enumerate(qs)]
+    return paper_vs_ours.Runs(pd.DataFrame(rows))
+
+
+def test_a_trend_is_judged_end_to_end_and_step_by_step_on_paired_differences():
+    # the skeleton (realization) moves every variant alike; the trend is +10 % per step
+    skeleton = [1.0, 1.4, 0.8]
+    runs = summary_of({"a": skeleton, "b": [1.1 * x for x in skeleton], "c": [1.21 * x for x in skeleton]})
+    rows = paper_vs_ours.trend_rows(runs, "rises", "s", ["a", "b", "c"], ["a", "b", "c"], "peak_q", +1)
+    assert len(rows) == 3
+    assert rows[0].startswith("| rises, end to end (steps: holds) | c − a | 3 | 21 % [21, 21]")
+    assert rows[0].endswith("**holds** |") and rows[1].endswith("**holds** |")
+    # a step that the realizations disagree on is not resolved; the paper's side wrong fails
+    runs = summary_of({"a": [1.0, 1.0, 1.0], "b": [1.05, 0.97, 1.01], "c": [0.9, 0.91, 0.89]})
+    rows = paper_vs_ours.trend_rows(runs, "rises", "s", ["a", "b", "c"], ["a", "b", "c"], "peak_q", +1)
+    assert "(steps: fails)" in rows[0] and rows[0].endswith("**fails** |")
+    assert rows[1].endswith("**not resolved** |") and rows[2].endswith("**fails** |")
 
 
 def test_compare_summaries_reports_each_runs_difference_by_kind(tmp_path):

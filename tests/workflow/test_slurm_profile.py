@@ -77,9 +77,9 @@ def test_readme_cluster_command_runs_a_job_through_the_slurm_executor(fake_slurm
     env, state = fake_slurm
     preset = "slurm-profile-test"
     shutil.rmtree(ROOT / "results" / preset, ignore_errors=True)
-    r = run_profile(env, preset, f"results/{preset}/packing/loose_1MPa.h5")
+    r = run_profile(env, preset, f"results/{preset}/r1/packing/loose_1MPa.h5")
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
-    assert (ROOT / "results" / preset / "packing/loose_1MPa.h5").stat().st_size > 1000
+    assert (ROOT / "results" / preset / "r1/packing/loose_1MPa.h5").stat().st_size > 1000
     args = (state / "1.args").read_text().split("\n")
     # The profile's partition, run time and memory, and the rule's threads, as sbatch options.
     for opt in (["-p", "compute"], ["-t", "240"], ["--mem", "4000"]):
@@ -97,10 +97,10 @@ def test_a_failing_cluster_job_names_its_log(fake_slurm, tmp_path):
     # the number as a string).
     impossible = tmp_path / "impossible.yaml"
     impossible.write_text("packing: {initial_porosity: 0.3}\n")
-    r = run_profile(env, preset, f"results/{preset}/packing/loose_1MPa.h5", str(impossible))
+    r = run_profile(env, preset, f"results/{preset}/r1/packing/loose_1MPa.h5", str(impossible))
     out = r.stdout + r.stderr
     assert r.returncode != 0, out[-3000:]
-    rule_log = f"results/{preset}/logs/packing/loose_1MPa.log"
+    rule_log = f"results/{preset}/logs/r1/packing/loose_1MPa.log"
     assert "SLURM-job '1' failed, SLURM status is: 'FAILED'" in out, out[-3000:]
     # The rule's log and the Slurm job's log, on one line.
     assert f"log: {rule_log}, .snakemake/slurm_logs/rule_pack/1.log (check log file(s)" in out, out[-3000:]

@@ -1,6 +1,8 @@
-"""End-to-end smoke run (CI): the smoke preset from clean twice; every figure and the
-summary exist, summary numbers are finite and physical, and result files (states, CSVs,
-figures) are identical byte for byte between the two runs (wall times and logs excepted)."""
+"""End-to-end smoke run (CI): the smoke preset (R = 2 realizations) from clean twice, at 1
+and at 2 threads per job; every figure and the summary exist, summary numbers are finite and
+physical, and the result files (CSVs, figures, the summary over realizations) are identical
+byte for byte between the two runs (wall times and logs excepted; the states record the
+command, --threads included, so their datasets are compared instead)."""
 import hashlib
 import math
 import os
@@ -18,12 +20,29 @@ RES = ROOT / "results" / PRESET
 FIGS = ["fig04", "fig05", "fig06", "fig07", "fig08", "fig09", "fig10", "fig11", "fig12"]
 
 
-def run_smoke():
+def run_smoke(threads=1):
     shutil.rmtree(RES, ignore_errors=True)
     r = subprocess.run(["snakemake", "--cores", "2", "--configfile", "config/smoke.yaml", "--config", f"preset={PRESET}",
-                        "--", "all", "accuracy_cost"],
+                        f"threads={threads}", "--", "all", "accuracy_cost"],
                        cwd=ROOT, capture_output=True, text=True)
     assert r.returncode == 0, r.stdout[-4000:] + r.stderr[-4000:]
+
+
+def state_digest(path):
+    """sha256 over every dataset of a state file (names, shapes and bytes), in name order:
+    what the state holds, without the attributes that record the command."""
+    import h5py
+
+    h = hashlib.sha256()
+    with h5py.File(path, "r") as f:
+        names = []
+        f.visititems(lambda n, o: names.append(n) if isinstance(o, h5py.Dataset) else None)
+        for n in sorted(names):
+            d = f[n][()]
+            h.update(n.encode())
+            h.update(repr(getattr(d, "shape", ())).encode())
+            h.update(d.tobytes() if hasattr(d, "tobytes") else repr(d).encode())
+    return h.hexdigest()
 
 
 def digests():
@@ -36,7 +55,10 @@ def digests():
             continue
         if p.name.endswith(".timing.csv") or p.name.startswith("accuracy_cost") or p.name == "accuracy-cost.md":
             continue
-        out[str(rel)] = hashlib.sha256(p.read_bytes()).hexdigest()
+        if p.suffix == ".h5" and "checkpoint" not in p.name:
+            out[str(rel)] = state_digest(p)
+        else:
+            out[str(rel)] = hashlib.sha256(p.read_bytes()).hexdigest()
     return out
 
 
@@ -84,9 +106,17 @@ def test_smoke_workflow_end_to_end_and_reproducible():
     assert steps.get("triaxial") == len(s) and steps.get("figures") == len(FIGS), jt.stdout
     assert steps.get("packing", 0) > 0 and steps.get("seeding", 0) > 0 and steps.get("postprocess", 0) > 0, jt.stdout
     assert re.search(r"^elapsed \(union of the jobs' intervals\): [0-9.]+ h$", jt.stdout, re.M), jt.stdout
+    assert set(s["realization"]) == {1, 2}
+    ens = pd.read_csv(RES / "postprocess/ensemble.csv")
+    # R = 0 where a metric has no value (participation of clean sand, q at 2 % of a 1.5 % run)
+    some = ens[ens["R"] > 0]
+    assert (some["R"] == 2).all() and set(some["metric"]) >= {"peak_q", "stiffness_E01", "S_h"}
+    assert (some["ci_lo"] <= some["mean"]).all() and (some["mean"] <= some["ci_hi"]).all()
+    pvo = (RES / "postprocess/paper-vs-ours.md").read_text()
+    assert "R = 2 realizations" in pvo and "trend_noise" not in pvo
     first = digests()
     assert len(first) > 30
-    run_smoke()
+    run_smoke(threads=2)
     second = digests()
     assert first.keys() == second.keys()
     differ = [k for k in first if first[k] != second[k]]
@@ -105,7 +135,7 @@ def test_a_killed_workflow_reruns_only_what_is_missing():
     shutil.rmtree(res, ignore_errors=True)
     cmd = ["snakemake", "--cores", "1", "--configfile", "config/smoke.yaml", "--config", f"preset={preset}", "--", "fig05"]
     proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
-    first = res / "triaxial" / "loose_1MPa"
+    first = res / "r1" / "triaxial" / "loose_1MPa"
     deadline = time.time() + 600
     while time.time() < deadline and len(list(first.glob("*.csv"))) < 1:
         time.sleep(0.2)

@@ -35,8 +35,8 @@ def test_paper_config_plans_every_enabled_figure_and_the_summary():
     # one job of the figure rule per enabled figure (`all` names their files)
     assert jobs.get("figure") == len(enabled(PAPER)), jobs
     assert jobs.get("summary") == 1 and jobs.get("paper_vs_ours") == 1
-    # 1300-grain samples: one per density/stress the figures need.
-    assert jobs["pack"] == 6
+    # 1300-grain samples: one per density/stress the figures need, in each realization.
+    assert jobs["pack"] == 6 * PAPER["realizations"]
 
 
 def expected_triaxial(fig):
@@ -59,14 +59,14 @@ def expected_triaxial(fig):
 def test_each_figure_target_pulls_in_only_its_runs(fig):
     jobs = planned_jobs(fig)
     assert jobs.get(fig) == 1 and jobs.get("figure") == 1, jobs
-    assert jobs.get("triaxial", 0) == expected_triaxial(fig), jobs
+    assert jobs.get("triaxial", 0) == expected_triaxial(fig) * PAPER["realizations"], jobs
     # fig12 is drawn from fig10's runs, so fig10's own figure is not pulled in.
     others = [f for f in enabled(PAPER) if f != fig]
     assert not any(jobs.get(o) for o in others), jobs
     assert "summary" not in jobs
     if fig == "fig04":
-        assert jobs.get("seed") == len(PAPER["figures"]["fig04"]["k"]) * 2
-        assert jobs.get("pack") == 2
+        assert jobs.get("seed") == len(PAPER["figures"]["fig04"]["k"]) * 2 * PAPER["realizations"]
+        assert jobs.get("pack") == 2 * PAPER["realizations"]
 
 
 def test_schema_rejects_a_bad_key_with_a_clear_message():
@@ -106,7 +106,7 @@ def test_lint_finds_nothing_but_the_software_deployment_it_does_not_use(config):
 def test_watchdog_limit_follows_the_confining_stress():
     """Loaded contacts overlap as sigma^(2/3): the paper preset's 2 and 4 MPa triaxial runs get
     a raised overlap limit (0.5 x 2^(2/3), capped 0.9); 1 MPa runs keep the solver's default."""
-    res = "results/plan-test/triaxial"
+    res = "results/plan-test/r1/triaxial"
     targets = [f"{res}/loose_{s}MPa/k0.15_d0.75.csv" for s in ("0.5", "1", "2", "4")]
     r = subprocess.run(["snakemake", "-n", "-p", "--cores", "2", "--config", "preset=plan-test", "--", *targets],
                        cwd=ROOT, capture_output=True, text=True)
@@ -125,14 +125,14 @@ def test_triaxial_runs_take_the_presets_step_rule_and_the_rolling_study_keeps_it
     (the command its runs had before the preset changed)."""
     res = "results/plan-test"
     r = subprocess.run(["snakemake", "-n", "-p", "--cores", "2", "--config", "preset=plan-test", "--",
-                        f"{res}/triaxial/loose_1MPa/k0.2_d0.63.csv", "rolling_study"],
+                        f"{res}/r1/triaxial/loose_1MPa/k0.2_d0.63.csv", "rolling_study"],
                        cwd=ROOT, capture_output=True, text=True)
     assert r.returncode == 0, r.stdout + r.stderr
     tx = PAPER["triaxial"]["timestep"]
     assert tx["method"] == "stiffness"
     steps = {re.search(r"--out (\S+)", c).group(1): re.findall(r"--set (timestep\.\S+)", c)
              for c in re.findall(r"^build/hydem triaxial .*$", r.stdout, flags=re.M)}
-    assert steps.pop(f"{res}/triaxial/loose_1MPa/k0.2_d0.63.h5") == [
+    assert steps.pop(f"{res}/r1/triaxial/loose_1MPa/k0.2_d0.63.h5") == [
         "timestep.method=stiffness", f"timestep.safety={tx['safety']}"]
     assert steps and all(s == ["timestep.safety=0.3"] for s in steps.values()), steps
 
@@ -149,3 +149,20 @@ def test_schema_checks_the_step_rule(tmp_path, rule, ok):
     assert (r.returncode == 0) == ok, r.stdout + r.stderr
     if not ok:
         assert "is not valid under any of the given schemas" in r.stdout + r.stderr, r.stdout + r.stderr
+
+
+def test_each_realization_packs_its_own_sand_and_seeds_every_variant_on_it():
+    """Realization r packs with seed sand.seed + r - 1 at every density and stress; its
+    seedings and runs read only its own packing."""
+    r = subprocess.run(["snakemake", "-n", "-p", "--cores", "2", "--config", "preset=plan-test", "--", "fig08"],
+                       cwd=ROOT, capture_output=True, text=True)
+    assert r.returncode == 0, r.stdout + r.stderr
+    seeds = {}
+    for cmd in re.findall(r"^build/hydem pack .*$", r.stdout, flags=re.M):
+        out = re.search(r"--out results/plan-test/r(\d+)/packing/(\S+)\.h5", cmd)
+        seeds[(int(out.group(1)), out.group(2))] = int(re.search(r"--seed (\d+)", cmd).group(1))
+    R = PAPER["realizations"]
+    assert seeds == {(r, "loose_1MPa"): PAPER["sand"]["seed"] + r - 1 for r in range(1, R + 1)}, seeds
+    for cmd in re.findall(r"^build/hydem (?:seed|triaxial) .*$", r.stdout, flags=re.M):
+        rs = set(re.findall(r"results/plan-test/r(\d+)/", cmd))
+        assert len(rs) == 1, cmd

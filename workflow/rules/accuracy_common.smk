@@ -30,8 +30,11 @@ def ac_settings(w):
 
 
 class _Wild:
-    def __init__(self, sample, variant):
-        self.sample, self.variant = sample, variant
+    """The wildcards of a main-workflow triaxial run, for a study's run on the same inputs
+    (realization 1 unless named)."""
+
+    def __init__(self, sample, variant, r=1):
+        self.sample, self.variant, self.r = sample, variant, r
 
 
 def ac_inputs(w):

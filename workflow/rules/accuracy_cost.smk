@@ -7,11 +7,12 @@ rule pack_sized:
         hydem=ancient(HYDEM),
         scene="config/scenes/packing.yaml",
     output:
-        state=f"{RES}/packing/{{sample}}_n{{grains}}_s{{seed}}.h5",
-        path=f"{RES}/packing/{{sample}}_n{{grains}}_s{{seed}}.csv",
+        state=f"{RR}/packing/{{sample}}_n{{grains}}_s{{seed}}.h5",
+        path=f"{RR}/packing/{{sample}}_n{{grains}}_s{{seed}}.csv",
     log:
-        f"{RES}/logs/packing/{{sample}}_n{{grains}}_s{{seed}}.log",
+        f"{RES}/logs/r{{r}}/packing/{{sample}}_n{{grains}}_s{{seed}}.log",
     wildcard_constraints:
+        r=r"[0-9]+",
         sample=r"[a-z]+_[0-9.]+MPa",
         grains=r"[0-9]+",
         seed=r"[0-9]+",

@@ -12,6 +12,16 @@ HYDEM = os.path.join(config.get("build_dir", "build"), "hydem")
 THREADS = config["threads"]
 TX = config["triaxial"]
 FIG = config["figures"]
+# Independent realizations: realization r packs its own sand (seed sand.seed + r - 1) at
+# every density and stress, and every variant of r is seeded on that skeleton (a paired
+# design). Every run, seeding and packing of r lives under {RES}/r{r}/.
+REALIZATIONS = list(range(1, int(config.get("realizations", 1)) + 1))
+RR = f"{RES}/r{{r}}"
+
+
+def sand_seed(r):
+    """The packing seed of realization r."""
+    return int(config["sand"]["seed"]) + int(r) - 1
 
 
 def fmt(x):
@@ -98,12 +108,23 @@ def stop_after_peak(sample, variant):
     return distances.pop() if len(distances) == 1 else 0.0
 
 
-def series(run):
-    return f"{RES}/triaxial/{run[0]}/{run[1]}.csv"
+def series(run, r):
+    return f"{RES}/r{r}/triaxial/{run[0]}/{run[1]}.csv"
 
 
-def metrics(run):
-    return f"{RES}/postprocess/metrics/{run[0]}/{run[1]}.csv"
+def metrics(run, r):
+    return f"{RES}/r{r}/postprocess/metrics/{run[0]}/{run[1]}.csv"
+
+
+def triaxial_timing(run, r):
+    return f"{RES}/logs/r{r}/triaxial/{run[0]}/{run[1]}.time.tsv"
+
+
+def every_realization(paths_of):
+    """paths_of(r) for each realization, realization-minor: [x(r1), x(r2), ..., y(r1), ...]
+    for paths_of returning [x, y, ...]."""
+    per_r = [paths_of(r) for r in REALIZATIONS]
+    return [p for group in zip(*per_r) for p in group]
 
 
 def clump_fraction(sample):
@@ -136,9 +157,10 @@ def triaxial_inputs(w):
     if not m:
         raise ValueError(f"triaxial: variant '{w.variant}' is not clean | k<K>_d<DELTA>[_lock] | k<K>_p<P>[_pf0][_lock]")
     ins = {"hydem": ancient(HYDEM)}
+    rr = f"{RES}/r{w.r}"
     clumped = "_clumped" if clump_fraction(w.sample) > 0 else ""
     if m.group(1) == "clean":
-        ins["state"] = f"{RES}/packing/{w.sample}.h5"
+        ins["state"] = f"{rr}/packing/{w.sample}.h5"
         ins["scene"] = f"config/scenes/triaxial{clumped}.yaml"
         return ins
     k = m.group("k")
@@ -147,12 +169,12 @@ def triaxial_inputs(w):
     ins["scene"] = ("config/scenes/triaxial_hydrate_locked.yaml" if m.group("lock")
                     else f"config/scenes/triaxial_hydrate{clumped}.yaml")
     if m.group("d") is not None:
-        ins["state"] = f"{RES}/seeding/{w.sample}/k{k}.h5"
+        ins["state"] = f"{rr}/seeding/{w.sample}/k{k}.h5"
     else:
         p = m.group("p")
-        ins["delta"] = f"{RES}/seeding/{w.sample}/k{k}_p{p}.delta"
-        ins["state"] = (f"{RES}/seeding/{w.sample}/k{k}_p{p}_pf0.h5" if m.group("pf0")
-                        else f"{RES}/seeding/{w.sample}/k{k}.h5")
+        ins["delta"] = f"{rr}/seeding/{w.sample}/k{k}_p{p}.delta"
+        ins["state"] = (f"{rr}/seeding/{w.sample}/k{k}_p{p}_pf0.h5" if m.group("pf0")
+                        else f"{rr}/seeding/{w.sample}/k{k}.h5")
     return ins
 
 
@@ -203,11 +225,17 @@ def enabled_runs(name):
 
 
 def fig_runs(name):
-    return [series(r) for r in runs_for(name)]
+    """Every realization's series of each of the figure's runs (realization-minor)."""
+    return every_realization(lambda r: [series(run, r) for run in runs_for(name)])
+
+
+def fig_metrics(name):
+    return every_realization(lambda r: [metrics(run, r) for run in runs_for(name)])
 
 
 def fig_labels(name):
-    return [f"{r[0]}/{r[1]}" for r in runs_for(name)]
+    """'sample/variant' of each series of fig_runs (the same label for each realization)."""
+    return [f"{run[0]}/{run[1]}" for run in runs_for(name) for _ in REALIZATIONS]
 
 
 def fig_sample(name):
@@ -216,14 +244,23 @@ def fig_sample(name):
 
 def fig_alpha(name):
     if name == "fig04":
-        return [f"{RES}/seeding/{s}/k{k}.alpha.csv" for s, k in seedings_for(name)]
+        return every_realization(lambda r: [f"{RES}/r{r}/seeding/{s}/k{k}.alpha.csv" for s, k in seedings_for(name)])
     if name == "fig07":
-        return [f"{RES}/seeding/{fig_sample(name)}/k{fmt(k)}.alpha.csv" for k in FIG[name]["k"]]
+        return every_realization(
+            lambda r: [f"{RES}/r{r}/seeding/{fig_sample(name)}/k{fmt(k)}.alpha.csv" for k in FIG[name]["k"]])
     return []
 
 
 def fig_deltas(name):
     if name in ("fig07", "fig08", "fig10"):
         p = fmt(FIG[name]["participation"])
-        return [f"{RES}/seeding/{fig_sample(name)}/k{fmt(k)}_p{p}.delta" for k in FIG[name]["k"]]
+        return every_realization(
+            lambda r: [f"{RES}/r{r}/seeding/{fig_sample(name)}/k{fmt(k)}_p{p}.delta" for k in FIG[name]["k"]])
     return []
+
+
+def fig_deltas_for_pvo():
+    """Every realization's delta for P of Fig. 7's k (paper-vs-ours), realization-minor."""
+    f = FIG["fig07"]
+    s, p = sample_id(f["density"], f["stress_mpa"]), fmt(f["participation"])
+    return every_realization(lambda r: [f"{RES}/r{r}/seeding/{s}/k{fmt(k)}_p{p}.delta" for k in f["k"]])

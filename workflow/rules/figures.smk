@@ -19,6 +19,7 @@ rule figure:
         series=lambda w: fig_runs(w.fig),
         alpha=lambda w: fig_alpha(w.fig),
         deltas=lambda w: fig_deltas(w.fig),
+        metrics=lambda w: fig_metrics(w.fig),
     output:
         png=f"{RES}/figures/{{fig}}.png",
         pdf=f"{RES}/figures/{{fig}}.pdf",
@@ -26,6 +27,8 @@ rule figure:
         labels=lambda w: fig_labels(w.fig),
         spec=lambda w: FIG[w.fig],
         preset=PRESET,
+        realizations=len(REALIZATIONS),
+        realization_of=lambda w: [r for _ in runs_for(w.fig) for r in REALIZATIONS],
         script=lambda w: FIGURE_SCRIPTS[w.fig],
     wildcard_constraints:
         fig="|".join(FIGURE_SCRIPTS),

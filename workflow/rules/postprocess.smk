@@ -1,14 +1,16 @@
 rule run_metrics:
     """Key numbers of one triaxial run (one CSV row)."""
     input:
-        series=f"{RES}/triaxial/{{sample}}/{{variant}}.csv",
-        state=f"{RES}/triaxial/{{sample}}/{{variant}}.h5",
+        series=f"{RR}/triaxial/{{sample}}/{{variant}}.csv",
+        state=f"{RR}/triaxial/{{sample}}/{{variant}}.h5",
     output:
-        f"{RES}/postprocess/metrics/{{sample}}/{{variant}}.csv",
+        f"{RR}/postprocess/metrics/{{sample}}/{{variant}}.csv",
     log:
-        f"{RES}/logs/postprocess/{{sample}}/{{variant}}.log",
+        f"{RES}/logs/r{{r}}/postprocess/{{sample}}/{{variant}}.log",
     benchmark:
-        f"{RES}/logs/postprocess/{{sample}}/{{variant}}.time.tsv"
+        f"{RES}/logs/r{{r}}/postprocess/{{sample}}/{{variant}}.time.tsv"
+    wildcard_constraints:
+        r=r"[0-9]+",
     script:
         "../scripts/run_metrics.py"
 
@@ -16,10 +18,11 @@ rule run_metrics:
 rule summary:
     """Table of key numbers per run (CSV and Markdown); wall times in timing.csv."""
     input:
-        metrics=[metrics(r) for r in all_runs()],
-        timings=[f"{RES}/logs/triaxial/{r[0]}/{r[1]}.time.tsv" for r in all_runs()],
+        metrics=every_realization(lambda r: [metrics(run, r) for run in all_runs()]),
+        timings=every_realization(lambda r: [triaxial_timing(run, r) for run in all_runs()]),
     output:
         csv=f"{RES}/postprocess/summary.csv",
+        ensemble=f"{RES}/postprocess/ensemble.csv",
         md=f"{RES}/postprocess/summary.md",
         timing=f"{RES}/postprocess/timing.csv",
     log:
@@ -31,23 +34,22 @@ rule summary:
 
 
 rule paper_vs_ours:
-    """Each number and trend the paper states next to ours (generated, never typed)."""
+    """Each number and claim the paper states next to ours, over the realizations
+    (generated, never typed)."""
     input:
         summary=f"{RES}/postprocess/summary.csv",
-        deltas=[f"{RES}/seeding/{sample_id(FIG['fig07']['density'], FIG['fig07']['stress_mpa'])}/k{fmt(k)}_p{fmt(FIG['fig07']['participation'])}.delta"
-                for k in FIG["fig07"]["k"]],
-        seeds=[f"{RES}/seeding/{sample_id(FIG['fig06']['density'], FIG['fig06']['stress_mpa'])}/k{fmt(k)}.h5"
-               for k in FIG["fig06"]["k"]],
+        deltas=fig_deltas_for_pvo(),
         # the cohesion analyses read whole series (Mohr-Coulomb of Fig. 9, Rowe of Fig. 12)
-        mohr_coulomb=[series(r) for r in enabled_runs("fig09")],
-        rowe=[series(r) for r in enabled_runs("fig12")],
+        mohr_coulomb=every_realization(lambda r: [series(run, r) for run in enabled_runs("fig09")]),
+        rowe=every_realization(lambda r: [series(run, r) for run in enabled_runs("fig12")]),
     output:
         f"{RES}/postprocess/paper-vs-ours.md",
     params:
         # only what the comparison reads, so an unrelated key reruns nothing
-        config={k: config[k] for k in ("preset", "figures", "extra_runs", "trend_noise") if k in config},
-        mohr_coulomb_labels=[f"{r[0]}/{r[1]}" for r in enabled_runs("fig09")],
-        rowe_labels=[f"{r[0]}/{r[1]}" for r in enabled_runs("fig12")],
+        config={k: config[k] for k in ("preset", "figures", "extra_runs") if k in config},
+        delta_labels=[fmt(k) for k in FIG["fig07"]["k"] for _ in REALIZATIONS],
+        mohr_coulomb_labels=every_realization(lambda r: [f"r{r}/{run[0]}/{run[1]}" for run in enabled_runs("fig09")]),
+        rowe_labels=every_realization(lambda r: [f"r{r}/{run[0]}/{run[1]}" for run in enabled_runs("fig12")]),
     log:
         f"{RES}/logs/postprocess/paper-vs-ours.log",
     benchmark:

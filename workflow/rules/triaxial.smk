@@ -2,14 +2,15 @@ rule triaxial:
     input:
         unpack(triaxial_inputs),
     output:
-        series=f"{RES}/triaxial/{{sample}}/{{variant}}.csv",
-        state=f"{RES}/triaxial/{{sample}}/{{variant}}.h5",
+        series=f"{RR}/triaxial/{{sample}}/{{variant}}.csv",
+        state=f"{RR}/triaxial/{{sample}}/{{variant}}.h5",
     log:
-        f"{RES}/logs/triaxial/{{sample}}/{{variant}}.log",
+        f"{RES}/logs/r{{r}}/triaxial/{{sample}}/{{variant}}.log",
     benchmark:
-        f"{RES}/logs/triaxial/{{sample}}/{{variant}}.time.tsv"
+        f"{RES}/logs/r{{r}}/triaxial/{{sample}}/{{variant}}.time.tsv"
     wildcard_constraints:
         sample=r"[a-z]+_[0-9.]+MPa",
+        r=r"[0-9]+",
     threads: THREADS
     params:
         sets=lambda w, input: triaxial_sets(w, input),

@@ -62,6 +62,7 @@ properties:
   preset: {type: string, pattern: "^[a-z0-9_-]+$"}
   threads: {type: integer, minimum: 1, maximum: 256}
   build_dir: {type: string}
+  realizations: {type: integer, minimum: 1, maximum: 100}   # independent sand packings (seeds sand.seed ... + R - 1)
   sand:
     type: object
     additionalProperties: false
@@ -102,13 +103,6 @@ properties:
     properties:
       at_1mpa: {type: number, exclusiveMinimum: 0, maximum: 1}
       max: {type: number, exclusiveMinimum: 0, maximum: 1}
-  trend_noise:
-    type: object
-    additionalProperties: false
-    properties:
-      peak_q: {type: number, minimum: 0, maximum: 1}          # relative
-      stiffness_E01: {type: number, minimum: 0, maximum: 1}   # relative
-      max_dilatancy: {type: number, minimum: 0, maximum: 10}  # absolute
   accuracy_cost:
     type: object
     additionalProperties: false

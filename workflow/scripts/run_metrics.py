@@ -31,8 +31,8 @@ def seeded_numbers(state_path: str, delta: float):
         return len(ta), sh, float(np.mean(ta <= delta)) if len(ta) else float("nan")
 
 
-def main(series, state, out, sample, variant):
-    row = {"sample": sample, "variant": variant}
+def main(series, state, out, sample, variant, realization):
+    row = {"sample": sample, "variant": variant, "realization": int(realization)}
     m = re.match(r"k([0-9.]+)_", variant)
     row["k"] = float(m.group(1)) if m else 0.0
     with h5py.File(state, "r") as f:
@@ -52,4 +52,4 @@ def main(series, state, out, sample, variant):
 if __name__ == "__main__" and "snakemake" in globals():
     sm = snakemake  # noqa: F821
     sys.stderr = open(sm.log[0], "w", buffering=1)  # warnings and tracebacks go to the rule's log
-    main(sm.input.series, sm.input.state, sm.output[0], sm.wildcards.sample, sm.wildcards.variant)
+    main(sm.input.series, sm.input.state, sm.output[0], sm.wildcards.sample, sm.wildcards.variant, sm.wildcards.r)

@@ -1,52 +1,98 @@
-"""Snakemake script: summary table of all runs (CSV + Markdown) and wall times."""
+"""Snakemake script: the key numbers of every run, each realization's row (summary.csv),
+their scatter over realizations (ensemble.csv: R, mean, sd, 95 % CI per run and metric)
+and a Markdown page of both, with wall times (timing.csv)."""
 import sys
 from pathlib import Path
 
 import pandas as pd
 
 sys.path.insert(0, snakemake.scriptdir if "snakemake" in globals() else str(Path(__file__).parent))  # noqa: F821
+from ensemble_stats import LEVEL, Estimate, estimate  # noqa: E402
 from run_times import from_log, log_of, whole_run  # noqa: E402
 
-COLUMNS = ["sample", "variant", "k", "delta", "participation", "S_h", "hydrates", "peak_q", "phi_peak_deg",
-           "strain_at_peak", "stiffness_E01", "max_dilatancy", "eps_a_end", "eps_v_end", "porosity_end", "inertial_number"]
+COLUMNS = ["sample", "variant", "realization", "k", "delta", "participation", "S_h", "hydrates", "peak_q",
+           "phi_peak_deg", "strain_at_peak", "stiffness_E01", "max_dilatancy", "q_1pct", "q_2pct", "q_5pct",
+           "eps_a_end", "eps_v_end", "porosity_end", "inertial_number"]
+# The metrics whose scatter over realizations is given (ensemble.csv).
+ENSEMBLE_METRICS = ["S_h", "hydrates", "participation", "peak_q", "phi_peak_deg", "strain_at_peak", "stiffness_E01",
+                    "max_dilatancy", "q_1pct", "q_2pct", "q_5pct", "eps_v_end", "porosity_end"]
+# Shown on the page, with their unit scale: stresses in MPa.
+SHOWN = {"S_h": (100, "S_h [%]"), "peak_q": (1e-6, "peak q [MPa]"), "phi_peak_deg": (1, "φ_peak [°]"),
+         "stiffness_E01": (1e-6, "E_0.1 [MPa]"), "max_dilatancy": (1, "max −dε_v/dε_a"),
+         "q_1pct": (1e-6, "q at 1 % [MPa]"), "q_5pct": (1e-6, "q at 5 % [MPa]")}
 
 
-def main(metric_files, timing_files, out_csv, out_md, out_timing):
+def ensemble(df):
+    """One row per (sample, variant, metric): R, mean, sd, ci_lo, ci_hi over realizations."""
+    rows = []
+    for (sample, variant), g in df.groupby(["sample", "variant"], sort=False):
+        for m in ENSEMBLE_METRICS:
+            e = estimate(g[m])
+            rows.append({"sample": sample, "variant": variant, "metric": m, "R": e.n, "mean": e.mean, "sd": e.sd,
+                         "ci_lo": e.lo, "ci_hi": e.hi})
+    return pd.DataFrame(rows)
+
+
+def markdown_table(header, rows):
+    return "\n".join(["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+                     + ["| " + " | ".join(r) + " |" for r in rows])
+
+
+def main(metric_files, timing_files, out_csv, out_ensemble, out_md, out_timing):
     df = pd.concat([pd.read_csv(p) for p in metric_files], ignore_index=True)[COLUMNS]
     df.to_csv(out_csv, index=False, float_format="%.10g")
+    ens = ensemble(df)
+    ens.to_csv(out_ensemble, index=False, float_format="%.10g")
     times = []
     for p in timing_files:
         parts = Path(p).parts
         deepest, limit, *_ = from_log(log_of(p))
         wall, cpu, sittings = whole_run(p)
         times.append({"sample": parts[-2], "variant": Path(p).name.replace(".time.tsv", ""),
-                      "wall_s": wall, "cpu_s": cpu, "sittings": sittings, "deepest_overlap": deepest,
-                      "watchdog_limit": limit})
+                      "realization": int(parts[-4][1:]), "wall_s": wall, "cpu_s": cpu, "sittings": sittings,
+                      "deepest_overlap": deepest, "watchdog_limit": limit})
     tdf = pd.DataFrame(times)
     tdf.to_csv(out_timing, index=False, float_format="%.4g")
-    show = df.merge(tdf, on=["sample", "variant"], how="left")
-    show["peak_q"] = show["peak_q"] / 1e6
-    show["stiffness_E01"] = show["stiffness_E01"] / 1e6
-    show = show.rename(columns={"peak_q": "peak_q_MPa", "stiffness_E01": "E01_MPa"})
-    lines = ["| " + " | ".join(show.columns) + " |", "|" + "---|" * len(show.columns)]
-    for _, r in show.iterrows():
-        cells = [f"{v:.4g}" if isinstance(v, float) else str(v) for v in r.values]
-        lines.append("| " + " | ".join(cells) + " |")
+    R = int(df["realization"].nunique())
+    rows = []
+    for (sample, variant), g in ens.groupby(["sample", "variant"], sort=False):
+        by = g.set_index("metric")
+        cells = [sample, variant, str(int(by.loc["peak_q", "R"]))]
+        for m, (scale, _) in SHOWN.items():
+            e = by.loc[m]
+            cells.append(estimate_text(e, scale))
+        rows.append(cells)
+    ens_md = markdown_table(["sample", "variant", "R"] + [name for _, name in SHOWN.values()], rows)
+    runs = df.merge(tdf, on=["sample", "variant", "realization"], how="left")
+    run_rows = [[r.sample, r.variant, str(r.realization), f"{r.peak_q / 1e6:.4g}", f"{r.stiffness_E01 / 1e6:.4g}",
+                 f"{r.eps_a_end:.4g}", f"{r.wall_s:.4g}", f"{r.cpu_s:.4g}", str(r.sittings), f"{r.deepest_overlap:.3g}",
+                 f"{r.watchdog_limit:.3g}"] for r in runs.itertuples()]
+    run_md = markdown_table(["sample", "variant", "r", "peak q [MPa]", "E_0.1 [MPa]", "ε_a end", "wall_s", "cpu_s",
+                             "sittings", "deepest_overlap", "watchdog_limit"], run_rows)
     total_wall, total_cpu = tdf["wall_s"].sum(), tdf["cpu_s"].sum()
     Path(out_md).write_text(
-        "# Summary of triaxial runs\n\nGenerated by the workflow (rule `summary`). Stresses in MPa; wall_s and cpu_s "
-        "are the measured wall and CPU time of the run (Snakemake's benchmark, plus the earlier sittings of a run "
-        "resumed from a checkpoint as its log reports them; not reproducible by nature, so they "
-        "are kept out of summary.csv; CPU well below threads x wall says the run shared the machine; Snakemake samples "
-        "CPU time, so a job of a few seconds can show 0); "
-        "deepest_overlap is the deepest contact overlap the run met, relative to the smaller radius, and "
-        "watchdog_limit the limit that applied (both from its log; the watchdog stops a run above its limit, "
-        "docs/robustness.md).\n\n"
-        + "\n".join(lines) + "\n\n"
+        "# Summary of triaxial runs\n\nGenerated by the workflow (rule `summary`).\n\n"
+        f"## Over {R} realization{'s' if R != 1 else ''}\n\n"
+        f"Mean ± the half-width of the {LEVEL:.0%} confidence interval of the mean (Student's t over the "
+        "realizations; one value where R = 1). Each realization packs its own sand and seeds every variant on it "
+        "(ensemble.csv has R, mean, sd and the interval of every metric).\n\n"
+        + ens_md + "\n\n## Each run\n\n"
+        "wall_s and cpu_s are the measured wall and CPU time of the run (Snakemake's benchmark, plus the earlier "
+        "sittings of a run resumed from a checkpoint as its log reports them; not reproducible by nature, so they "
+        "are kept out of summary.csv; CPU well below threads x wall says the run shared the machine; Snakemake "
+        "samples CPU time, so a job of a few seconds can show 0); deepest_overlap is the deepest contact overlap "
+        "the run met, relative to the smaller radius, and watchdog_limit the limit that applied (both from its "
+        "log; the watchdog stops a run above its limit, docs/robustness.md).\n\n"
+        + run_md + "\n\n"
         + f"Sum over the {len(tdf)} triaxial runs: wall {total_wall / 3600:.3g} h, CPU {total_cpu / 3600:.3g} h.\n")
+
+
+def estimate_text(e, scale):
+    """An ensemble.csv row as 'mean ± half-width'."""
+    return Estimate(int(e["R"]), e["mean"], e["sd"], e["ci_lo"], e["ci_hi"]).pm(scale, digits=4)
 
 
 if "snakemake" in globals():
     sm = snakemake  # noqa: F821
     sys.stderr = open(sm.log[0], "w", buffering=1)  # warnings and tracebacks go to the rule's log
-    main(sm.input.metrics, sm.input.timings, sm.output.csv, sm.output.md, sm.output.timing)
+    main(sm.input.metrics, sm.input.timings, sm.output.csv, sm.output.ensemble, sm.output.md, sm.output.timing)

@@ -9,6 +9,7 @@ Definitions (also in docs/clean-sand.md):
   max_dilatancy     max of -d eps_v / d eps_a (central differences over records)
   eps_v_end         eps_v at the last record (dilation negative)
   porosity_end      porosity at the last record
+  q_1pct, q_2pct, q_5pct   q interpolated at eps_a = 1, 2, 5 % (NaN where the run stopped before)
 The paper's two cohesion analyses (SPEC "Analyses"; Figs. 9 and 12 and docs/paper-vs-ours.md
 use these, so the figure and the table cannot disagree):
   Mohr-Coulomb      least squares of t = (s1 - s3)/2 on s = (s1 + s3)/2 over the peak
@@ -63,7 +64,17 @@ def metrics(df: pd.DataFrame) -> dict:
         "eps_v_end": m["eps_v_end"],
         "porosity_end": float(df["porosity"].iloc[-1]),
         "eps_a_end": m["eps_a_end"],
+        **q_at_strains(df),
     }
+
+
+Q_STRAINS = {"q_1pct": 0.01, "q_2pct": 0.02, "q_5pct": 0.05}
+
+
+def q_at_strains(df: pd.DataFrame) -> dict:
+    ea = df["eps_a"].to_numpy(dtype=float)
+    q = df["q"].to_numpy(dtype=float)
+    return {name: q_at(ea, q, strain) for name, strain in Q_STRAINS.items()}
 
 
 def peak_principal_stresses(df: pd.DataFrame) -> tuple:

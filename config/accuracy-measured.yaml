@@ -1,13 +1,9 @@
-# The part of the accuracy-cost study measured so far at paper scale, merged over
-# config/paper.yaml: docs/accuracy-cost.md is generated with
+# The accuracy-cost study as docs/accuracy-cost.md shows it, merged over config/paper.yaml:
 #   snakemake --cores 2 --configfile config/paper.yaml config/accuracy-measured.yaml -- accuracy_cost
-# First pass (2026-12-16): every clean sweep but sample size; hydrate rate, mass-scaling and
-# skin sweeps around true hydrate mass (kept as the case `hydrate_true_mass`).
-# Second pass (2026-12-16): sample size (clean, 3 seeds each); the hydrate rate and skin
-# sweeps around the new default, hydrate mass x10, down to I = 3e-5.
-# Measured since in config/accuracy-rate.yaml (docs/accuracy-rate.md): hydrate I = 1e-5 and the
-# hydrate damping sweep; in config/accuracy-safety.yaml (docs/accuracy-safety.md) the hydrate
-# safety and threads sweeps, with a skin sweep for that study's noise floor.
+# every clean sweep; the hydrate rate, mass-scaling and skin sweeps around the preset's
+# hydrate mass x10, and around true hydrate mass as the case `hydrate_true_mass`. The
+# hydrate I = 1e-5 run and damping sweep are config/accuracy-rate.yaml's, the hydrate
+# safety and threads sweeps config/accuracy-safety.yaml's.
 accuracy_cost:
   cases:
     clean:

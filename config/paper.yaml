@@ -94,7 +94,7 @@ accuracy_cost:             # `snakemake --cores 2 accuracy_cost` (docs/accuracy-
                            # sweeps the stiffness rule around it); inertial 2.5e-4 = 24.5 /s,
                            # hydrate mass x10 = triaxial.hydrate_mass_scaling above
     {safety: 0.3, stiffness: 0, mass_scaling: 10, inertial: 2.5e-4, damping: 0.7, skin: 0.5, grains: 1300,
-     threads: 2, seed: 1}    # stiffness 0: the Rayleigh rule (its sweep: config/accuracy-timestep.yaml)
+     threads: 2}             # stiffness 0: the Rayleigh rule (its sweep: config/accuracy-timestep.yaml)
   sweeps:
     safety: [0.05, 0.1, 0.2, 0.3, 0.5, 0.7]
     stiffness: []
@@ -104,7 +104,8 @@ accuracy_cost:             # `snakemake --cores 2 accuracy_cost` (docs/accuracy-
     skin: [0.2, 0.5, 1.0, 2.0]
     grains: [650, 1300, 2600, 5200]
     threads: [1, 2]
-  seeds: [1, 2, 3]         # per sample size, so sample-to-sample scatter is visible
+                           # every run on each of the preset's realizations (key `realizations`
+                           # here to set another R): errors are paired differences with CIs
   reference:               # the most accurate setting of each sweep
     safety: 0.05
     mass_scaling: 1        # true hydrate mass
@@ -113,5 +114,5 @@ accuracy_cost:             # `snakemake --cores 2 accuracy_cost` (docs/accuracy-
                                # quasi-static limit, so damping errors are measured against
                                # the slowest-rate run
     skin: 0.5              # skin only changes when the list is rebuilt (see docs)
-    grains: 5200           # largest sample, mean over seeds
+    grains: 5200           # largest sample
     threads: 1

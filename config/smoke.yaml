@@ -50,7 +50,7 @@ accuracy_cost:             # two-point mini sweeps so CI runs the study's rules 
   cases:
     clean: {variant: clean}
     hydrate: {variant: k0.2_d0.63}
-  defaults: {safety: 0.3, mass_scaling: 1, inertial: 1.0e-3, damping: 0.7, skin: 0.5, grains: 200, threads: 1, seed: 3}
+  defaults: {safety: 0.3, mass_scaling: 1, inertial: 1.0e-3, damping: 0.7, skin: 0.5, grains: 200, threads: 1}
   sweeps:                  # every knob named: this file is merged over config/paper.yaml
     safety: [0.15, 0.3]
     stiffness: []
@@ -60,5 +60,4 @@ accuracy_cost:             # two-point mini sweeps so CI runs the study's rules 
     skin: [0.5, 1.0]
     grains: [100, 200]
     threads: []
-  seeds: [3, 4]
   reference: {safety: 0.15, mass_scaling: 1, skin: 0.5, grains: 200}

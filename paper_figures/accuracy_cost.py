@@ -16,26 +16,30 @@ from accuracy_plan import KNOBS  # noqa: E402
 KNOB_COLORS = dict(zip(KNOBS, plt.cm.tab10(np.arange(len(KNOBS)))))
 CASE_MARKERS = ["o", "s", "^", "D"]
 CASE_LINES = ["-", "--", ":", "-."]
-FLOOR = 1e-6  # errors of exactly zero (bit-identical) are drawn here
+LINEAR = 1e-3  # the symmetric-log axis is linear inside +-LINEAR (errors of exactly 0 sit on the axis)
 
 
 def error_panels(table, cases, png, pdf, preset):
+    """Signed paired error (mean, with its 95 % CI as a bar) against mean wall time."""
     fig, axes = plt.subplots(2, 3, figsize=(11, 6.5))
     for ax, m in zip(axes.flat, METRICS):
         for ci, case in enumerate(cases):
             for knob, g in table[table["case"] == case].groupby("knob", sort=False):
                 g = g.sort_values("wall_s")
-                e = np.maximum(g[f"err_{m}"].to_numpy(dtype=float), FLOOR)
-                ax.plot(g["wall_s"], e, marker=CASE_MARKERS[ci % 4], ms=4, color=KNOB_COLORS[knob],
-                        ls=CASE_LINES[ci % 4], label=f"{knob} ({case})")
+                e = g[f"err_{m}"].to_numpy(dtype=float)
+                lo = np.nan_to_num(e - g[f"err_{m}_lo"].to_numpy(dtype=float))
+                hi = np.nan_to_num(g[f"err_{m}_hi"].to_numpy(dtype=float) - e)
+                ax.errorbar(g["wall_s"], e, yerr=[lo, hi], marker=CASE_MARKERS[ci % 4], ms=4, capsize=2,
+                            color=KNOB_COLORS[knob], ls=CASE_LINES[ci % 4], label=f"{knob} ({case})")
         ax.set_xscale("log")
-        ax.set_yscale("log")
-        ax.axhline(FLOOR, color="0.6", lw=0.6)
-        ax.set_xlabel("wall time [s]")
-        ax.set_ylabel(("relative" if m in RELATIVE else "absolute") + " error")
+        ax.set_yscale("symlog", linthresh=LINEAR)
+        ax.axhline(0, color="0.6", lw=0.6)
+        ax.set_xlabel("wall time [s] (mean over realizations)")
+        ax.set_ylabel(("relative" if m in RELATIVE else "absolute") + " error, paired")
         ax.set_title(LABEL[m])
     axes.flat[0].legend(ncol=2, fontsize=6)
-    fig.suptitle(f"What accuracy costs in time ({preset}); errors of 0 (bit-identical) drawn at {FLOOR:g}")
+    fig.suptitle(f"What accuracy costs in time ({preset}): paired error against each sweep's reference, "
+                 f"95 % CI over realizations (linear within ±{LINEAR:g})")
     fig.tight_layout()
     save(fig, png, pdf)
 

@@ -43,10 +43,10 @@ def dry_run(*configfiles):
 def test_paper_sweeps_expand_one_knob_at_a_time_with_shared_defaults():
     pts = accuracy_plan.points(PAPER)
     runs = accuracy_plan.runs(PAPER)
-    sw, seeds = PAPER["sweeps"], PAPER["seeds"]
+    sw = PAPER["sweeps"]
     per_case = {
-        "clean": sum(len(v) for k, v in sw.items() if k not in ("mass_scaling", "grains")) + len(sw["grains"]) * len(seeds),
-        "hydrate": sum(len(v) for k, v in sw.items() if k != "grains") + len(sw["grains"]) * len(seeds),
+        "clean": sum(len(v) for k, v in sw.items() if k != "mass_scaling"),
+        "hydrate": sum(len(v) for v in sw.values()),
     }
     for case, n in per_case.items():
         assert sum(p.case == case for p in pts) == n
@@ -69,7 +69,7 @@ def test_run_ids_round_trip_to_the_settings():
     for p in accuracy_plan.points(PAPER):
         s = accuracy_plan.parse_run_id(p.run, d)
         assert accuracy_plan.run_id(s, d) == p.run
-        assert math.isclose(float(s[p.knob]), p.value) and s["seed"] == p.seed
+        assert math.isclose(float(s[p.knob]), p.value)
         others = [k for k in accuracy_plan.KNOBS if k != p.knob]
         assert all(float(s[k]) == float(d[k]) for k in others)
     with pytest.raises(ValueError, match="unknown setting"):
@@ -122,33 +122,53 @@ def test_metrics_of_a_synthetic_curve_are_the_known_values():
     assert math.isnan(short["q_5pct"]) and not math.isnan(short["q_1pct"])
 
 
-def test_errors_are_relative_for_stresses_absolute_for_strains_and_seeds_give_scatter():
-    sec = {"cases": {"c": {"variant": "clean"}}, "reference": {"safety": 0.1, "grains": 200}}
-    rows = []
-    for value, scale, dil in ((0.1, 1.0, 0.3), (0.3, 1.05, 0.32)):
-        rows.append({"case": "c", "knob": "safety", "value": value, "seed": 1, "run": f"sf{value}",
-                     **accuracy_cost.curve_metrics(synthetic_curve(scale, dil)), "wall_s": 1 / value, "cpu_s": 2 / value,
-                     "steps": 1, "particle_steps": 1})
-    for seed, scale in ((1, 0.9), (2, 1.1)):
-        rows.append({"case": "c", "knob": "grains", "value": 200, "seed": seed, "run": f"s{seed}",
-                     **accuracy_cost.curve_metrics(synthetic_curve(scale)), "wall_s": 1, "cpu_s": 2, "steps": 1, "particle_steps": 1})
-    agg = accuracy_cost.with_errors(pd.DataFrame(rows), sec)
-    ref = agg[(agg["knob"] == "safety") & (agg["value"] == 0.1)].iloc[0]
-    fast = agg[(agg["knob"] == "safety") & (agg["value"] == 0.3)].iloc[0]
-    assert ref["reference"] and ref["err_peak_q"] == 0
-    assert fast["err_peak_q"] == pytest.approx(0.05) and fast["err_E01"] == pytest.approx(0.05)
+def point_rows(knob, value, curves, wall):
+    """point_table rows of one point: one per realization, from (scale, dil) curves."""
+    return [{"case": "c", "knob": knob, "value": value, "realization": r + 1, "run": f"{knob}{value}",
+             **accuracy_cost.curve_metrics(synthetic_curve(scale, dil)), "wall_s": wall, "cpu_s": 2 * wall, "steps": 1,
+             "particle_steps": 1} for r, (scale, dil) in enumerate(curves)]
+
+
+def test_errors_are_paired_over_realizations_relative_for_stresses_absolute_for_strains():
+    sec = {"cases": {"c": {"variant": "clean"}}, "reference": {"safety": 0.1},
+           "tolerance": {"relative": 0.02, "absolute": 0.002}}
+    # three realizations whose skeletons differ by +-10 %; the coarse step adds +5 % to q
+    # and +0.02 to the dilatancy rate on every one of them
+    skel = [0.9, 1.0, 1.1]
+    rows = (point_rows("safety", 0.1, [(k, 0.3) for k in skel], 10.0)
+            + point_rows("safety", 0.3, [(1.05 * k, 0.32) for k in skel], 3.0)
+            + point_rows("safety", 0.2, [(1.001 * k, 0.3) for k in skel], 5.0)
+            + point_rows("safety", 0.25, [(k * f, 0.3) for k, f in zip(skel, (0.97, 1.01, 1.05))], 4.0))
+    agg = accuracy_cost.with_errors(pd.DataFrame(rows), sec).set_index("value")
+    ref, fast, near, noisy = agg.loc[0.1], agg.loc[0.3], agg.loc[0.2], agg.loc[0.25]
+    assert ref["reference"] and ref["err_peak_q"] == 0 and ref["verdict"] == "reference"
+    assert fast["R"] == 3 and fast["err_peak_q"] == pytest.approx(0.05) and fast["err_E01"] == pytest.approx(0.05)
+    assert fast["err_peak_q_lo"] == pytest.approx(0.05) and fast["err_peak_q_hi"] == pytest.approx(0.05)
     assert fast["err_max_dilatancy"] == pytest.approx(0.02)
-    assert fast["err_eps_v_end"] == pytest.approx(0.02 * 0.05)
-    g = agg[agg["knob"] == "grains"].iloc[0]
-    assert g["runs"] == 2 and g["peak_q"] == pytest.approx(1e6)
-    assert g["scatter_peak_q"] == pytest.approx(np.std([0.9, 1.1], ddof=1))
+    assert fast["err_eps_v_end"] == pytest.approx(-0.02 * 0.05)
+    assert fast["verdict"] == "outside"
+    assert near["err_peak_q"] == pytest.approx(0.001) and near["verdict"] == "within"
+    # the paired errors scatter over -3 % .. +5 %: their CI straddles the tolerance
+    assert noisy["err_peak_q_lo"] < -0.02 < 0.02 < noisy["err_peak_q_hi"] and noisy["verdict"] == "cannot tell"
+    assert fast["wall_s"] == 3.0 and fast["peak_q"] == pytest.approx(1.05e6)
+    guide = "\n".join(accuracy_cost.reading_guide(agg.reset_index(), sec))
+    assert "knee at safety = 0.2: 5 s against 10 s" in guide and "outside: 0.3 (3 s)" in guide
+    assert "cannot tell: 0.25 (4 s)" in guide
+
+
+def test_one_realization_tells_nothing():
+    sec = {"cases": {"c": {"variant": "clean"}}, "reference": {"safety": 0.1}}
+    rows = point_rows("safety", 0.1, [(1.0, 0.3)], 10.0) + point_rows("safety", 0.3, [(1.5, 0.3)], 3.0)
+    agg = accuracy_cost.with_errors(pd.DataFrame(rows), sec).set_index("value")
+    assert agg.loc[0.3, "err_peak_q"] == pytest.approx(0.5) and agg.loc[0.3, "verdict"] == "cannot tell"
 
 
 def test_the_workflow_plans_one_job_per_study_run():
     for cfg, sec in (("config/paper.yaml", PAPER), ("config/smoke.yaml", SMOKE)):
         out = dry_run(cfg)
         m = re.search(r"^accuracy_run\s+(\d+)", out, re.M)
-        assert m and int(m.group(1)) == len(accuracy_plan.runs(sec)), out
+        R = yaml.safe_load((ROOT / cfg).read_text())["realizations"]
+        assert m and int(m.group(1)) == len(accuracy_plan.runs(sec)) * R, out
 
 
 RATE = merged(PAPER_ALL, yaml.safe_load((ROOT / "config/accuracy-rate.yaml").read_text()))["accuracy_cost"]
@@ -170,8 +190,9 @@ def test_a_named_one_case_study_runs_only_its_case_and_has_its_own_folder():
     assert any("accuracy_cost.run_cases" in e and "hydrat" in e for e in accuracy_plan.validate(bad))
     out = dry_run("config/paper.yaml", "config/accuracy-rate.yaml")
     m = re.search(r"^accuracy_run\s+(\d+)", out, re.M)
-    assert m and int(m.group(1)) == 7, out
-    assert "results/plan-test/accuracy_rate/hydrate/I1e-05.csv" in out
+    assert m and int(m.group(1)) == 7 * PAPER_ALL["realizations"], out
+    assert "results/plan-test/accuracy_rate/hydrate/r1/I1e-05.csv" in out
+    assert f"results/plan-test/accuracy_rate/hydrate/r{PAPER_ALL['realizations']}/I1e-05.csv" in out
     assert "results/plan-test/accuracy_cost/" not in out
 
 
@@ -198,11 +219,11 @@ def test_the_hydrate_size_study_runs_every_size_and_seed_of_the_hydrate_case_onl
     sel = accuracy_plan.selected(SIZE)
     assert list(sel["cases"]) == ["hydrate"]
     runs = accuracy_plan.runs(sel)
-    assert len(runs) == 4 * len(PAPER["seeds"])  # every size with every seed, default included
+    assert len(runs) == 4  # every size, default included, each on every realization
     assert accuracy_plan.study_name(sel) == "accuracy_size"
     out = dry_run("config/paper.yaml", "config/accuracy-size.yaml")
     m = re.search(r"^seed\s+(\d+)", out, re.M)
-    assert m and int(m.group(1)) == len(runs), out  # one seeded sample per size and seed
+    assert m and int(m.group(1)) == len(runs) * PAPER_ALL["realizations"], out  # one seeding per size and realization
 
 
 def test_the_first_size_pass_drops_only_the_largest_samples():
@@ -210,7 +231,7 @@ def test_the_first_size_pass_drops_only_the_largest_samples():
                    yaml.safe_load((ROOT / "config/accuracy-size-to2600.yaml").read_text()))["accuracy_cost"]
     assert accuracy_plan.validate(first) == []
     runs = accuracy_plan.runs(accuracy_plan.selected(first))
-    assert len(runs) == 3 * len(PAPER["seeds"]) and not [r for _, r in runs if r.startswith("n5200")]
+    assert len(runs) == 3 and not [r for _, r in runs if r.startswith("n5200")]
     assert first["reference"]["grains"] == 2600 and first["reference"]["safety"] == PAPER["reference"]["safety"]
     assert accuracy_plan.study_name(accuracy_plan.selected(first)) == "accuracy_size"
 
@@ -233,4 +254,5 @@ def test_the_time_step_study_sweeps_the_stiffness_rule_against_the_smallest_rayl
                        cwd=ROOT, capture_output=True, text=True)
     assert r.returncode == 0, r.stdout + r.stderr
     assert "--set timestep.method=stiffness --set timestep.safety=1.0 " in r.stdout
-    assert r.stdout.count("timestep.method=stiffness") == 6  # three safeties, two cases
+    # three safeties, two cases, each on every realization
+    assert r.stdout.count("timestep.method=stiffness") == 6 * PAPER_ALL["realizations"]

@@ -11,6 +11,7 @@ if AC is not None:
     if _errs:
         raise ValueError(f"config: {'; '.join(_errs)}")
     AC = accuracy_plan.selected(AC)  # only the cases in `run_cases`, if given
+    AC = {"realizations": len(REALIZATIONS), **AC}  # each run on the preset's realizations unless the study says
 # A study other than the default (key `study`, e.g. the hydrate rate-convergence study of
 # config/accuracy-rate.yaml) has its own results folder, figures and generated page.
 STUDY = accuracy_plan.study_name(AC) if AC else accuracy_plan.DEFAULT_STUDY
@@ -19,10 +20,11 @@ STUDY_DOC = f"docs/{STUDY.replace('_', '-')}.md"
 
 
 def ac_sample(settings):
-    """The packing of a run: the study's base sample, or a sized/seeded sibling of it."""
-    if int(settings["grains"]) == config["sand"]["count"] and int(settings["seed"]) == config["sand"]["seed"]:
+    """The packing of a run in its realization: the study's base sample of the main
+    workflow, or a sibling of it with another grain count (packed with the same seed)."""
+    if int(settings["grains"]) == config["sand"]["count"]:
         return AC["sample"]
-    return f"{AC['sample']}_n{int(settings['grains'])}_s{int(settings['seed'])}"
+    return f"{AC['sample']}_n{int(settings['grains'])}"
 
 
 def ac_settings(w):
@@ -40,7 +42,7 @@ class _Wild:
 def ac_inputs(w):
     s = ac_settings(w)
     variant = accuracy_plan.case_variant(AC["cases"][w.case])
-    return triaxial_inputs(_Wild(ac_sample(s), variant))
+    return triaxial_inputs(_Wild(ac_sample(s), variant, w.r))
 
 
 def ac_strain_rate(settings, scene):
@@ -64,4 +66,5 @@ def ac_command_sets(w, input):
 
 
 def ac_all_runs():
-    return accuracy_plan.runs(AC) if AC else []
+    """(case, realization, run id) of every run of the study."""
+    return accuracy_plan.run_files(AC) if AC else []

@@ -2,29 +2,30 @@
 # errors against the most accurate setting of each sweep, cost in wall time and particle-steps.
 #   snakemake --cores 2 accuracy_cost
 rule pack_sized:
-    """A sibling of a study sample with another grain count and seed (same protocol)."""
+    """A sibling of a study sample with another grain count, packed with its realization's
+    seed (same protocol)."""
     input:
         hydem=ancient(HYDEM),
         scene="config/scenes/packing.yaml",
     output:
-        state=f"{RR}/packing/{{sample}}_n{{grains}}_s{{seed}}.h5",
-        path=f"{RR}/packing/{{sample}}_n{{grains}}_s{{seed}}.csv",
+        state=f"{RR}/packing/{{sample}}_n{{grains}}.h5",
+        path=f"{RR}/packing/{{sample}}_n{{grains}}.csv",
     log:
-        f"{RES}/logs/r{{r}}/packing/{{sample}}_n{{grains}}_s{{seed}}.log",
+        f"{RES}/logs/r{{r}}/packing/{{sample}}_n{{grains}}.log",
     wildcard_constraints:
         r=r"[0-9]+",
         sample=r"[a-z]+_[0-9.]+MPa",
         grains=r"[0-9]+",
-        seed=r"[0-9]+",
     threads: THREADS
     params:
         porosity=lambda w: sample_params(w.sample)[0],
         stress=lambda w: sample_params(w.sample)[1],
         sand=config["sand"],
         initial=config["packing"]["initial_porosity"],
+        seed=lambda w: sand_seed(w.r),
     shell:
         "{input.hydem} pack --scene {input.scene} --count {wildcards.grains} "
-        "--d-min {params.sand[d_min]} --d-max {params.sand[d_max]} --seed {wildcards.seed} "
+        "--d-min {params.sand[d_min]} --d-max {params.sand[d_max]} --seed {params.seed} "
         "--porosity {params.porosity} --stress {params.stress} --initial-porosity {params.initial} "
         "--threads {threads} --overwrite --out {output.state} --series {output.path} > {log} 2>&1"
 
@@ -34,13 +35,14 @@ rule accuracy_run:
     input:
         unpack(ac_inputs),
     output:
-        series=f"{ACRES}/{{case}}/{{run}}.csv",
-        state=f"{ACRES}/{{case}}/{{run}}.h5",
-        timing=f"{ACRES}/{{case}}/{{run}}.timing.csv",
+        series=f"{ACRES}/{{case}}/r{{r}}/{{run}}.csv",
+        state=f"{ACRES}/{{case}}/r{{r}}/{{run}}.h5",
+        timing=f"{ACRES}/{{case}}/r{{r}}/{{run}}.timing.csv",
     log:
-        f"{RES}/logs/{STUDY}/{{case}}/{{run}}.log",
+        f"{RES}/logs/{STUDY}/{{case}}/r{{r}}/{{run}}.log",
     wildcard_constraints:
         case=r"[a-z0-9_]+",
+        r=r"[0-9]+",
         run=r"[A-Za-z0-9.+_-]+",
     # Each run reserves `reserve_cores` cores so that timings are not shared with a
     # neighbor job; the solver itself uses the run's own thread count.
@@ -63,8 +65,8 @@ rule accuracy_run:
 rule accuracy_table:
     """Errors against each sweep's reference and the cost of every point (CSV + Markdown)."""
     input:
-        series=[f"{ACRES}/{c}/{r}.csv" for c, r in ac_all_runs()],
-        timing=[f"{ACRES}/{c}/{r}.timing.csv" for c, r in ac_all_runs()],
+        series=[f"{ACRES}/{c}/r{r}/{run}.csv" for c, r, run in ac_all_runs()],
+        timing=[f"{ACRES}/{c}/r{r}/{run}.timing.csv" for c, r, run in ac_all_runs()],
     output:
         csv=f"{ACRES}/accuracy_cost.csv",
         md=f"{ACRES}/accuracy-cost.md",
@@ -81,7 +83,7 @@ rule accuracy_figure:
     """Error against wall time per metric (one line per knob) and the default run's stages."""
     input:
         table=f"{ACRES}/accuracy_cost.csv",
-        timing=[f"{ACRES}/{c}/default.timing.csv" for c in (AC["cases"] if AC else [])],
+        timing=[f"{ACRES}/{c}/r1/default.timing.csv" for c in (AC["cases"] if AC else [])],
     output:
         png=f"{RES}/figures/{STUDY}.png",
         pdf=f"{RES}/figures/{STUDY}.pdf",

@@ -31,7 +31,6 @@ definitions:
       skin: {type: number, exclusiveMinimum: 0}
       grains: {type: integer, minimum: 2}
       threads: {type: integer, minimum: 1, maximum: 256}
-      seed: {type: integer, minimum: 0}
   klist: {type: array, items: {type: number, exclusiveMinimum: 0, maximum: 2}, minItems: 1}
   density: {type: string, pattern: "^[a-z]+$"}
   reference:
@@ -106,7 +105,7 @@ properties:
   accuracy_cost:
     type: object
     additionalProperties: false
-    required: [sample, end_strain, record_every, cases, defaults, sweeps, seeds, reference]
+    required: [sample, end_strain, record_every, cases, defaults, sweeps, reference]
     properties:
       study: {type: string, pattern: "^[a-z][a-z0-9_]*$"}   # results/<preset>/<study>/, docs/<study>.md
       run_cases: {type: array, minItems: 1, items: {type: string}}   # run only these cases
@@ -137,9 +136,9 @@ properties:
       defaults:
         allOf:
           - {$ref: "#/definitions/ac_settings"}
-          - required: [safety, stiffness, mass_scaling, inertial, damping, skin, grains, threads, seed]
+          - required: [safety, stiffness, mass_scaling, inertial, damping, skin, grains, threads]
       sweeps: {$ref: "#/definitions/sweeps"}
-      seeds: {type: array, items: {type: integer, minimum: 0}, minItems: 1}
+      realizations: {type: integer, minimum: 1, maximum: 100}   # default: the preset's realizations
       reference: {$ref: "#/definitions/reference"}
   rolling_study:            # workflow/rules/rolling_study.smk (docs/rolling-resistance.md)
     type: object

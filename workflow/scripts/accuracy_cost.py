@@ -3,10 +3,14 @@ reference and its cost (Snakemake script; the functions are tested by tests/work
 
 Metrics (curve_metrics): peak q, q at 1 % and 5 % axial strain, the secant stiffness
 q/eps_a at 0.1 %, the maximum dilatancy rate -d eps_v/d eps_a and eps_v at the end.
-Errors: relative |m - m_ref| / |m_ref| for the stresses and the stiffness; absolute
-|m - m_ref| for the two strain measures (they cross zero). Sample size: the metrics are
-averaged over seeds, the error is that of the mean, and the scatter is the standard
-deviation across seeds (relative for stresses, absolute for strains).
+Every point is run on each of the study's realizations (independent sand packings), and
+so is its reference. Errors are paired differences over the realizations: per
+realization, (m - m_ref) / |m_ref| for the stresses and the stiffness and m - m_ref for
+the two strain measures (they cross zero), then their mean and 95 % CI
+(workflow/scripts/ensemble_stats.py). A point is within tolerance with confidence when
+every metric's CI lies inside +-tolerance, outside it with confidence when some
+metric's CI lies wholly beyond it, and cannot be told apart otherwise (with one
+realization nothing is told).
 """
 import math
 import sys
@@ -18,6 +22,7 @@ import pandas as pd
 sys.path.insert(0, snakemake.scriptdir if "snakemake" in globals() else str(Path(__file__).parent))  # noqa: F821
 import accuracy_plan  # noqa: E402
 import triaxial_metrics  # noqa: E402
+from ensemble_stats import Estimate, estimate  # noqa: E402
 
 METRICS = ["peak_q", "q_1pct", "q_5pct", "E01", "max_dilatancy", "eps_v_end"]
 RELATIVE = {"peak_q", "q_1pct", "q_5pct", "E01"}
@@ -41,9 +46,10 @@ def curve_metrics(df):
 
 
 def error(metric, value, ref):
+    """The signed error of one realization's value against its reference's."""
     if metric in RELATIVE:
-        return abs(value - ref) / abs(ref) if ref != 0 else float("nan")
-    return abs(value - ref)
+        return (value - ref) / abs(ref) if ref != 0 else float("nan")
+    return value - ref
 
 
 def read_timing(path):
@@ -61,110 +67,98 @@ def read_timing(path):
 
 
 def point_table(section, root):
-    """One row per study point: settings, metrics, cost."""
+    """One row per study point and realization: settings, metrics, cost."""
     rows = []
     for p in accuracy_plan.points(section):
-        base = Path(root) / p.case / p.run
-        m = curve_metrics(pd.read_csv(f"{base}.csv"))
-        stages, info = read_timing(f"{base}.timing.csv")
-        rows.append({"case": p.case, "knob": p.knob, "value": p.value, "seed": p.seed, "run": p.run, **m,
-                     "wall_s": stages["total"], "cpu_s": info.get("cpu_seconds", float("nan")),
-                     "steps": info["steps"], "particle_steps": info["particle_steps"]})
+        for r in accuracy_plan.realizations(section):
+            base = Path(root) / p.case / f"r{r}" / p.run
+            m = curve_metrics(pd.read_csv(f"{base}.csv"))
+            stages, info = read_timing(f"{base}.timing.csv")
+            rows.append({"case": p.case, "knob": p.knob, "value": p.value, "realization": r, "run": p.run, **m,
+                         "wall_s": stages["total"], "cpu_s": info.get("cpu_seconds", float("nan")),
+                         "steps": info["steps"], "particle_steps": info["particle_steps"]})
     return pd.DataFrame(rows)
 
 
 def with_errors(points, section):
-    """Aggregates seeds (sample-size sweep) and adds err_<metric> and scatter_<metric>."""
+    """One row per (case, knob, value): the metrics' means over realizations, and per metric
+    the paired error against the sweep's reference, err_<m> (mean), err_<m>_lo/_hi (its
+    95 % CI) and R; the verdict against the tolerance; the mean cost."""
+    tol = tolerance(section)
     out = []
     for (case, knob, value), g in points.groupby(["case", "knob", "value"], sort=False):
-        row = {"case": case, "knob": knob, "value": value, "runs": len(g), "run": ";".join(g["run"])}
+        rk, rv = accuracy_plan.reference(section, case, knob)
+        ref = points[(points["case"] == case) & (points["knob"] == rk) & np.isclose(points["value"], rv)]
+        ref = ref.set_index("realization")
+        row = {"case": case, "knob": knob, "value": value, "R": len(g), "run": g["run"].iloc[0],
+               "reference": rk == knob and math.isclose(value, rv)}
+        within, outside = True, False
         for m in METRICS:
             row[m] = float(g[m].mean())
-            if len(g) > 1:
-                sd = float(g[m].std(ddof=1))
-                row[f"scatter_{m}"] = sd / abs(row[m]) if m in RELATIVE and row[m] != 0 else sd
-            else:
-                row[f"scatter_{m}"] = float("nan")
-        row["wall_s"] = float(g["wall_s"].mean())
-        row["cpu_s"] = float(g["cpu_s"].mean())
-        row["steps"] = float(g["steps"].mean())
-        row["particle_steps"] = float(g["particle_steps"].mean())
+            errs = [error(m, v, float(ref[m].loc[r])) if r in ref.index else float("nan")
+                    for r, v in zip(g["realization"], g[m])]
+            e = estimate(errs)
+            row[f"err_{m}"], row[f"err_{m}_lo"], row[f"err_{m}_hi"] = e.mean, e.lo, e.hi
+            t = tol["relative"] if m in RELATIVE else tol["absolute"]
+            if row["reference"] or e.n == 0:  # the reference, or a metric the runs do not reach
+                continue
+            if not e.resolved:
+                within = False
+                continue
+            within &= -t < e.lo and e.hi < t
+            outside |= e.lo > t or e.hi < -t
+        row["verdict"] = ("reference" if row["reference"] else "within" if within else "outside" if outside
+                          else "cannot tell")
+        for c in ("wall_s", "cpu_s", "steps", "particle_steps"):
+            row[c] = float(g[c].mean())
         out.append(row)
-    agg = pd.DataFrame(out)
-    errs = {m: [] for m in METRICS}
-    is_ref = []
-    for _, r in agg.iterrows():
-        rk, rv = accuracy_plan.reference(section, r["case"], r["knob"])
-        ref = agg[(agg["case"] == r["case"]) & (agg["knob"] == rk) & np.isclose(agg["value"], rv)]
-        is_ref.append(rk == r["knob"] and math.isclose(r["value"], rv))
-        for m in METRICS:
-            errs[m].append(error(m, r[m], float(ref[m].iloc[0])) if len(ref) else float("nan"))
-    for m in METRICS:
-        agg[f"err_{m}"] = errs[m]
-    agg["reference"] = is_ref
-    return agg
+    return pd.DataFrame(out)
+
+
+def tolerance(section):
+    return section.get("tolerance", {"relative": 0.02, "absolute": 0.002})
+
+
+def error_text(row, m):
+    """A table row's error of metric m as 'mean [lo, hi]' (% for the relative ones)."""
+    if row["reference"]:
+        return "0 (reference)"
+    e = Estimate(int(row["R"]), row[f"err_{m}"], float("nan"), row[f"err_{m}_lo"], row[f"err_{m}_hi"])
+    return e.text(100, 2, "%") if m in RELATIVE else e.text(1, 2)
 
 
 def reading_guide(agg, section):
-    """Per case and knob: free (every error below tolerance), or the knee: the cheapest
-    value within tolerance, and what it costs against the reference."""
-    tol = section.get("tolerance", {"relative": 0.02, "absolute": 0.002})
-    lines = [f"## Reading guide (tolerance: {tol['relative']:.0%} relative, {tol['absolute']:g} absolute)", "",
-             "The neighbor skin changes nothing in the physics, only the steps at which the list is rebuilt (and "
-             "positions are wrapped), i.e. perturbations at the rounding level; a granular sample amplifies them. "
-             "The largest error of the skin sweep is therefore the *noise floor* of a case: differences below it "
-             "are sample-level chaos, not accuracy. Where a case has a skin sweep, a value counts as within "
-             "tolerance when every error is below max(tolerance, noise floor).", ""]
+    """Per case and knob: which values are within tolerance with confidence, outside it, or
+    cannot be told at this R, and the knee: the cheapest value within tolerance with
+    confidence, with its cost against the reference's."""
+    tol = tolerance(section)
+    R = len(accuracy_plan.realizations(section))
+    lines = [f"## Reading guide (tolerance: {tol['relative']:.0%} relative, {tol['absolute']:g} absolute; "
+             f"R = {R} realization{'s' if R != 1 else ''})", "",
+             "Each point's error is the paired difference of its R realizations against the reference's, with its "
+             "95 % CI. *Within* means every metric's CI lies inside ±tolerance; *outside*, some metric's CI lies "
+             "wholly beyond it; *cannot tell*, neither, so at this R the point cannot be told apart from the "
+             "tolerance (with R = 1 no point can).", ""]
     for case in section["cases"]:
-        skin = agg[(agg["case"] == case) & (agg["knob"] == "skin")]
-        floor = {m: float(skin[f"err_{m}"].max()) if len(skin) else 0.0 for m in METRICS}
-        if len(skin):
-            lines.append(f"- `{case}` noise floor (skin sweep): " + ", ".join(
-                f"{LABEL[m]} {floor[m]:.1%}" if m in RELATIVE else f"{LABEL[m]} {floor[m]:.2g}" for m in METRICS) + ".")
-        else:
-            lines.append(f"- `{case}`: no skin sweep, so no noise floor; tolerance only.")
         for knob in accuracy_plan.KNOBS:
             g = agg[(agg["case"] == case) & (agg["knob"] == knob)]
             if g.empty:
                 continue
-            ok = np.ones(len(g), dtype=bool)
-            worst = np.zeros(len(g))
-            for m in METRICS:
-                e = g[f"err_{m}"].to_numpy()
-                t = tol["relative"] if m in RELATIVE else tol["absolute"]
-                if knob != "skin":
-                    t = max(t, floor[m])
-                ok &= ~(e > t)
-                worst = np.maximum(worst, np.nan_to_num(e / t))
             rk, rv = accuracy_plan.reference(section, case, knob)
             ref = agg[(agg["case"] == case) & (agg["knob"] == rk) & np.isclose(agg["value"], rv)]
             ref_wall = float(ref["wall_s"].iloc[0]) if len(ref) else float("nan")
-            ref_text = f"{rk} = {accuracy_plan.fmt(rv)}"
-            identical = all((g[f"err_{m}"].fillna(0) == 0).all() for m in METRICS)
-            if knob == "skin":
-                text = ("defines the noise floor (above); same steps for every value, wall time "
-                        + ", ".join(f"{accuracy_plan.fmt(v)}: {w:.3g} s" for v, w in zip(g["value"], g["wall_s"])))
-            elif identical:
-                text = (f"free: results bit-identical across {', '.join(accuracy_plan.fmt(v) for v in g['value'])}; "
-                        f"wall time {g['wall_s'].min():.3g}-{g['wall_s'].max():.3g} s")
-            elif ok.all():
-                text = (f"free within tolerance over the range tried (worst {worst.max():.2f} x tolerance); "
-                        f"wall time {g['wall_s'].min():.3g}-{g['wall_s'].max():.3g} s")
-            elif not ok.any():
-                text = (f"no value within tolerance of the reference ({ref_text}, {ref_wall:.3g} s); closest: "
-                        + ", ".join(f"{accuracy_plan.fmt(v)} ({w:.3g} s, {x:.1f} x tolerance)"
-                                    for v, w, x in zip(g["value"], g["wall_s"], worst)))
-            else:
-                cheap = g[ok].sort_values("wall_s").iloc[0]
-                outside = ", ".join(f"{accuracy_plan.fmt(v)} ({w:.3g} s, {x:.1f} x tolerance)"
-                                    for v, w, x in zip(g[~ok]["value"], g[~ok]["wall_s"], worst[~ok]))
-                if cheap["reference"]:
-                    text = f"expensive: only the reference ({ref_wall:.3g} s) is within tolerance; outside: {outside}"
-                else:
-                    text = (f"knee at {knob} = {accuracy_plan.fmt(cheap['value'])}, the cheapest value within "
-                            f"tolerance: {cheap['wall_s']:.3g} s against {ref_wall:.3g} s for the reference; "
-                            f"outside: {outside}")
-            lines.append(f"- `{case}`, {knob}: {text}.")
+            parts = []
+            for word in ("within", "outside", "cannot tell"):
+                vals = g[g["verdict"] == word]
+                if len(vals):
+                    parts.append(f"{word}: " + ", ".join(f"{accuracy_plan.fmt(v)} ({w:.3g} s)"
+                                                          for v, w in zip(vals["value"], vals["wall_s"])))
+            ok = g[g["verdict"] == "within"].sort_values("wall_s")
+            knee = (f"knee at {knob} = {accuracy_plan.fmt(ok.iloc[0]['value'])}: {ok.iloc[0]['wall_s']:.3g} s against "
+                    f"{ref_wall:.3g} s for the reference ({rk} = {accuracy_plan.fmt(rv)}); " if len(ok) else
+                    f"no value within tolerance with confidence (reference {rk} = {accuracy_plan.fmt(rv)}, "
+                    f"{ref_wall:.3g} s); ")
+            lines.append(f"- `{case}`, {knob}: {knee}" + "; ".join(parts) + ".")
     return lines + [""]
 
 
@@ -177,7 +171,7 @@ def markdown(agg, section, preset):
         "inertial": "inertial number I (sets the strain rate)",
         "damping": "local damping coefficient",
         "skin": "neighbor skin (x smallest radius)",
-        "grains": "sample size [grains], mean over seeds",
+        "grains": "sample size [grains]",
         "threads": "worker threads",
     }
     lines = [
@@ -188,16 +182,17 @@ def markdown(agg, section, preset):
            f", with the config overlay that declares `study: {study}` (its header gives the full command)")
         + ") from the runs under "
         f"`results/{preset}/{study}/`; never edited by hand. Sample `{section['sample']}`, triaxial to "
-        f"{100 * section['end_strain']:g} % axial strain, one knob at a time around the defaults "
+        f"{100 * section['end_strain']:g} % axial strain, each run on R = {len(accuracy_plan.realizations(section))} "
+        "realizations (the main workflow's packings), one knob at a time around the defaults "
         + ", ".join(f"{k} = {accuracy_plan.fmt(v)}" for k, v in section["defaults"].items()) + "."
         + "".join(f" Case `{c}` overrides " + ", ".join(f"{k} = {accuracy_plan.fmt(v)}" for k, v in spec["defaults"].items()) + "."
                   for c, spec in section["cases"].items() if isinstance(spec, dict) and spec.get("defaults")),
         "",
-        "Errors are against each sweep's reference (marked *ref*): relative for peak q, q at 1 % and 5 % and the "
-        "secant stiffness E at 0.1 %; absolute for the maximum dilatancy rate and eps_v at the end. An error of "
-        "exactly 0 means the result is bit-identical to the reference. Cost: measured wall time of the run on the "
-        "machine that ran the study, its CPU time (all threads; recorded since 2026-12-16, \"-\" before: CPU well below "
-        "threads x wall says the run shared the machine), time steps, particle-steps.",
+        "Errors are against each sweep's reference (marked *ref*), paired on each realization, as mean [95 % CI] "
+        "over the realizations: relative for peak q, q at 1 % and 5 % and the secant stiffness E at 0.1 %; absolute "
+        "for the maximum dilatancy rate and eps_v at the end. Cost, mean over the realizations: measured wall time "
+        "of the run on the machine that ran the study, its CPU time (all threads: CPU well below threads x wall "
+        "says the run shared the machine), time steps, particle-steps.",
         "",
     ]
     lines += reading_guide(agg, section)
@@ -210,20 +205,14 @@ def markdown(agg, section, preset):
             rk, rv = accuracy_plan.reference(section, case, knob)
             ref_text = f"{rk} = {accuracy_plan.fmt(rv)}"
             lines += [f"### {knob_text[knob]} (reference: {ref_text})", ""]
-            head = ["value", "peak q [MPa]"] + [f"err {LABEL[m]}" for m in METRICS] + ["wall [s]", "CPU [s]", "steps", "particle-steps"]
-            if knob == "grains":
-                head.insert(2, "scatter peak q")
+            head = (["value", "peak q [MPa]"] + [f"err {LABEL[m]}" for m in METRICS]
+                    + ["verdict", "wall [s]", "CPU [s]", "steps", "particle-steps"])
             lines += ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
             for _, r in g.iterrows():
                 mark = " *ref*" if r["reference"] else ""
                 cells = [accuracy_plan.fmt(r["value"]) + mark, f"{r['peak_q'] / 1e6:.4g}"]
-                if knob == "grains":
-                    cells.append(f"{r['scatter_peak_q']:.2%}" if not math.isnan(r["scatter_peak_q"]) else "-")
-                for m in METRICS:
-                    e = r[f"err_{m}"]
-                    cells.append("-" if math.isnan(e) else ("0 (identical)" if e == 0 else
-                                 (f"{e:.2%}" if m in RELATIVE else f"{e:.2g}")))
-                cells += [f"{r['wall_s']:.3g}", "-" if math.isnan(r["cpu_s"]) else f"{r['cpu_s']:.3g}",
+                cells += [error_text(r, m) for m in METRICS]
+                cells += [r["verdict"], f"{r['wall_s']:.3g}", "-" if math.isnan(r["cpu_s"]) else f"{r['cpu_s']:.3g}",
                           f"{r['steps']:.4g}", f"{r['particle_steps']:.3g}"]
                 lines.append("| " + " | ".join(cells) + " |")
             lines.append("")

@@ -9,23 +9,27 @@ The `accuracy_cost` config section sweeps one knob at a time around `defaults`:
   inertial      inertial number I; the strain rate is I / (d_mean sqrt(rho / sigma3))
   damping       local damping coefficient
   skin          neighbor-list skin (x smallest radius)
-  grains        sample size, one run per seed in `seeds`
+  grains        sample size
   threads       worker threads
 A run is named by its settings that differ from the defaults ("default" when none do), so
 a point shared by several sweeps (the defaults above all) runs once. A case may override
 some defaults (`cases.<case>.defaults`), e.g. to keep a sweep made around other settings
 as a case of its own; its run ids are relative to its own defaults.
+Every run is made on each of the study's `realizations` (1 to R): on realization r's
+sample of the main workflow (its own packing, seed sand.seed + r - 1), or for another
+grain count on a packing of that size made with the same seed; a point's error against
+its reference is then a paired difference over the realizations.
 """
 import re
 from dataclasses import dataclass
 
 KNOBS = ("safety", "stiffness", "mass_scaling", "inertial", "damping", "skin", "grains", "threads")
-SETTINGS = KNOBS + ("seed",)
+SETTINGS = KNOBS
 # What each knob changes in the run's command line (documented in config/README.md).
 HYDRATE_ONLY = {"mass_scaling"}
 # Short tokens of run ids (letters only, so "I1e-05" splits into token and number).
 TOKEN = {"safety": "sf", "stiffness": "st", "mass_scaling": "ms", "inertial": "I", "damping": "damp", "skin": "skin",
-         "grains": "n", "threads": "t", "seed": "seed"}
+         "grains": "n", "threads": "t"}
 SETTING_OF = {t: k for k, t in TOKEN.items()}
 
 
@@ -38,7 +42,6 @@ class Point:
     case: str
     knob: str
     value: float
-    seed: int
     run: str  # run id
 
 
@@ -57,7 +60,7 @@ def parse_run_id(rid, defaults):
         if not m or m.group(1) not in SETTING_OF:
             raise ValueError(f"accuracy_cost: run id '{rid}': unknown setting in '{part}'")
         s[SETTING_OF[m.group(1)]] = float(m.group(2))
-    for k in ("grains", "seed", "threads"):
+    for k in ("grains", "threads"):
         s[k] = int(s[k])
     return s
 
@@ -80,7 +83,7 @@ def sweep_values(section, case, knob):
 
 
 def points(section):
-    """Every (case, knob, value, seed) of the study with its run id, in a fixed order."""
+    """Every (case, knob, value) of the study with its run id, in a fixed order."""
     out = []
     for case in section["cases"]:
         d = case_defaults(section, case)
@@ -89,15 +92,17 @@ def points(section):
             if knob in HYDRATE_ONLY and not hydrates:
                 continue
             for v in sweep_values(section, case, knob):
-                seeds = section["seeds"] if knob == "grains" else [d["seed"]]
-                for seed in seeds:
-                    s = dict(d, **{knob: v, "seed": seed})
-                    out.append(Point(case, knob, float(v), int(seed), run_id(s, d)))
+                out.append(Point(case, knob, float(v), run_id(dict(d, **{knob: v}), d)))
     return out
 
 
+def realizations(section):
+    """The realizations every run is made on: 1 .. `realizations` (default 1)."""
+    return list(range(1, int(section.get("realizations", 1)) + 1))
+
+
 def runs(section):
-    """Unique (case, run id) pairs in a fixed order."""
+    """Unique (case, run id) pairs in a fixed order (each is made on every realization)."""
     seen, out = set(), []
     for p in points(section):
         if (p.case, p.run) not in seen:
@@ -151,8 +156,6 @@ def validate(section):
     for k in KNOBS:
         if k not in section["defaults"]:
             errs.append(f"accuracy_cost.defaults.{k}: missing")
-    if "seed" not in section["defaults"]:
-        errs.append("accuracy_cost.defaults.seed: missing")
     for case in section["cases"]:
         spec = section["cases"][case]
         for k in (spec.get("defaults", {}) if isinstance(spec, dict) else {}):
@@ -174,3 +177,8 @@ def validate(section):
                 errs.append(f"accuracy_cost.reference.{knob}: {rk} = {fmt(rv)} is not a value of the "
                             f"{rk} sweep of case '{case}'")
     return errs
+
+
+def run_files(section):
+    """(case, realization, run id) of every run the study makes, in a fixed order."""
+    return [(case, r, run) for case, run in runs(section) for r in realizations(section)]

@@ -35,6 +35,7 @@ rolling_study:             # the study's rules end to end at smoke scale (two ra
   sample: loose_1MPa
   variant: k0.2_d0.63
   end_strain: 0.006
+  stop_after_peak: 0.002   # below the end strain (paper.yaml's 0.02, merged in, is past it)
   record_every: 0.001
   checkpoint_every: 0.003
   inertial: [3.0e-3, 1.0e-3]

@@ -1,6 +1,6 @@
-"""The rolling-resistance study's figure (not a paper figure; issue 26): peak q against the
-inertial number, one colour per rolling friction (and the rotation lock), one line style
-per local damping. Reads the table rolling_study.csv that workflow/scripts/rolling_study.py
+"""The rolling-resistance study's figure (not a paper figure): peak q (mean over the
+realizations, with its 95 % CI) against the inertial number, one colour per rolling
+friction (and the rotation lock), one line style per local damping. Reads the table rolling_study.csv that workflow/scripts/rolling_study.py
 writes."""
 import sys
 from pathlib import Path
@@ -9,6 +9,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "workflow" / "scripts"))
 from style import plt, save  # noqa: E402
 import pandas as pd  # noqa: E402
+from ensemble_stats import estimate  # noqa: E402
 from rolling_study import groups  # noqa: E402
 
 LINE_STYLES = ["--", "-", ":", "-."]
@@ -19,14 +20,19 @@ def figure(df, png, pdf, preset):
     dampings = sorted(df["damping"].unique())
     for k, (name, g) in enumerate(groups(df)):
         for c, ls in zip(dampings, LINE_STYLES):
-            at = g[g["damping"] == c].sort_values("inertial")
-            ax.plot(at["inertial"], at["peak_q_MPa"], ls, marker="o", color=f"C{k}", label=f"{name}, damping {c:g}")
+            at = g[g["damping"] == c].groupby("inertial")["peak_q_MPa"]
+            rates = sorted(at.groups)
+            est = [estimate(at.get_group(i)) for i in rates]
+            half = [e.half_width if e.resolved else 0.0 for e in est]
+            ax.errorbar(rates, [e.mean for e in est], yerr=half, fmt=ls, marker="o", capsize=2, color=f"C{k}",
+                        label=f"{name}, damping {c:g}")
     ax.set_xscale("log")
     rates = sorted(df["inertial"].unique())
     ax.set_xticks(rates, [f"{x:g}" for x in rates])  # the study's rates, not decades
     ax.minorticks_off()
     ax.set_xlabel("inertial number I (slower loading to the left)")
-    ax.set_ylabel("peak q [MPa]")
+    R = int(df["realization"].nunique())
+    ax.set_ylabel(f"peak q [MPa], mean of R = {R}" + (" with its 95 % CI" if R > 1 else ""))
     # Below the axes: inside, the legend would cover the curves.
     ax.legend(ncol=2, fontsize="small", loc="upper center", bbox_to_anchor=(0.5, -0.16))
     save(fig, png, pdf, title=f"Rolling resistance and the loading rate ({preset} preset)")

@@ -10,13 +10,14 @@ rule rolling_run:
     input:
         unpack(rs_inputs),
     output:
-        series=f"{RSRES}/{{run}}.csv",
-        state=f"{RSRES}/{{run}}.h5",
+        series=f"{RSRES}/r{{r}}/{{run}}.csv",
+        state=f"{RSRES}/r{{r}}/{{run}}.h5",
     log:
-        f"{RES}/logs/rolling_study/{{run}}.log",
+        f"{RES}/logs/rolling_study/r{{r}}/{{run}}.log",
     benchmark:
-        f"{RES}/logs/rolling_study/{{run}}.time.tsv"
+        f"{RES}/logs/rolling_study/r{{r}}/{{run}}.time.tsv"
     wildcard_constraints:
+        r=r"[0-9]+",
         run=r"I[0-9.e+-]+_(mur[0-9.]+|lock)_c[0-9.]+",
     threads: THREADS
     params:
@@ -37,15 +38,17 @@ rule rolling_run:
 rule rolling_table:
     """Peak q of every run, the damping gap per rate and the page written from them."""
     input:
-        series=[f"{RSRES}/{r}.csv" for r in (rolling_plan.runs(RS) if RS else [])],
-        times=[f"{RES}/logs/rolling_study/{r}.time.tsv" for r in (rolling_plan.runs(RS) if RS else [])],
+        series=[f"{RSRES}/r{r}/{run}.csv" for run in (rolling_plan.runs(RS) if RS else []) for r in RS_REALIZATIONS],
+        times=[f"{RES}/logs/rolling_study/r{r}/{run}.time.tsv" for run in (rolling_plan.runs(RS) if RS else [])
+               for r in RS_REALIZATIONS],
     output:
         csv=f"{RSRES}/rolling_study.csv",
         md=f"{RSRES}/rolling-resistance.md",
     params:
         section=RS,
         preset=PRESET,
-        runs=rolling_plan.runs(RS) if RS else [],
+        runs=[run for run in (rolling_plan.runs(RS) if RS else []) for _ in RS_REALIZATIONS],
+        realizations=[r for _ in (rolling_plan.runs(RS) if RS else []) for r in RS_REALIZATIONS],
     log:
         f"{RES}/logs/rolling_study/table.log",
     script:

@@ -156,6 +156,7 @@ properties:
       damping: {type: array, minItems: 1, items: {type: number, minimum: 0, exclusiveMaximum: 1}}
       lock: {type: boolean}
       timestep: {$ref: "#/definitions/timestep"}
+      realizations: {type: integer, minimum: 1, maximum: 100}   # default: the preset's realizations
   extra_runs:
     type: array
     items: {type: array, items: {type: string}, minItems: 2, maxItems: 2}

@@ -1,11 +1,14 @@
 """The rolling-resistance study's table and page (Snakemake script; the functions are tested
 by tests/workflow/test_rolling_study.py; the figure is paper_figures/rolling_study.py).
 
-For every run: peak q, the axial strain at the peak, q at the end, the maximum dilatancy
-rate and the wall time. Then, per rolling friction (and for the rotation lock):
+Every run is made on each of the study's realizations. For every run and realization:
+peak q, the axial strain at the peak, q at the end, the maximum dilatancy rate and the
+wall time. Then, per rolling friction (and for the rotation lock), each per realization
+and given as mean [95 % CI] over them (workflow/scripts/ensemble_stats.py):
   damping gap   (peak q at the larger damping - at the smaller) / their mean, per rate:
                 a quasi-static answer does not depend on the damping, so the gap should
-                close as loading slows;
+                close as loading slows; whether it narrows is the paired difference of
+                |gap| at the slowest rate against the fastest;
   rate trend    the change of peak q per 3x slower loading between consecutive rates,
                 (q_slow / q_fast)^(ln 3 / ln(I_fast / I_slow)) - 1.
 The sentences of the page are written from these numbers, whichever way they go.
@@ -14,31 +17,34 @@ import math
 import sys
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 
 sys.path.insert(0, snakemake.scriptdir if "snakemake" in globals() else str(Path(__file__).parent))  # noqa: F821
 import rolling_plan  # noqa: E402
 import run_times  # noqa: E402
 import triaxial_metrics  # noqa: E402
+from ensemble_stats import estimate, paired_difference  # noqa: E402
 
 
 def label(row):
     return "rotation locked" if row["lock"] else f"mu_r = {row['mu_r']:g}"
 
 
-def table(runs, series, times):
-    """One row per run: its settings, metrics and wall time [s] (NaN without a benchmark)."""
+def table(runs, series, times, realizations=None):
+    """One row per run and realization: its settings, metrics and wall time [s] (NaN
+    without a benchmark). `realizations` pairs with `runs` (default: all realization 1)."""
     rows = []
-    for run, csv, tsv in zip(runs, series, times):
-        r = rolling_plan.parse(run)
+    for run, r, csv, tsv in zip(runs, realizations or [1] * len(runs), series, times):
+        s = rolling_plan.parse(run)
         curve = pd.read_csv(csv)
         m = triaxial_metrics.curve_metrics(curve)
         wall = float("nan")
         if tsv and Path(tsv).is_file():
             wall = run_times.whole_run(tsv)[0]  # all sittings of a resumed run
         q = curve["q"]
-        rows.append({"run": run, "inertial": r["inertial"], "damping": r["damping"],
-                     "mu_r": float("nan") if r["lock"] else r["mu_r"], "lock": r["lock"],
+        rows.append({"run": run, "realization": int(r), "inertial": s["inertial"], "damping": s["damping"],
+                     "mu_r": float("nan") if s["lock"] else s["mu_r"], "lock": s["lock"],
                      "peak_q_MPa": m["peak_q"] / 1e6, "strain_at_peak": m["strain_at_peak"],
                      "q_end_MPa": float(q.iloc[-1]) / 1e6, "max_dilatancy": m["max_dilatancy"],
                      "eps_a_end": m["eps_a_end"], "wall_s": wall})
@@ -55,68 +61,89 @@ def groups(df):
     return out
 
 
+def peaks(g, **where):
+    """Peak q [MPa] per realization (a Series indexed by realization) of the rows matching."""
+    sel = g
+    for k, v in where.items():
+        sel = sel[np.isclose(sel[k], v)]
+    return sel.set_index("realization")["peak_q_MPa"].sort_index()
+
+
 def damping_gaps(g):
-    """Per rate (fastest first): (I, gap) with gap = (peak at max damping - at min) / mean."""
+    """Per rate (fastest first): (I, per-realization gaps as a Series) with gap = (peak at
+    the largest damping - at the smallest) / their mean."""
     out = []
+    lo, hi = g["damping"].min(), g["damping"].max()
+    if lo == hi:
+        return out
     for inertial in sorted(g["inertial"].unique(), reverse=True):
-        at = g[g["inertial"] == inertial].set_index("damping")["peak_q_MPa"]
-        lo, hi = at.index.min(), at.index.max()
-        if lo == hi:
-            continue
-        out.append((inertial, (at[hi] - at[lo]) / (0.5 * (at[hi] + at[lo]))))
+        a, b = peaks(g, inertial=inertial, damping=hi), peaks(g, inertial=inertial, damping=lo)
+        out.append((inertial, (a - b) / (0.5 * (a + b))))
     return out
 
 
 def rate_trends(g, damping):
-    """Per pair of consecutive rates at one damping: (I_fast, I_slow, change per 3x slower)."""
-    at = g[g["damping"] == damping].set_index("inertial")["peak_q_MPa"].sort_index(ascending=False)
+    """Per pair of consecutive rates at one damping: (I_fast, I_slow, per-realization
+    change of peak q per 3x slower loading, a Series)."""
+    rates = sorted(g["inertial"].unique(), reverse=True)
     out = []
-    for (i_fast, q_fast), (i_slow, q_slow) in zip(at.items(), list(at.items())[1:]):
+    for i_fast, i_slow in zip(rates, rates[1:]):
+        q_fast, q_slow = peaks(g, inertial=i_fast, damping=damping), peaks(g, inertial=i_slow, damping=damping)
         out.append((i_fast, i_slow, (q_slow / q_fast) ** (math.log(3) / math.log(i_fast / i_slow)) - 1))
     return out
 
 
-def pct(x):
-    return f"{100 * x:+.1f} %"
+def pct(e):
+    """An estimate of a relative quantity as '+x.x % [lo, hi]' (or '+x.x % (R = 1)')."""
+    if not e.resolved:
+        return f"{100 * e.mean:+.1f} % (R = {e.n})"
+    return f"{100 * e.mean:+.1f} % [{100 * e.lo:+.1f}, {100 * e.hi:+.1f}]"
 
 
 def findings(df):
-    """Plain sentences from the numbers."""
+    """Plain sentences from the numbers, each with its CI over the realizations."""
     lines = []
     slowest = df["inertial"].min()
     dampings = sorted(df["damping"].unique())
     for name, g in groups(df):
         gaps = damping_gaps(g)
         if gaps:
-            first, last = gaps[0], gaps[-1]
-            change = abs(last[1]) - abs(first[1])  # by more than a percentage point, or not at all
-            verdict = "narrows" if change < -0.01 else "widens" if change > 0.01 else "does not narrow"
+            (i_first, first), (i_last, last) = gaps[0], gaps[-1]
+            change = paired_difference(last.abs().to_numpy(), first.abs().to_numpy())
+            verdict = ("narrows" if change.resolved and change.hi < 0 else "widens" if change.resolved and change.lo > 0
+                       else "cannot be told to narrow or widen at this R")
             lines.append(f"- **{name}**: the damping gap (peak q at damping {dampings[-1]:g} against {dampings[0]:g}) is "
-                         f"{pct(first[1])} at I = {first[0]:g} and {pct(last[1])} at I = {last[0]:g}: it "
-                         f"{verdict} as loading slows.")
+                         f"{pct(estimate(first))} at I = {i_first:g} and {pct(estimate(last))} at I = {i_last:g}: it "
+                         f"{verdict} as loading slows (|gap| slowest − fastest, paired: {pct(change)}).")
         for c in dampings:
             trends = rate_trends(g, c)
             if trends:
-                last = trends[-1]
-                stops = abs(last[2]) < 0.01
-                lines.append(f"  At damping {c:g}, peak q changes by {pct(last[2])} per 3x slower loading between "
-                             f"I = {last[0]:g} and {last[1]:g}" + (" (within 1 %: it has stopped falling)" if stops else
-                                                                   " (it has not stopped moving)") + ".")
+                i_fast, i_slow, t = trends[-1]
+                e = estimate(t)
+                moving = e.resolved and not (e.lo <= 0 <= e.hi)
+                lines.append(f"  At damping {c:g}, peak q changes by {pct(e)} per 3x slower loading between "
+                             f"I = {i_fast:g} and {i_slow:g}" + (" (it is still moving)" if moving else
+                                                                  " (no change resolved)") + ".")
     at_end = df[df["strain_at_peak"] >= df["eps_a_end"] - 1e-9]
     if len(at_end):
-        lines.append(f"- {len(at_end)} of {len(df)} runs still harden at the end of the run "
-                     f"({', '.join(at_end['run'])}): their peak q is q at the end strain, a lower bound.")
-    base = df[(~df["lock"]) & (df["mu_r"] == 0) & (df["inertial"] == slowest)]
+        lines.append(f"- {len(at_end)} of {len(df)} runs (each run on each realization) still harden at the end "
+                     f"of the run ({', '.join(sorted(set(at_end['run'])))}): their peak q is q at the end strain, a "
+                     "lower bound.")
+    base = df[(~df["lock"]) & (df["mu_r"] == 0)]
     if len(base):
-        ref = base.set_index("damping")["peak_q_MPa"]
         for name, g in groups(df):
             if name == "mu_r = 0":
                 continue
-            at = g[g["inertial"] == slowest].set_index("damping")["peak_q_MPa"]
-            parts = [f"{pct(at[c] / ref[c] - 1)} at damping {c:g}" for c in dampings if c in at and c in ref]
+            parts = []
+            for c in dampings:
+                a, b = peaks(g, inertial=slowest, damping=c), peaks(base, inertial=slowest, damping=c)
+                if len(a) and len(b):
+                    both = a.index.intersection(b.index)
+                    parts.append(f"{pct(paired_difference(a[both].to_numpy(), b[both].to_numpy(), relative=True))} "
+                                 f"at damping {c:g}")
             if parts:
                 lines.append(f"- At the slowest rate (I = {slowest:g}), {name} moves peak q by {', '.join(parts)} "
-                             f"against no rolling resistance.")
+                             f"against no rolling resistance (paired).")
     return lines
 
 
@@ -137,12 +164,20 @@ def page(df, preset, section):
            "k_r = 2.25 k_n mu_r^2 R*^2 (its default stiffness), moment capped at mu_r R* F_n, no viscous part.", "",
            "## What the numbers show", ""]
     out += findings(df)
-    out += ["", "## Every run", "", "| I | damping | rolling | peak q [MPa] | eps_a at peak | eps_a at end | q at end [MPa] | "
-            "max dilatancy | wall [s] |", "|---|---|---|---|---|---|---|---|---|"]
-    for _, r in df.sort_values(["inertial", "damping", "lock", "mu_r"], ascending=[False, True, True, True]).iterrows():
-        wall = "" if math.isnan(r["wall_s"]) else f"{r['wall_s']:.0f}"
-        out.append(f"| {r['inertial']:g} | {r['damping']:g} | {label(r)} | {r['peak_q_MPa']:.3f} | "
-                   f"{r['strain_at_peak']:.4f} | {r['eps_a_end']:.4f} | {r['q_end_MPa']:.3f} | {r['max_dilatancy']:.3f} | {wall} |")
+    R = int(df["realization"].nunique())
+    out += ["", f"## Every run (mean over R = {R} realization{'s' if R != 1 else ''}, ± the 95 % CI's half-width)", "",
+            "| I | damping | rolling | peak q [MPa] | eps_a at peak | eps_a at end | q at end [MPa] | max dilatancy | "
+            "wall [s] |", "|---|---|---|---|---|---|---|---|---|"]
+    keys = ["inertial", "damping", "lock", "mu_r"]
+    runs = df.groupby("run", sort=False)
+    order = df.drop_duplicates("run").sort_values(keys, ascending=[False, True, True, True])["run"]
+    for run in order:
+        g = runs.get_group(run)
+        r = g.iloc[0]
+        wall = "" if g["wall_s"].isna().all() else f"{g['wall_s'].mean():.0f}"
+        out.append(f"| {r['inertial']:g} | {r['damping']:g} | {label(r)} | {estimate(g['peak_q_MPa']).pm(1, 4)} | "
+                   f"{g['strain_at_peak'].mean():.4f} | {g['eps_a_end'].mean():.4f} | {g['q_end_MPa'].mean():.3f} | "
+                   f"{g['max_dilatancy'].mean():.3f} | {wall} |")
     out += ["", "![peak q against the loading rate](img/rolling_study.png)" if preset == "paper" else
             f"Figure: `results/{preset}/figures/rolling_study.png`.", ""]
     return "\n".join(out)
@@ -150,6 +185,6 @@ def page(df, preset, section):
 
 if __name__ == "__main__" and "snakemake" in globals():
     sm = snakemake  # noqa: F821
-    df = table(sm.params.runs, list(sm.input.series), list(sm.input.times))
+    df = table(sm.params.runs, list(sm.input.series), list(sm.input.times), sm.params.realizations)
     df.to_csv(sm.output.csv, index=False)
     Path(sm.output.md).write_text(page(df, sm.params.preset, sm.params.section) + "\n")

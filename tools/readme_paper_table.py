@@ -10,26 +10,29 @@ import re
 import sys
 from pathlib import Path
 
-# Rows shown on the front page, by the start of their "quantity" cell. Rows that depend
-# on the hydrate seeding are listed only while the doc says its run used today's rule.
-CLEAN_ROWS = ("φ_peak, clean loose sand", "φ_peak, clean dense sand", "Mohr–Coulomb envelope of peak states, clean")
-HYDRATE_ROWS = ("S_h at k = 0.2", "δ for 50 % participation", "Mohr–Coulomb envelope of peak states, k0.2_d0.75")
+# Rows shown on the front page, by the start of their "quantity" cell.
+ROWS = ("φ_peak, clean loose sand", "φ_peak, clean dense sand", "S_h at k = 0.2", "Mohr–Coulomb envelope of peak states, clean",
+        "Mohr–Coulomb envelope of peak states, k0.2_d0.75", "δ for 50 % participation")
+# Claims shown on the front page, by the start of their "paper says" cell.
+CLAIMS = ("higher δ ⇒ higher peak q (Fig. 5), end to end", "smaller k ⇒ higher peak q (Fig. 6), end to end",
+          "equal participation ⇒ similar response (Fig. 7): the spread of peak q", "locking hydrate rotation",
+          "hydrates raise the apparent friction angle", "hydrates add no cohesion")
 BEGIN = re.compile(r"<!-- paper-vs-ours:begin[^>]*-->")
 END = "<!-- paper-vs-ours:end -->"
-STALE = "seeding before 2026-12-21"  # the doc's banner while its run predates the seeding rule
 
 
 def table(doc_text):
+    """The front page's rows of the comparison (ours: mean [95 % CI] over the realizations),
+    with the number of realizations from the doc's title."""
     rows = [line for line in doc_text.splitlines() if line.startswith("| ") and not line.startswith("| quantity")]
-    stale = STALE in doc_text
-    wanted = CLEAN_ROWS + (() if stale else HYDRATE_ROWS)
-    keep = [r for r in rows if any(r[2:].startswith(w) for w in wanted)]
-    out = ["| quantity | paper | ours | note |", "|---|---|---|---|", *keep]
-    if stale:
-        out.append("")
-        out.append("*From the last full paper run, made with the seeding before 2026-12-21: its hydrate rows are "
-                   "left out here until the reference run is redone; today's seeding numbers are in "
-                   "`docs/seeding.md`.*")
+    keep = [r for r in rows if any(r[2:].startswith(w) for w in ROWS)]
+    m = re.search(r"R = (\d+) realization", doc_text)
+    out = ["| quantity | paper | ours" + (f" (mean [95 % CI], R = {m.group(1)})" if m else "") + " | note |",
+           "|---|---|---|---|", *keep]
+    claims = [r for r in rows if any(r[2:].startswith(c) for c in CLAIMS)]
+    if claims:
+        out += ["", "| paper says | A − B (paired on each realization) | R | mean [95 % CI] | verdict |",
+                "|---|---|---|---|---|", *claims]
     return "\n".join(out)
 
 

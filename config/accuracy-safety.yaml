@@ -10,8 +10,8 @@
 # real sample. The reference is the smallest step, 0.05 (6x the default's steps, ~15 min).
 # The threads sweep runs the default at 1 thread against the default's 2: results are
 # bit-identical by construction, so it measures what a second thread buys in wall time.
-# The skin sweep (added after the first pass) changes only when the list is rebuilt: its
-# spread is this case's noise floor, against which the safety errors are read.
+# The skin sweep changes only when the list is rebuilt: a rounding-level change, whose paired
+# error should contain zero.
 accuracy_cost:
   study: accuracy_safety   # results/paper/accuracy_safety/, docs/accuracy-safety.md
   run_cases: [hydrate]     # the clean case of paper.yaml is not part of this study

@@ -4,7 +4,7 @@
 # generated with
 #   snakemake --cores 2 --configfile config/paper.yaml config/accuracy-timestep.yaml -- accuracy_cost
 # The reference is the smallest Rayleigh step of the safety study (0.05); the default run
-# (Rayleigh, 0.3) is the preset's rule; the skin sweep gives each case's noise floor.
+# (Rayleigh, 0.3) is the preset's rule; the skin sweep shows what a rounding-level change does.
 # At paper scale to 2 % (docs/performance.md) the stiffness rule at 1.0 took 16 % fewer
 # steps than the Rayleigh rule and 1.4 showed the wedged-hydrate spin-up: 0.7, 1.0 and 1.4
 # bracket it. The preset's rule follows what this study measures.

@@ -33,10 +33,9 @@ triaxial:
                            # little more accurate than the Rayleigh rule at 0.3 and costs the
                            # same over the paper (docs/accuracy-timestep.md, docs/performance.md)
   damping: 0.7             # local damping (PFC's default; the paper used PFC3D)
-  hydrate_mass_scaling: 10 # from the accuracy-cost study (docs/performance.md): at the default
-                           # rate x10 stays within the hydrate noise floor (peak q +1.0 %, E +0.9 %)
-                           # for 53 % fewer particle-steps (the step becomes the sand's); x100 buys
-                           # nothing more and moves the peak by -3.7 %
+  hydrate_mass_scaling: 10 # from the accuracy-cost study of 2026-12-16 (one realization, the
+                           # seeding before 2026-12-21): x10 halves the particle-steps (the step
+                           # becomes the sand's); to be chosen again from the realizations
 watchdog_overlap:          # triaxial overlap watchdog: measured deepest overlaps at 1 MPa, k = 0.15:
   {at_1mpa: 0.5, max: 0.9} # 0.30 (free), 0.42 (locked hydrates); x sigma^(2/3): 0.79 at 2 MPa, 0.9 at
                            # 4 MPa (docs/robustness.md). Outside `triaxial` so that it is not part

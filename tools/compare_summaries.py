@@ -1,5 +1,5 @@
 """How far two runs of the same study differ, run by run: joins two summary.csv files
-(the workflow's postprocess/summary.csv) on sample and variant and prints, for clean and
+(the workflow's postprocess/summary.csv) on sample, variant and realization and prints, for clean and
 hydrate runs apart, the median and largest relative difference of each headline
 quantity (absolute for the strains and the dilatancy). Made for two runs of the same
 physics that differ only at the rounding level (e.g. another particle order): their
@@ -17,12 +17,18 @@ RELATIVE = ["peak_q", "stiffness_E01"]                     # |new / old - 1|
 ABSOLUTE = ["phi_peak_deg", "strain_at_peak", "max_dilatancy", "eps_v_end"]  # |new - old|
 
 
+def key_of(*frames):
+    """Runs are (sample, variant), and the realization where both summaries have one."""
+    return KEY + (["realization"] if all("realization" in f.columns for f in frames) else [])
+
+
 def differences(old, new):
-    """One row per run present in both, with each quantity's difference."""
-    both = old.merge(new, on=KEY, suffixes=("_old", "_new"))
+    """One row per run (and realization) present in both, with each quantity's difference."""
+    key = key_of(old, new)
+    both = old.merge(new, on=key, suffixes=("_old", "_new"))
     if both.empty:
         raise ValueError("the two summaries share no (sample, variant)")
-    out = both[KEY].copy()
+    out = both[key].copy()
     out["kind"] = ["clean" if v == "clean" else "hydrate" for v in both["variant"]]
     for q in RELATIVE:
         out[q] = (both[f"{q}_new"] / both[f"{q}_old"] - 1).abs()
@@ -39,7 +45,8 @@ def table(d):
             unit = " (relative)" if q in RELATIVE else ""
             worst = g.loc[g[q].idxmax()]
             rows.append({"runs": kind, "n": len(g), "quantity": q + unit, "median": g[q].median(),
-                         "largest": g[q].max(), "where": f"{worst['sample']}/{worst['variant']}"})
+                         "largest": g[q].max(), "where": f"{worst['sample']}/{worst['variant']}"
+                         + (f" r{worst['realization']}" if "realization" in g.columns else "")})
     return pd.DataFrame(rows)
 
 

@@ -61,7 +61,7 @@ void ClumpDynamics::run(World& w) {
       Vec3 Fd, Td;
       for (int a = 0; a < 3; ++a) {
         Fd[a] = -damping * std::abs(F[a]) * sign(c.V[k][a]);
-        Td[a] = -damping * std::abs(T[a]) * sign(omega_old[a]);
+        Td[a] = -rotational_damping_ * std::abs(T[a]) * sign(omega_old[a]);
       }
       F += Fd;
       T += Td;

@@ -19,10 +19,14 @@ class ClumpDynamics final : public Stage {
   void run(World& w) override;
   // The scene's local-damping coefficient, which a rigid body applies to its gathered
   // force and torque (set at assembly; 0 without local_damping).
-  void set_local_damping(double coefficient) { local_damping_ = coefficient; }
+  void set_local_damping(double coefficient, bool damps_rotation = true) {
+    local_damping_ = coefficient;
+    rotational_damping_ = damps_rotation ? coefficient : 0.0;
+  }
 
  private:
   double local_damping_ = 0;
+  double rotational_damping_ = 0;  // the coefficient on the torque (0: translation only)
 };
 
 }  // namespace hydem

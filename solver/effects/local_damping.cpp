@@ -29,12 +29,13 @@ void LocalDamping::prepare(World& w) {
   if (!w.ledger.active) return;
   const Particles& p = w.particles;
   if (w.ledger.damping_force.size() != p.size()) w.ledger.damping_force.assign(p.size(), Vec3::Zero());
+  // Zero when the torques are not damped: the ledger then books no rotational damping.
   if (p.has_rotation() && w.ledger.damping_torque.size() != p.size()) w.ledger.damping_torque.assign(p.size(), Vec3::Zero());
 }
 
 void LocalDamping::run_particles(World& w, std::size_t b, std::size_t e) {
   Particles& p = w.particles;
-  const bool rot = p.has_rotation();
+  const bool rot = p.has_rotation() && damps_rotation_;
   const double c = c_;
   // Clump members are damped as one rigid body by the clumps effect, after gathering.
   const std::int32_t* body = w.has_clumps() ? w.clump_of.data() : nullptr;

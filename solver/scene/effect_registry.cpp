@@ -103,8 +103,14 @@ const std::vector<EffectRow>& effect_table() {
       {"mass_scaling", "setup", {"translation"}, "nothing (scales inverse inertial mass per material)",
        "inertial mass x factor per material, e.g. {hydrate: 100}; reported, never silent", make_mass_scaling},
       {"local_damping", "post_force", {"translation"}, "nothing",
-       "Cundall local damping, coefficient in [0, 1)",
-       [](Params& p, World&, ContactLaw&) { return std::make_unique<LocalDamping>(p.number("coefficient", 0.7, 0, 1, false, true)); }},
+       "Cundall local damping, coefficient in [0, 1); acts_on: translation_and_rotation (default) or "
+       "translation (torques left alone)",
+       [](Params& p, World&, ContactLaw&) {
+         const double c = p.number("coefficient", 0.7, 0, 1, false, true);
+         const bool rotation = p.text("acts_on", "translation_and_rotation",
+                                      {"translation_and_rotation", "translation"}) == "translation_and_rotation";
+         return std::make_unique<LocalDamping>(c, rotation);
+       }},
       {"clumps", "integrate", {"translation", "rotation"}, "per-clump centre, momenta, orientation, inverse masses; per-particle body offsets",
        "rigid multi-sphere bodies: gather member forces, rigid-body leapfrog, place members",
        [](Params&, World&, ContactLaw&) { return std::make_unique<ClumpDynamics>(); }},
@@ -188,7 +194,7 @@ Pipeline assemble(const Scene& scene, World& w, const AssembleOptions& opt) {
   // Rigid bodies damp their gathered force and torque with the scene's local damping.
   if (auto* clumps = dynamic_cast<ClumpDynamics*>(pipe.find("clumps"))) {
     const auto* damping = dynamic_cast<const LocalDamping*>(pipe.find("local_damping"));
-    clumps->set_local_damping(damping ? damping->coefficient() : 0.0);
+    clumps->set_local_damping(damping ? damping->coefficient() : 0.0, damping ? damping->damps_rotation() : true);
   }
   drop_undeclared_history(w.pairs, [&](const char* effect) { return scene.declares(effect); });
   if (scene.declares("rotation")) {

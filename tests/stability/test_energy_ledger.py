@@ -68,6 +68,25 @@ def test_ledger_books_rolling_resistance_and_still_closes_within_one_percent(tmp
     assert s["friction_dissipation"].iloc[-1] != p["friction_dissipation"].iloc[-1]
 
 
+def test_ledger_closes_within_one_percent_with_translation_only_damping(tmp_path, seeded):
+    """Local damping that leaves the torques alone (acts_on: translation) books only the
+    translational damping work, and the books still close; spin is then damped by the
+    contacts alone, so the run differs from the default law's."""
+    _, plain = hydrate_triaxial(tmp_path, seeded, "both")
+    out, csv = tmp_path / "translation.h5", tmp_path / "translation.csv"
+    hydem(*hydrate_args(seeded, out, csv), "--set", "effects.local_damping.acts_on=translation")
+    s, p = pd.read_csv(csv), pd.read_csv(plain)
+    later = s[s["eps_a"] >= 0.001]
+    W = later["boundary_work"]
+    rel = (later["ledger_residual"].abs() / W).max()
+    print(f"hydrate triaxial, translation-only damping: max |residual| / W = {rel:.3g}; damping "
+          f"{later['damping_dissipation'].iloc[-1] / W.iloc[-1]:.3f} W against "
+          f"{p['damping_dissipation'].iloc[-1] / p['boundary_work'].iloc[-1]:.3f} W with both")
+    assert rel < 0.01
+    assert (later["damping_dissipation"] > 0).all()
+    assert s["q"].iloc[-1] != p["q"].iloc[-1]
+
+
 def test_ledger_closes_to_1e6_in_an_undamped_frictionless_elastic_box(tmp_path):
     if not Path(SAMPLE).is_file():
         pytest.skip("no sample")

@@ -84,6 +84,23 @@ TEST(LocalDamping, TheLedgerPathGivesTheSameBitsAndBooksTheChange) {
   }
 }
 
+// acts_on: translation: the forces get the closed form, the torques keep their bits, and the
+// ledger books no rotational damping.
+TEST(LocalDamping, TranslationOnlyLeavesTheTorquesAlone) {
+  const World before = moving_world();
+  World w = before;
+  w.ledger.active = true;
+  LocalDamping damping(0.7, false);
+  damping.run(w);
+  for (std::size_t k = 0; k < w.particles.size(); ++k)
+    for (int d = 0; d < 3; ++d) {
+      const Particles& p = before.particles;
+      ASSERT_TRUE(same_bits(w.particles.f[k][d], damped(p.f[k][d], p.v[k][d], 0.7))) << "force of " << k;
+      ASSERT_TRUE(same_bits(w.particles.torque[k][d], p.torque[k][d])) << "torque of " << k;
+      ASSERT_EQ(w.ledger.damping_torque[k][d], 0.0);
+    }
+}
+
 // Clump members are left to the clumps effect (it damps each clump as one body); the runs
 // of other particles between them get the closed form.
 TEST(LocalDamping, ClumpMembersAreLeftAloneAndTheRestDamped) {

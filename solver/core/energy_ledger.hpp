@@ -21,12 +21,21 @@
 //    with the overlap, or the contact plane turns, |F_t|^2/(2 k_t) changes without work,
 //    and a separating contact drops its spring. S books those changes, so that
 //    W = dE_el + dK + D_f + D_d - S + residual; the residual is then the scheme's own error.
+//  * the split (records only): K and D_d of the grains (sand and clumps) and of the
+//    hydrates, translation and spin apart, to see which motion the damping takes.
 #pragma once
+#include <array>
+#include <string>
 #include <vector>
 
 #include "core/types.hpp"
 
 namespace hydem {
+
+// The parts of K and D_d the ledger books apart, in this order.
+enum LedgerPart { sand_translation, sand_spin, hydrate_translation, hydrate_spin, ledger_parts };
+inline const std::array<std::string, ledger_parts> ledger_part_names = {"sand_translation", "sand_spin",
+                                                                        "hydrate_translation", "hydrate_spin"};
 
 struct EnergyLedger {
   bool active = false;   // set by the effect; nothing below is touched otherwise
@@ -36,8 +45,10 @@ struct EnergyLedger {
   double spring_change = 0;         // [J], accumulated (see below)
   double damping_dissipation = 0;   // [J], accumulated
   double start_energy = 0;          // E_el + K at the first step [J]
+  std::array<double, ledger_parts> damping_split{};  // D_d by part [J], accumulated
   // Values of the last step (for records).
   double elastic = 0, kinetic = 0, residual = 0;
+  std::array<double, ledger_parts> kinetic_split{};  // K by part [J]
   Mat3 H_prev = Mat3::Identity();
 
   // Per-step scratch, sized only while active. The contact kernel writes the per-pair
@@ -54,6 +65,8 @@ struct EnergyLedger {
     started = false;
     boundary_work = friction_dissipation = damping_dissipation = spring_change = start_energy = 0;
     elastic = kinetic = residual = 0;
+    damping_split.fill(0);
+    kinetic_split.fill(0);
   }
 };
 

@@ -1,5 +1,6 @@
 #include "effects/energy_ledger.hpp"
 
+#include <array>
 #include <cmath>
 
 #include "core/error.hpp"
@@ -13,7 +14,22 @@ const auto plus = [](double a, double b) { return a + b; };
 
 struct KD {
   double k = 0, d = 0;  // kinetic energy at the whole step, damping work of the step
+  std::array<double, ledger_parts> ks{}, ds{};  // the same by part (LedgerPart)
+  void add_translation(bool hydrate, double kinetic, double damping) {
+    const int part = hydrate ? hydrate_translation : sand_translation;
+    k += kinetic, d += damping, ks[part] += kinetic, ds[part] += damping;
+  }
+  void add_spin(bool hydrate, double kinetic, double damping) {
+    const int part = hydrate ? hydrate_spin : sand_spin;
+    k += kinetic, d += damping, ks[part] += kinetic, ds[part] += damping;
+  }
 };
+
+KD sum(const KD& a, const KD& b) {
+  KD s{a.k + b.k, a.d + b.d, {}, {}};
+  for (int m = 0; m < ledger_parts; ++m) s.ks[m] = a.ks[m] + b.ks[m], s.ds[m] = a.ds[m] + b.ds[m];
+  return s;
+}
 
 // Rigid clumps: K = 1/2 M V0.V1 + 1/2 L0.(I_s^-1 L1) with the space-frame inverse inertia
 // of the current orientation (the leapfrog's energy at the whole step, as for spheres);
@@ -35,12 +51,13 @@ KD clump_kinetic_and_damping(const World& w) {
           const Mat3 R = c.q[k].toRotationMatrix();
           const Vec3 w0 = R * c.inv_inertia[k].cwiseProduct(R.transpose() * L0);
           const Vec3 w1 = R * c.inv_inertia[k].cwiseProduct(R.transpose() * L1);
-          s.k += 0.5 / c.inv_mass[k] * V0.dot(V1) + 0.5 * L0.dot(w1);
-          s.d -= 0.5 * dt * (L.clump_damping_force[k].dot(V0 + V1) + L.clump_damping_torque[k].dot(w0 + w1));
+          // clumps are sand grains
+          s.add_translation(false, 0.5 / c.inv_mass[k] * V0.dot(V1), -0.5 * dt * L.clump_damping_force[k].dot(V0 + V1));
+          s.add_spin(false, 0.5 * L0.dot(w1), -0.5 * dt * L.clump_damping_torque[k].dot(w0 + w1));
         }
         return s;
       },
-      [](const KD& a, const KD& b) { return KD{a.k + b.k, a.d + b.d}; });
+      sum);
 }
 }  // namespace
 
@@ -89,6 +106,7 @@ void EnergyAccounting::run(World& w) {
   const bool damped = L.damping_force.size() == p.size();
   const bool spin_damped = rot && L.damping_torque.size() == p.size();
   const std::int32_t* const body = w.has_clumps() ? w.clump_of.data() : nullptr;  // members: booked per clump
+  const int hydrate_group = w.table.group_index("hydrate");  // -1: none, everything is sand
 
   // The kernel writes these per-pair entries only for the pairs concerned this step;
   // they are summed and cleared here.
@@ -116,22 +134,22 @@ void EnergyAccounting::run(World& w) {
         KD s;
         for (std::size_t k = b; k < e; ++k) {
           if (body && body[k] >= 0) continue;
+          const bool hydrate = p.group[k] == hydrate_group;
           const Vec3& v1 = p.v[k];
           const Vec3 v0 = v1 - (dt * p.inv_mass[k]) * p.f[k];
-          s.k += 0.5 / p.inv_mass[k] * v0.dot(v1);
-          if (damped) s.d -= 0.5 * dt * L.damping_force[k].dot(v0 + v1);
+          s.add_translation(hydrate, 0.5 / p.inv_mass[k] * v0.dot(v1),
+                            damped ? -0.5 * dt * L.damping_force[k].dot(v0 + v1) : 0.0);
           if (rot && p.omega[k].squaredNorm() > 0) {  // exactly 0: locked (or at rest)
             const Vec3& w1 = p.omega[k];
             const Vec3 w0 = w1 - (dt * p.inv_inertia[k]) * p.torque[k];
-            s.k += 0.5 / p.inv_inertia[k] * w0.dot(w1);
-            if (spin_damped) s.d -= 0.5 * dt * L.damping_torque[k].dot(w0 + w1);
+            s.add_spin(hydrate, 0.5 / p.inv_inertia[k] * w0.dot(w1),
+                       spin_damped ? -0.5 * dt * L.damping_torque[k].dot(w0 + w1) : 0.0);
           }
         }
         return s;
       },
-      [](const KD& a, const KD& b) { return KD{a.k + b.k, a.d + b.d}; });
-  const KD kd_clumps = clump_kinetic_and_damping(w);
-  const KD kd{kd_particles.k + kd_clumps.k, kd_particles.d + kd_clumps.d};
+      sum);
+  const KD kd = sum(kd_particles, clump_kinetic_and_damping(w));
 
   const double elastic = contact_elastic_energy(w, friction_, table_) + L.effect_elastic;
   if (!L.started) {
@@ -140,10 +158,12 @@ void EnergyAccounting::run(World& w) {
   } else {
     L.friction_dissipation += friction;
     L.damping_dissipation += kd.d;
+    for (int m = 0; m < ledger_parts; ++m) L.damping_split[m] += kd.ds[m];
     L.spring_change += spring;
   }
   L.elastic = elastic;
   L.kinetic = kd.k;
+  L.kinetic_split = kd.ks;
   L.residual = L.boundary_work - (elastic + kd.k - L.start_energy) - L.friction_dissipation - L.damping_dissipation +
                L.spring_change;
 

@@ -176,6 +176,7 @@ void save_state(const std::string& path, const World& w, const StateData& meta) 
       f.attr("/ledger", "damping_dissipation", L.damping_dissipation);
       f.attr("/ledger", "spring_change", L.spring_change);
       f.attr("/ledger", "start_energy", L.start_energy);
+      f.write("/ledger/damping_split", std::vector<double>(L.damping_split.begin(), L.damping_split.end()));
     }
     for (const auto& [k, v] : meta.protocol) f.attr("/protocol", k, v);
 
@@ -312,6 +313,10 @@ StateData load_state(const std::string& path, World& w, const std::vector<std::s
     L.damping_dissipation = f.attr_f64("/ledger", "damping_dissipation");
     L.spring_change = f.attr_f64("/ledger", "spring_change");
     L.start_energy = f.attr_f64("/ledger", "start_energy");
+    if (f.exists("/ledger/damping_split")) {  // absent in states written before the split
+      const auto split = f.read_f64("/ledger/damping_split", ledger_parts);
+      std::copy(split.begin(), split.end(), L.damping_split.begin());
+    }
   }
   if (f.exists("/clumps/X")) {
     Clumps& cl = w.clumps;

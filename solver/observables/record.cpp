@@ -17,6 +17,10 @@ std::vector<std::string> record_columns(const World& w) {
     for (const char* c : {"boundary_work", "elastic_energy", "ledger_kinetic_energy", "friction_dissipation",
                           "damping_dissipation", "spring_change", "ledger_residual"})
       cols.push_back(c);
+  if (w.ledger.active) {
+    for (const auto& part : ledger_part_names) cols.push_back("kinetic_" + part);
+    for (const auto& part : ledger_part_names) cols.push_back("damping_" + part);
+  }
   return cols;
 }
 
@@ -63,6 +67,8 @@ std::vector<double> record_values(const World& w) {
     const EnergyLedger& L = w.ledger;
     for (double v : {L.boundary_work, L.elastic, L.kinetic, L.friction_dissipation, L.damping_dissipation, L.spring_change, L.residual})
       row.push_back(v);
+    row.insert(row.end(), L.kinetic_split.begin(), L.kinetic_split.end());
+    row.insert(row.end(), L.damping_split.begin(), L.damping_split.end());
   }
   return row;
 }

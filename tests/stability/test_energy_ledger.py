@@ -12,8 +12,10 @@ import pandas as pd
 import pytest
 
 from conftest import HYDEM, SAMPLE, SCENES, hydem
+PARTS = ["sand_translation", "sand_spin", "hydrate_translation", "hydrate_spin"]
 LEDGER = ["boundary_work", "elastic_energy", "ledger_kinetic_energy", "friction_dissipation",
-          "damping_dissipation", "spring_change", "ledger_residual"]
+          "damping_dissipation", "spring_change", "ledger_residual"] + [f"{kind}_{p}" for kind in ("kinetic", "damping")
+                                                                         for p in PARTS]
 
 
 @pytest.fixture(scope="module")
@@ -85,6 +87,27 @@ def test_ledger_closes_within_one_percent_with_translation_only_damping(tmp_path
     assert rel < 0.01
     assert (later["damping_dissipation"] > 0).all()
     assert s["q"].iloc[-1] != p["q"].iloc[-1]
+    # no spin is damped: the split books rotational damping only under the default law
+    assert (s["damping_sand_spin"] == 0).all() and (s["damping_hydrate_spin"] == 0).all()
+    assert (p["damping_hydrate_spin"].iloc[-1] > 0) and (p["damping_sand_spin"].iloc[-1] > 0)
+
+
+
+def test_the_split_of_kinetic_energy_and_damping_adds_up_to_the_totals(tmp_path, seeded):
+    """Grains and hydrates, translation and spin apart: the four parts of K and of D_d add
+    up to the ledger's totals, and each is non-negative (D_d) or positive (K)."""
+    _, csv = hydrate_triaxial(tmp_path, seeded, "split")
+    s = pd.read_csv(csv)
+    later = s[s["eps_a"] >= 0.001]
+    K = sum(later[f"kinetic_{p}"] for p in PARTS)
+    D = sum(later[f"damping_{p}"] for p in PARTS)
+    assert ((K - later["ledger_kinetic_energy"]).abs() <= 1e-9 * later["ledger_kinetic_energy"]).all()
+    assert ((D - later["damping_dissipation"]).abs() <= 1e-9 * later["damping_dissipation"]).all()
+    for p in PARTS:
+        assert (later[f"kinetic_{p}"] > 0).all() and (later[f"damping_{p}"] >= 0).all(), p
+    last = later.iloc[-1]
+    print("at 1 %: damping by part " + ", ".join(f"{p} {last[f'damping_{p}'] / last['damping_dissipation']:.3f}" for p in PARTS)
+          + "; kinetic by part " + ", ".join(f"{p} {last[f'kinetic_{p}'] / last['ledger_kinetic_energy']:.3f}" for p in PARTS))
 
 
 def test_ledger_closes_to_1e6_in_an_undamped_frictionless_elastic_box(tmp_path):

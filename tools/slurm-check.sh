@@ -10,7 +10,9 @@
 #    the command resumes that test from its checkpoint.
 # 3. A job that fails (a packing asked for an impossible initial porosity) is reported
 #    with its log path and its Slurm log path.
-# Afterwards no Slurm or munge process and no new file under /etc, /run or /var is left.
+# 4. The cluster's state is its own: its first job is job 1.
+# Afterwards no Slurm or munge process (not even a zombie: ps and pgrep list those) and
+# no new file under /etc, /run or /var is left.
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 SMOKE=(--configfile config/smoke.yaml)
@@ -99,6 +101,13 @@ inside() {
   [ -s "$slurm_log" ] || fail "$slurm_log is empty"
   grep -q "could place only" "$rule_log" || fail "$rule_log does not hold the solver's error"
   say "failed job reported with its logs: $rule_log ($(grep -o 'could place only.*' "$rule_log" | head -c 60)...), $slurm_log"
+
+  # Job ids: a controller that started from state of an earlier cluster would go on from
+  # that cluster's last id (finished jobs are kept a day: MinJobAge).
+  local ids
+  ids=$(scontrol -o show jobs | grep -o '^JobId=[0-9]*' | cut -d= -f2 | sort -n)
+  [ "$(echo "$ids" | head -n1)" = 1 ] || fail "the cluster's first job is job $(echo "$ids" | head -n1), not 1"
+  say "Slurm jobs $(echo "$ids" | head -n1) to $(echo "$ids" | tail -n1) ($(echo "$ids" | wc -l) jobs): the cluster started from no state"
 }
 
 # ---- outside: scratch copy, local reference run, the cluster, comparison, leftovers
@@ -129,6 +138,15 @@ outside() {
   t2=$(stamp)
   say "cluster check (start, both attempts, failing job, stop): $((t2 - t1)) s"
 
+  # At once: nothing left by the cluster, not even a process that has exited and not yet
+  # been reaped (a zombie): tools/slurm-local.sh has returned, so each has left the table.
+  left=$(ps -eo pid=,ppid=,stat=,comm= | awk '$4 ~ /^(munged|slurmctld|slurmd|slurmstepd|slurmscriptd)$/ {
+    printf "%s %s (state %s, parent %s); ", $1, $4, $3, $2 }')
+  [ -z "$left" ] || fail "processes left: $left"
+  new=$(find /etc /run /var -newer "$marker" 2>/dev/null | grep -iE 'slurm|munge' || true)
+  [ -z "$new" ] || fail "files left outside the cluster directory: $new"
+  say "no slurm or munge process left, no new slurm or munge file under /etc, /run, /var"
+
   # Every result file byte for byte; wall times and logs differ by nature.
   n=0 differ=()
   while IFS= read -r -d '' f; do
@@ -144,12 +162,6 @@ outside() {
   [ -s results/smoke/postprocess/summary.csv ] && ls results/smoke/figures/fig12.png >/dev/null
   say "identical to the local run: $n files ($(ls results/smoke/figures/*.png | wc -l) PNG figures, $(ls results/smoke/figures/*.pdf | wc -l) PDF, postprocess/summary.csv)"
 
-  # Nothing left behind by the cluster.
-  left=$(ps -eo pid=,comm= | awk '$2 ~ /^(munged|slurmctld|slurmd|slurmstepd|slurmscriptd)$/')
-  [ -z "$left" ] || fail "processes left: $left"
-  new=$(find /etc /run /var -newer "$marker" 2>/dev/null | grep -iE 'slurm|munge' || true)
-  [ -z "$new" ] || fail "files left outside the cluster directory: $new"
-  say "no slurm or munge process left, no new slurm or munge file under /etc, /run, /var"
   cd /
   rm -rf "$WORK"
   say "all checks passed"

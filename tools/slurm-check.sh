@@ -32,22 +32,25 @@ stamp() { date +%s; }
 # triaxial test seen past a checkpoint has its Slurm job cancelled while it runs. Sets
 # CANCELLED and TARGET; fails unless Snakemake reports the cancelled job and exits non-zero.
 attempt_with_cancel() {
-  local n=$1 smk ck id sample variant rc=0
+  local n=$1 smk ck id rel r sample variant rc=0
   CANCELLED= TARGET=
   "${SLURM_CMD[@]}" "${SMOKE[@]}" > "slurm-$n.log" 2>&1 &
   smk=$!
   while kill -0 $smk 2>/dev/null && [ -z "$CANCELLED" ]; do
     # Hydrate tests only: the clean ones can finish within the second between polls.
-    for ck in results/smoke/triaxial/*/k*.h5.checkpoint.h5; do
+    for ck in results/smoke/r*/triaxial/*/k*.h5.checkpoint.h5; do
       [ -e "$ck" ] || continue
       TARGET=${ck%.checkpoint.h5}
-      # The job's script names it as Snakemake's target job, rule:wildcards.
-      sample=${TARGET#results/smoke/triaxial/}
+      # The job's script names it as Snakemake's target job, rule:wildcards
+      # (results/smoke/r<r>/triaxial/<sample>/<variant>.h5: r, sample, variant).
+      rel=${TARGET#results/smoke/}
+      r=${rel%%/*}
+      sample=${rel#*/triaxial/}
       sample=${sample%%/*}
       variant=$(basename "$TARGET" .h5)
       for id in $(squeue -h -t running -o %i); do
         if scontrol write batch_script "$id" - 2>/dev/null |
-            grep -qF -- "'triaxial:sample=$sample,variant=$variant'"; then
+            grep -qF -- "'triaxial:r=${r#r},sample=$sample,variant=$variant'"; then
           scancel "$id" && CANCELLED=$id
           break
         fi
@@ -72,13 +75,13 @@ inside() {
   # there is nothing to resume: try again with another test.
   for n in 1 2 3; do
     attempt_with_cancel $n
-    log=results/smoke/logs/triaxial/${TARGET#results/smoke/triaxial/}
-    log=${log%.h5}.log
+    rel=${TARGET#results/smoke/}                        # r<r>/triaxial/<sample>/<variant>.h5
+    log=results/smoke/logs/${rel%.h5}.log
     if grep -q "interrupted; checkpoint" "$log" && [ -e "$TARGET.checkpoint.h5" ]; then break; fi
     say "attempt $n: job $CANCELLED was cancelled after its solver had finished; again"
     [ $n -lt 3 ] || fail "three cancels came too late to interrupt a triaxial test"
   done
-  say "cancelled Slurm job $CANCELLED (triaxial ${TARGET#results/smoke/triaxial/}) mid-run: $(grep -o 'interrupted; checkpoint.*' "$log")"
+  say "cancelled Slurm job $CANCELLED (triaxial ${TARGET#results/smoke/}) mid-run: $(grep -o 'interrupted; checkpoint.*' "$log")"
   n=$((n + 1))
   t1=$(stamp)
   "${SLURM_CMD[@]}" "${SMOKE[@]}" > "slurm-$n.log" 2>&1 || fail "the last attempt failed (see $PWD/slurm-$n.log)"
@@ -91,9 +94,9 @@ inside() {
   # (Targets before the options: with a profile, Snakemake 7 appends the profile's options
   # after the command line, so a `--` would turn them into targets.)
   echo "packing: {initial_porosity: 0.3}" > impossible.yaml   # too dense a start for 200 grains
-  "${SLURM_CMD[@]}" results/slurm-fail/packing/loose_1MPa.h5 "${SMOKE[@]}" impossible.yaml \
+  "${SLURM_CMD[@]}" results/slurm-fail/r1/packing/loose_1MPa.h5 "${SMOKE[@]}" impossible.yaml \
     --config preset=slurm-fail > slurm-fail.log 2>&1 && fail "the impossible packing succeeded"
-  rule_log=results/slurm-fail/logs/packing/loose_1MPa.log
+  rule_log=results/slurm-fail/logs/r1/packing/loose_1MPa.log
   # Snakemake names the rule's log and the Slurm job's log on one line.
   slurm_log=$(grep -oE "log: $rule_log, \.snakemake/slurm_logs/rule_pack/[0-9]+\.log \(check log file" slurm-fail.log |
     head -n1 | cut -d' ' -f3)

@@ -53,16 +53,22 @@ def test_ledger_closes_within_one_percent_over_a_hydrate_triaxial(tmp_path, seed
     assert rel < 0.01
 
 
+def against_the_plain_run(tmp_path, seeded, name, setting):
+    """The hydrate triaxial with one --set and without it: (its series, the plain series,
+    its records from 0.1 % on, their largest |residual| / W)."""
+    _, plain = hydrate_triaxial(tmp_path, seeded, "plain")
+    out, csv = tmp_path / f"{name}.h5", tmp_path / f"{name}.csv"
+    hydem(*hydrate_args(seeded, out, csv), "--set", setting)
+    s, p = pd.read_csv(csv), pd.read_csv(plain)
+    later = s[s["eps_a"] >= 0.001]
+    return s, p, later, (later["ledger_residual"].abs() / later["boundary_work"]).max()
+
+
 def test_ledger_books_rolling_resistance_and_still_closes_within_one_percent(tmp_path, seeded):
     """The rolling springs' energy, their changes without work and their losses at the cap
     (effect rolling_resistance, mu_r = 0.1 on every contact) enter the same books."""
-    _, plain = hydrate_triaxial(tmp_path, seeded, "plain")
-    out, csv = tmp_path / "rolling.h5", tmp_path / "rolling.csv"
-    hydem(*hydrate_args(seeded, out, csv), "--set", "effects.rolling_resistance={coefficient: {sand: 0.1, hydrate: 0.1}}")
-    s, p = pd.read_csv(csv), pd.read_csv(plain)
-    later = s[s["eps_a"] >= 0.001]
-    W = later["boundary_work"]
-    rel = (later["ledger_residual"].abs() / W).max()
+    s, p, later, rel = against_the_plain_run(tmp_path, seeded, "rolling",
+                                             "effects.rolling_resistance={coefficient: {sand: 0.1, hydrate: 0.1}}")
     print(f"hydrate triaxial with rolling resistance: max |residual| / W = {rel:.3g}; q at 1 %: "
           f"{s['q'].iloc[-1] / 1e6:.3f} MPa against {p['q'].iloc[-1] / 1e6:.3f} without")
     assert rel < 0.01
@@ -74,13 +80,8 @@ def test_ledger_closes_within_one_percent_with_translation_only_damping(tmp_path
     """Local damping that leaves the torques alone (acts_on: translation) books only the
     translational damping work, and the books still close; spin is then damped by the
     contacts alone, so the run differs from the default law's."""
-    _, plain = hydrate_triaxial(tmp_path, seeded, "both")
-    out, csv = tmp_path / "translation.h5", tmp_path / "translation.csv"
-    hydem(*hydrate_args(seeded, out, csv), "--set", "effects.local_damping.acts_on=translation")
-    s, p = pd.read_csv(csv), pd.read_csv(plain)
-    later = s[s["eps_a"] >= 0.001]
+    s, p, later, rel = against_the_plain_run(tmp_path, seeded, "translation", "effects.local_damping.acts_on=translation")
     W = later["boundary_work"]
-    rel = (later["ledger_residual"].abs() / W).max()
     print(f"hydrate triaxial, translation-only damping: max |residual| / W = {rel:.3g}; damping "
           f"{later['damping_dissipation'].iloc[-1] / W.iloc[-1]:.3f} W against "
           f"{p['damping_dissipation'].iloc[-1] / p['boundary_work'].iloc[-1]:.3f} W with both")

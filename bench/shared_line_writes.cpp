@@ -1,8 +1,7 @@
 // What it costs one core to write lines the other core has read since its last write,
 // the pattern of a 2-thread step at the boundary between the halves: thread 0's pairs
 // read the positions, velocities and spins of thread 1's boundary grains, and thread 1
-// then writes them in its integration (docs/performance.md, "Where a seeded run's time
-// goes"). Two threads pinned to the first two allowed CPUs take turns: the reader loads
+// then writes them in its integration (docs/performance.md, "Two threads"). Two threads pinned to the first two allowed CPUs take turns: the reader loads
 // one double from a given fraction of the writer's lines (chosen at random, the same ones
 // every round), then the writer sweeps its whole array, one add per double, and times the
 // sweep. A machine probe, not part of the product, like core_handoff.

@@ -54,7 +54,7 @@ figures:
   fig09:                   # sigma3 list not given by the paper: 0.5-4 MPa spans a decade.
                            # Fig. 9 draws peak states only: its hydrate runs at 0.5, 2 and 4 MPa
                            # stop 3 % past their peak (the 1 MPa runs also feed Figs. 5-6 and
-                           # run to 15 %; docs/performance.md measures what the stop keeps)
+                           # run to 15 %; bench/log.md, "Fig. 9's hydrate runs stop 3 % past their peak")
     {density: loose, stress_mpa: [0.5, 1, 2, 4], delta: 0.75, k: [0.15, 0.2, 0.25, 0.3, 0.35],
      stop_after_peak: 0.03}
   fig10:                   # Fig. 8 on clumped sand, plus clean clumped sand

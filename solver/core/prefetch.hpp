@@ -42,8 +42,7 @@ inline constexpr std::size_t write_ahead = 256;
 // the lines of each of `arrays` `write_ahead` elements ahead, every 8 elements (8 Vec3 are
 // 192 bytes: three lines, one address in each whatever the alignment). For the sweeps that
 // write what another core read this step: without the hint their stores to those lines
-// wait one at a time for the other core's copy to go (docs/performance.md, "Two threads
-// on a distant pair").
+// wait one at a time for the other core's copy to go (docs/performance.md, "Two threads").
 template <class Body>
 inline void sweep_writing(std::size_t b, std::size_t e, bool ask_early, Body&& body,
                           std::initializer_list<const Vec3*> arrays) {

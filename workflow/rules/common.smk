@@ -99,7 +99,7 @@ def stop_after_peak(sample, variant):
     it declares that distance (runs that feed only peak states, e.g. Fig. 9's), and it is
     not an extra run; otherwise (0) it runs to the end strain. Clean sand is never
     stopped: loose clean sand hardens to its critical state, so its highest q comes late
-    (docs/performance.md)."""
+    (bench/log.md, "Fig. 9's hydrate runs stop 3 % past their peak")."""
     run = (sample, variant)
     if variant == "clean" or run in [tuple(x) for x in config.get("extra_runs", [])]:
         return 0.0

@@ -6,9 +6,8 @@ import sys
 
 sys.path.insert(0, snakemake.scriptdir)  # noqa: F821  (shared style.py beside this script)
 import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
-from style import BAND_ALPHA, k_color, panel_letters, save, title  # noqa: E402
+from style import BAND_ALPHA, k_color, mean_with_band, panel_letters, save, title  # noqa: E402
 
 sm = snakemake  # noqa: F821
 sys.stderr = open(sm.log[0], "w", buffering=1)  # warnings and tracebacks go to the rule's log
@@ -21,12 +20,7 @@ for (dens, k), frames in groups.items():
     color = k_color(k)
     ls = "-" if dens == "loose" else "--"
     for ax, x, y in ((a, "tan_alpha_mid", "pdf"), (b, "tan_alpha_hi", "cdf")):
-        ys = np.array([f[y].to_numpy() for f in frames])
-        mean = ys.mean(axis=0)
-        if len(frames) > 1:
-            sd = ys.std(axis=0, ddof=1)
-            ax.fill_between(frames[0][x], mean - sd, mean + sd, color=color, alpha=BAND_ALPHA, lw=0)
-        ax.plot(frames[0][x], mean, ls, color=color, label=f"k = {k}, {dens}")
+        mean_with_band(ax, frames, x, y, color, ls, label=f"k = {k}, {dens}")
 for ax in (a, b):
     ax.set_xlabel(r"critical friction $\delta_{crit} = \tan\alpha$ [-]")
     ax.set_xlim(0, 1.2)

@@ -8,7 +8,7 @@ sys.path.insert(0, snakemake.scriptdir)  # noqa: F821  (shared style.py beside t
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
-from style import BAND_ALPHA, delta_from, groups_of, k_color, panel_letters, run_label, save, stress_strain_panels, sys_path_for_stats, title, variant_k  # noqa: E402
+from style import delta_from, groups_of, k_color, mean_with_band, panel_letters, run_label, save, stress_strain_panels, sys_path_for_stats, title, variant_k  # noqa: E402
 
 sys_path_for_stats()
 from ensemble_stats import estimate  # noqa: E402
@@ -35,12 +35,7 @@ for path in sm.input.alpha:
     k = float(re.search(r"/k([0-9.]+)\.alpha", path).group(1))
     cdfs.setdefault(k, []).append(pd.read_csv(path))
 for k, frames in cdfs.items():
-    ys = np.array([f["cdf"].to_numpy() for f in frames])
-    if len(frames) > 1:
-        sd = ys.std(axis=0, ddof=1)
-        c.fill_between(frames[0]["tan_alpha_hi"], ys.mean(axis=0) - sd, ys.mean(axis=0) + sd, color=k_color(k),
-                       alpha=BAND_ALPHA, lw=0)
-    c.plot(frames[0]["tan_alpha_hi"], ys.mean(axis=0), color=k_color(k), label=f"CDF, k = {k:g}")
+    mean_with_band(c, frames, "tan_alpha_hi", "cdf", k_color(k), label=f"CDF, k = {k:g}")
 c.axhline(P, color="0.5", lw=0.8)
 c.plot([est[k].mean for k in ks], [P] * len(ks), "o", color="k", label=f"ours: δ for P = {P:.0%}")
 paper = spec.get("paper_delta", [])

@@ -52,6 +52,17 @@ def title(number, what, preset, realizations):
             f"after the paper's Fig. {number}: {what}")
 
 
+def mean_with_band(ax, frames, x, y, color, style="-", label=None):
+    """The mean of column y over realizations' frames that share their x grid (the tan
+    alpha bins of `hydem alpha`), with a +-1 sd band where there are several."""
+    ys = np.array([f[y].to_numpy() for f in frames])
+    mean = ys.mean(axis=0)
+    if len(frames) > 1:
+        sd = ys.std(axis=0, ddof=1)
+        ax.fill_between(frames[0][x], mean - sd, mean + sd, color=color, alpha=BAND_ALPHA, lw=0)
+    ax.plot(frames[0][x], mean, style, color=color, label=label)
+
+
 def groups_of(series, labels):
     """[(label, [paths of its realizations])] in first-seen order (fig_runs lists each run's
     realizations together)."""

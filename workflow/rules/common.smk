@@ -257,10 +257,3 @@ def fig_deltas(name):
         return every_realization(
             lambda r: [f"{RES}/r{r}/seeding/{fig_sample(name)}/k{fmt(k)}_p{p}.delta" for k in FIG[name]["k"]])
     return []
-
-
-def fig_deltas_for_pvo():
-    """Every realization's delta for P of Fig. 7's k (paper-vs-ours), realization-minor."""
-    f = FIG["fig07"]
-    s, p = sample_id(f["density"], f["stress_mpa"]), fmt(f["participation"])
-    return every_realization(lambda r: [f"{RES}/r{r}/seeding/{s}/k{fmt(k)}_p{p}.delta" for k in f["k"]])

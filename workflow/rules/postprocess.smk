@@ -38,7 +38,7 @@ rule paper_vs_ours:
     (generated, never typed)."""
     input:
         summary=f"{RES}/postprocess/summary.csv",
-        deltas=fig_deltas_for_pvo(),
+        deltas=fig_deltas("fig07"),  # every realization's, as Fig. 7 reads them
         # the cohesion analyses read whole series (Mohr-Coulomb of Fig. 9, Rowe of Fig. 12)
         mohr_coulomb=every_realization(lambda r: [series(run, r) for run in enabled_runs("fig09")]),
         rowe=every_realization(lambda r: [series(run, r) for run in enabled_runs("fig12")]),

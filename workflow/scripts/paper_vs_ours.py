@@ -20,11 +20,10 @@ from triaxial_metrics import fit_mohr_coulomb, fit_rowe, peak_principal_stresses
 
 CLAIM_HEADER = ["| paper says | A − B (paired on each realization) | R | mean [95 % CI] | verdict |",
                 "|---|---|---|---|---|"]
-# How a metric's difference is shown: relative to B (%), or absolute in the metric's unit.
-RELATIVE = {"peak_q": True, "stiffness_E01": True, "q_1pct": True, "q_2pct": True, "q_5pct": True,
-            "max_dilatancy": False, "phi": False, "c": False, "spread": False}
-NAMES = {"peak_q": "peak q", "stiffness_E01": "E_0.1", "max_dilatancy": "max −dε_v/dε_a", "q_2pct": "q at 2 %",
-         "q_1pct": "q at 1 %", "q_5pct": "q at 5 %"}
+# How a trend's differences are shown: relative to B (%), or absolute (the dilatancy
+# rate crosses zero).
+RELATIVE = {"peak_q": True, "stiffness_E01": True, "max_dilatancy": False}
+NAMES = {"peak_q": "peak q", "stiffness_E01": "E_0.1", "max_dilatancy": "max −dε_v/dε_a", "q_2pct": "q at 2 %"}
 
 
 def fmt(x):

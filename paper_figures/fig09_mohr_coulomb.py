@@ -19,11 +19,12 @@ from triaxial_metrics import peak_principal_stresses  # noqa: E402
 sm = snakemake  # noqa: F821
 sys.stderr = open(sm.log[0], "w", buffering=1)  # warnings and tracebacks go to the rule's log
 labels = [f"r{r}/{l}" for l, r in zip(sm.params.labels, sm.params.realization_of)]
-fits = mohr_coulomb_fits(sm.input.series, labels, read=read_series)
+frames = {path: read_series(path) for path in sm.input.series}  # each series read once
+fits = mohr_coulomb_fits(sm.input.series, labels, read=frames.__getitem__)
 peaks = {}  # variant -> sigma3 level -> [(s1, s3) per realization]
 for path, label in zip(sm.input.series, sm.params.labels):
     sample, variant = label.split("/")
-    peaks.setdefault(variant, {}).setdefault(sample, []).append(peak_principal_stresses(read_series(path)))
+    peaks.setdefault(variant, {}).setdefault(sample, []).append(peak_principal_stresses(frames[path]))
 variants = list(peaks)
 n = len(variants) + 1
 cols = min(3, n)

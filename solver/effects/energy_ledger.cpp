@@ -6,6 +6,7 @@
 #include "core/error.hpp"
 #include "core/parallel.hpp"
 #include "core/world.hpp"
+#include "effects/contact_damping.hpp"
 #include "effects/contact_forces.hpp"
 
 namespace hydem {
@@ -125,6 +126,9 @@ void EnergyAccounting::run(World& w) {
   };
   const double friction = take(L.friction_loss);
   const double spring = take(L.pair_spring_change);
+  const double viscous = L.books_viscous ? dashpot_dissipation_of_step(w) : 0.0;
+  std::fill(L.viscous_loss.begin(), L.viscous_loss.end(), 0.0);
+  std::fill(L.dashpot_force.begin(), L.dashpot_force.end(), Vec3::Zero());
 
   // Kinetic energy at the whole step and the damping work, from the velocities before
   // (recovered from the step's total force) and after the leapfrog update.
@@ -158,14 +162,15 @@ void EnergyAccounting::run(World& w) {
   } else {
     L.friction_dissipation += friction;
     L.damping_dissipation += kd.d;
+    L.viscous_dissipation += viscous;
     for (int m = 0; m < ledger_parts; ++m) L.damping_split[m] += kd.ds[m];
     L.spring_change += spring;
   }
   L.elastic = elastic;
   L.kinetic = kd.k;
   L.kinetic_split = kd.ks;
-  L.residual = L.boundary_work - (elastic + kd.k - L.start_energy) - L.friction_dissipation - L.damping_dissipation +
-               L.spring_change;
+  L.residual = L.boundary_work - (elastic + kd.k - L.start_energy) - L.friction_dissipation - L.damping_dissipation -
+               L.viscous_dissipation + L.spring_change;
 
   // This step's affine move of every branch vector, against the contact force.
   // A clump member's branch is carried by its clump's centre: its rigid arm does no work.

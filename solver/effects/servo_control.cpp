@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/world.hpp"
+#include "effects/contact_damping.hpp"
 
 namespace hydem {
 
@@ -12,7 +13,11 @@ void ServoControl::run(World& w) {
     if (!s_.controlled[k]) continue;
     const double err = last_.sigma(k, k) - s_.target[k];
     const double K = last_.stiffness[k];
-    double rate = K > 0 ? s_.gain * err / (K * w.dt) : (err > 0 ? 1.0 : -1.0) * s_.max_strain_rate;
+    // The dashpots' stress -eta L follows the rate at once: of the rate that takes gain x
+    // the error off in one step, eta L_old / (K dt + eta) keeps what they already carry.
+    const double eta = dashpots_ ? dashpots_->viscous_stiffness()[k] / w.cell.volume() : 0.0;
+    double rate = K > 0 ? (s_.gain * err + eta * w.cell.L(k, k)) / (K * w.dt + eta)
+                        : (err > 0 ? 1.0 : -1.0) * s_.max_strain_rate;
     rate = std::clamp(rate, -s_.max_strain_rate, s_.max_strain_rate);
     w.cell.L(k, k) = rate;
   }

@@ -1,7 +1,9 @@
 // Stress servo on the diagonal of L. For each controlled axis k the strain rate that
-// would remove the stress error in one step, (sigma_kk - target) / (K_k dt), is scaled
-// by `gain` and capped at `max_strain_rate`; K_k is the cell's current affine stiffness
-// (observables/stress). Axes not controlled keep the L set by cell_deformation or a
+// would take `gain` x the stress error off in one step, capped at `max_strain_rate`:
+// gain (sigma_kk - target) / (K_k dt) with K_k the cell's current affine stiffness
+// (observables/stress). With contact dashpots, whose stress -eta_k L_kk (eta_k their
+// viscous stiffness) answers the rate at once, (gain (sigma_kk - target) + eta_k L_kk) /
+// (K_k dt + eta_k), L_kk the rate of the step before: the same law when eta_k = 0. Axes not controlled keep the L set by cell_deformation or a
 // protocol. Soil sign: sigma above target makes the cell expand along k.
 #pragma once
 #include <array>
@@ -10,6 +12,8 @@
 #include "observables/stress.hpp"
 
 namespace hydem {
+
+class ContactDamping;
 
 struct ServoSettings {
   std::array<bool, 3> controlled{false, false, false};
@@ -30,6 +34,9 @@ class ServoControl final : public Stage {
   // The contact kernel's stress sums, which assembly asks it to form (saves a pass over
   // all pairs); without them the servo takes the full pass.
   void read_stress_sums(const KernelStress* sums) { sums_ = sums; }
+  // Contact dashpots: their stress answers the strain rate at once, so K_k dt gains their
+  // viscous stiffness (effects/contact_damping.hpp).
+  void read_dashpots(const ContactDamping* dashpots) { dashpots_ = dashpots; }
 
   ServoSettings& settings() { return s_; }
   const StressState& last_stress() const { return last_; }
@@ -38,6 +45,7 @@ class ServoControl final : public Stage {
   ServoSettings s_;
   StressState last_;
   const KernelStress* sums_ = nullptr;
+  const ContactDamping* dashpots_ = nullptr;
 };
 
 }  // namespace hydem

@@ -5,16 +5,27 @@
 
 #include "core/parallel.hpp"
 #include "core/world.hpp"
+#include "effects/contact_damping.hpp"
 #include "effects/contact_forces.hpp"
 #include "effects/hertz_mindlin.hpp"
+#include "effects/viscous_dashpot.hpp"
 
 namespace hydem {
 namespace {
 
-// One pair's stiffnesses at the current positions: k_n, and k_t l^2 (+ k_r) for each side.
+// One pair's stiffnesses at the current positions: k_n, and k_t l^2 (+ k_r) for each side;
+// with dashpots their coefficients c_n and c_t l^2 likewise.
 struct PairStiffness {
   double kn = 0, kt_li2 = 0, kt_lj2 = 0;
+  double cn = 0, ct_li2 = 0, ct_lj2 = 0;
 };
+
+// The time sqrt(m / k) of a particle, shrunk by its dashpots' stability factor.
+double damped_time(double inv_mass, double k, double c) {
+  const double t = std::sqrt(1.0 / (inv_mass * k));
+  if (c == 0) return t;
+  return t * viscous_dashpot::stable_step_factor(0.5 * c * std::sqrt(inv_mass / k));
+}
 
 struct Smallest {
   double t = StiffnessTimes::none;
@@ -27,7 +38,9 @@ Smallest smaller(const Smallest& a, const Smallest& b) {
 
 }  // namespace
 
-StiffnessTimes stiffness_times(const World& w, bool friction) {
+StiffnessTimes stiffness_times(const World& w, const ContactLaw& law) {
+  const bool friction = law.friction;
+  const double zeta = law.dashpot_ratio;
   const Particles& p = w.particles;
   const Pairs& c = w.pairs;
   const std::size_t n_mat = w.table.materials.size();
@@ -55,6 +68,13 @@ StiffnessTimes stiffness_times(const World& w, bool friction) {
       const double li = hertz_mindlin::lever(ri, overlap), lj = hertz_mindlin::lever(rj, overlap);
       const double kr = rolling ? c.rolling_spring[q][3] : 0.0;
       pair[q] = {hz.kn, kt * li * li + kr, kt * lj * lj + kr};
+      if (zeta > 0) {
+        const double m_star = dashpot_mass(w, i, j);
+        const double ct = spin && law.dashpot_tangential ? viscous_dashpot::coefficient(zeta, m_star, kt) : 0.0;
+        pair[q].cn = viscous_dashpot::coefficient(zeta, m_star, hz.kn);
+        pair[q].ct_li2 = ct * li * li;
+        pair[q].ct_lj2 = ct * lj * lj;
+      }
     }
   });
 
@@ -67,15 +87,18 @@ StiffnessTimes stiffness_times(const World& w, bool friction) {
       [&](std::size_t b, std::size_t e) {
         Both out;
         for (std::size_t k = b; k < e; ++k) {
-          double kn = 0, ktl2 = 0;
+          double kn = 0, ktl2 = 0, cn = 0, ctl2 = 0;
           for (Index s = c.offset[k]; s < c.offset[k + 1]; ++s) {
             const Index entry = c.incident[s];
             const PairStiffness& ps = pair[entry & ~Pairs::j_side];
+            const bool j_side = entry & Pairs::j_side;
             kn += ps.kn;
-            ktl2 += entry & Pairs::j_side ? ps.kt_lj2 : ps.kt_li2;
+            ktl2 += j_side ? ps.kt_lj2 : ps.kt_li2;
+            cn += ps.cn;
+            ctl2 += j_side ? ps.ct_lj2 : ps.ct_li2;
           }
-          if (kn > 0) out.tr = smaller(out.tr, {std::sqrt(1.0 / (p.inv_mass[k] * kn)), k});
-          if (ktl2 > 0) out.rot = smaller(out.rot, {std::sqrt(1.0 / (p.inv_inertia[k] * ktl2)), k});
+          if (kn > 0) out.tr = smaller(out.tr, {damped_time(p.inv_mass[k], kn, cn), k});
+          if (ktl2 > 0) out.rot = smaller(out.rot, {damped_time(p.inv_inertia[k], ktl2, ctl2), k});
         }
         return out;
       },
@@ -85,13 +108,13 @@ StiffnessTimes stiffness_times(const World& w, bool friction) {
   return {tr.t, rot.t, tr.particle, rot.particle};
 }
 
-double stiffness_time_step(const World& w, bool friction, const TimeStepSettings& s) {
+double stiffness_time_step(const World& w, const ContactLaw& law, const TimeStepSettings& s) {
   const double cap = choose_time_step(w, s);  // max_rayleigh x the Rayleigh time
-  return std::min(cap, s.safety * stiffness_times(w, friction).smallest());
+  return std::min(cap, s.safety * stiffness_times(w, law).smallest());
 }
 
 void StiffnessTimeStep::run(World& w) {
-  if ((w.step + 1) % static_cast<std::uint64_t>(settings_.every) == 0) w.dt = stiffness_time_step(w, friction_, settings_);
+  if ((w.step + 1) % static_cast<std::uint64_t>(settings_.every) == 0) w.dt = stiffness_time_step(w, law_, settings_);
 }
 
 }  // namespace hydem

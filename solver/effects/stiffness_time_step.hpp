@@ -6,6 +6,11 @@
 // is 2 x its time; for two free equal spheres sqrt(2) x. The contacts are evaluated from
 // the current positions with the contact law's own functions, so the estimate depends on
 // the state alone: the same bits for any thread count and after a resume.
+// With contact dashpots (contact_damping) each time is multiplied by the dashpots'
+// stability factor sqrt(1 + z^2) - z (effects/viscous_dashpot.hpp) at the particle's own
+// damping ratio z = sum c / (2 sqrt(m sum k)) (spin: sum c_t l^2 / (2 sqrt(I sum k_t l^2))),
+// which grows with its number of contacts and, for spin, by 1/sqrt(0.4) over the ratio
+// the dashpots are declared with.
 #pragma once
 #include <cstddef>
 #include <limits>
@@ -13,6 +18,7 @@
 
 #include "core/stage.hpp"
 #include "core/time_step.hpp"
+#include "effects/contact_law.hpp"
 
 namespace hydem {
 
@@ -26,26 +32,26 @@ struct StiffnessTimes {
 
 // Mass and inertia are the inertial ones (mass scaling included); clump members count as
 // the spheres they are, which a rigid body only makes heavier.
-// friction: the pairs hold tangential springs (coulomb_friction), whose k_t l^2 stiffens
-// the spin.
-StiffnessTimes stiffness_times(const World& w, bool friction);
+// law.friction: the pairs hold tangential springs (coulomb_friction), whose k_t l^2
+// stiffens the spin; law.dashpot_ratio > 0: contact dashpots shrink the times.
+StiffnessTimes stiffness_times(const World& w, const ContactLaw& law);
 
 // safety x the estimate, never above max_rayleigh x the Rayleigh time.
-double stiffness_time_step(const World& w, bool friction, const TimeStepSettings& s);
+double stiffness_time_step(const World& w, const ContactLaw& law, const TimeStepSettings& s);
 
 // Runs last in the step: from the positions the next step starts from, sets the dt it
 // will use, after every `every` steps (by step number, so a resumed run recomputes on
 // the same steps as an uninterrupted one; the dt in between is stored in the state).
 class StiffnessTimeStep final : public Stage {
  public:
-  StiffnessTimeStep(const TimeStepSettings& s, bool friction) : settings_(s), friction_(friction) {}
+  StiffnessTimeStep(const TimeStepSettings& s, const ContactLaw& law) : settings_(s), law_(law) {}
   std::string name() const override { return "stiffness_time_step"; }
   Phase phase() const override { return Phase::cell; }
   void run(World& w) override;
 
  private:
   TimeStepSettings settings_;
-  bool friction_;
+  ContactLaw law_;
 };
 
 }  // namespace hydem

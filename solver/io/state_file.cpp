@@ -174,6 +174,7 @@ void save_state(const std::string& path, const World& w, const StateData& meta) 
       f.attr("/ledger", "boundary_work", L.boundary_work);
       f.attr("/ledger", "friction_dissipation", L.friction_dissipation);
       f.attr("/ledger", "damping_dissipation", L.damping_dissipation);
+      if (L.books_viscous) f.attr("/ledger", "viscous_dissipation", L.viscous_dissipation);
       f.attr("/ledger", "spring_change", L.spring_change);
       f.attr("/ledger", "start_energy", L.start_energy);
       f.write("/ledger/damping_split", std::vector<double>(L.damping_split.begin(), L.damping_split.end()));
@@ -311,6 +312,8 @@ StateData load_state(const std::string& path, World& w, const std::vector<std::s
     L.boundary_work = f.attr_f64("/ledger", "boundary_work");
     L.friction_dissipation = f.attr_f64("/ledger", "friction_dissipation");
     L.damping_dissipation = f.attr_f64("/ledger", "damping_dissipation");
+    L.viscous_dissipation =
+        f.has_attr("/ledger", "viscous_dissipation") ? f.attr_f64("/ledger", "viscous_dissipation") : 0.0;
     L.spring_change = f.attr_f64("/ledger", "spring_change");
     L.start_energy = f.attr_f64("/ledger", "start_energy");
     if (f.exists("/ledger/damping_split")) {  // absent in states written before the split

@@ -17,6 +17,7 @@ std::vector<std::string> record_columns(const World& w) {
     for (const char* c : {"boundary_work", "elastic_energy", "ledger_kinetic_energy", "friction_dissipation",
                           "damping_dissipation", "spring_change", "ledger_residual"})
       cols.push_back(c);
+  if (w.ledger.active && w.ledger.books_viscous) cols.push_back("viscous_dissipation");
   if (w.ledger.active) {
     for (const auto& part : ledger_part_names) cols.push_back("kinetic_" + part);
     for (const auto& part : ledger_part_names) cols.push_back("damping_" + part);
@@ -67,6 +68,7 @@ std::vector<double> record_values(const World& w) {
     const EnergyLedger& L = w.ledger;
     for (double v : {L.boundary_work, L.elastic, L.kinetic, L.friction_dissipation, L.damping_dissipation, L.spring_change, L.residual})
       row.push_back(v);
+    if (L.books_viscous) row.push_back(L.viscous_dissipation);
     row.insert(row.end(), L.kinetic_split.begin(), L.kinetic_split.end());
     row.insert(row.end(), L.damping_split.begin(), L.damping_split.end());
   }

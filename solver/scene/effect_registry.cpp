@@ -6,6 +6,7 @@
 #include "core/world.hpp"
 #include "effects/cell_deformation.hpp"
 #include "effects/clumps.hpp"
+#include "effects/contact_damping.hpp"
 #include "effects/contact_forces.hpp"
 #include "effects/energy_ledger.hpp"
 #include "effects/force_gather.hpp"
@@ -68,6 +69,18 @@ std::unique_ptr<Stage> make_rolling_resistance(Params& p, World& w, ContactLaw&)
   return std::make_unique<RollingResistance>(s);
 }
 
+std::unique_ptr<Stage> make_contact_damping(Params& p, World&, ContactLaw& law) {
+  const double zeta = p.required_number("damping_ratio", 0, 1, true, false);
+  // coulomb_friction's row comes first, so law.friction is already what the scene declares.
+  const bool tangential = p.flag("tangential", law.friction);
+  if (tangential && !law.friction)
+    throw input_error(p.file(), p.key_path("tangential"),
+                      "a tangential dashpot needs coulomb_friction (declare it, or set tangential: false)");
+  law.dashpot_ratio = zeta;
+  law.dashpot_tangential = tangential;
+  return std::make_unique<ContactDamping>(zeta, tangential);
+}
+
 std::unique_ptr<Stage> make_cell_deformation(Params& p, World&, ContactLaw&) {
   const auto m = p.matrix("velocity_gradient", 3, 3);
   Mat3 L = Mat3::Zero();
@@ -95,6 +108,11 @@ const std::vector<EffectRow>& effect_table() {
          law.spring_rotates = p.text("spring_frame", "rotate", {"rotate", "project"}) == "rotate";
          return std::unique_ptr<Stage>();
        }},
+      {"contact_damping", "force", {"contact_forces", "translation"}, "per-pair viscous loss (with energy_ledger)",
+       "viscous normal and tangential dashpots, c = 2 damping_ratio sqrt(m* k) with k the contact's k_n, k_t "
+       "(damping_ratio in (0, 1]); normal force never attractive; tangential (default: when coulomb_friction is "
+       "declared) only while the spring sticks, within mu F_n; needs timestep.method stiffness (or fixed)",
+       make_contact_damping},
       {"rolling_resistance", "force", {"coulomb_friction", "rotation"}, "per-pair rolling spring (moment, stiffness)",
        "EPSD rolling spring, moment capped at mu_r R* F_n (mu_r: the smaller of the two materials'): coefficient "
        "{material: mu_r} for every material; stiffness: normal (k_r = 2.25 k_n mu_r^2 R*^2, default) or shear "
@@ -159,6 +177,7 @@ Pipeline assemble(const Scene& scene, World& w, const AssembleOptions& opt) {
                                                  " clumps: declare the clumps effect (or its members would move apart)");
   w.table = scene.table;
   w.ledger.active = false;
+  w.ledger.books_viscous = false;
   for (std::size_t k = 0; k < w.particles.size(); ++k) {
     if (w.particles.group[k] >= w.table.groups.size())
       throw input_error(scene.file, "groups", "particle " + std::to_string(k) + " is in a group the scene does not define");
@@ -185,10 +204,14 @@ Pipeline assemble(const Scene& scene, World& w, const AssembleOptions& opt) {
   if (scene.declares("contact_forces")) pipe.add(std::make_unique<ForceGather>());
   if (auto* contacts = dynamic_cast<ContactForces*>(pipe.find("contact_forces"))) {
     contacts->set_law(law);
-    if (auto* servo = dynamic_cast<ServoControl*>(pipe.find("servo_control"))) {
+    // The kernel's stress sums hold its own forces: with a dashpot adding to the slots the
+    // servo sums the slots instead.
+    auto* servo = dynamic_cast<ServoControl*>(pipe.find("servo_control"));
+    if (servo && !scene.declares("contact_damping")) {
       contacts->request_stress_sums();
       servo->read_stress_sums(&contacts->stress_sums());
     }
+    if (servo) servo->read_dashpots(dynamic_cast<const ContactDamping*>(pipe.find("contact_damping")));
   }
   if (auto* ledger = dynamic_cast<EnergyAccounting*>(pipe.find("energy_ledger"))) ledger->set_friction(law.friction);
   // Rigid bodies damp their gathered force and torque with the scene's local damping.
@@ -204,8 +227,14 @@ Pipeline assemble(const Scene& scene, World& w, const AssembleOptions& opt) {
   }
   assign_masses(w);
   w.resumed = opt.resume;
+  // Only the stiffness rule knows the contacts, and so how far the dashpots shrink the
+  // stable step (a fixed step is the user's to choose).
+  if (law.dashpot_ratio > 0 && scene.timestep.method == "rayleigh")
+    throw input_error(scene.file, "timestep.method",
+                      "contact_damping needs the time step that follows the contacts: use method: stiffness "
+                      "(or fixed, with a step you have checked)");
   const bool stiffness_step = scene.timestep.method == "stiffness";
-  if (stiffness_step) pipe.add(std::make_unique<StiffnessTimeStep>(scene.timestep, law.friction));  // last of the step
+  if (stiffness_step) pipe.add(std::make_unique<StiffnessTimeStep>(scene.timestep, law));  // last of the step
   if (!opt.resume) w.dt = choose_time_step(w, scene.timestep);
   pipe.setup(w);
   if (scene.declares("neighbor_list")) {
@@ -215,7 +244,7 @@ Pipeline assemble(const Scene& scene, World& w, const AssembleOptions& opt) {
       NeighborList::finish_pairs(w.particles.size(), w.pairs, w.particles.has_rotation());
   }
   // The first step's from the contacts the state has (a resumed run keeps its stored dt).
-  if (stiffness_step && !opt.resume) w.dt = stiffness_time_step(w, law.friction, scene.timestep);
+  if (stiffness_step && !opt.resume) w.dt = stiffness_time_step(w, law, scene.timestep);
   return pipe;
 }
 

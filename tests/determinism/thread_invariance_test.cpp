@@ -17,9 +17,9 @@ namespace {
 using test::expect_identical;
 
 // Runs the gas; returns the simulation and the number of contact-steps seen.
-std::pair<Simulation, std::size_t> run_gas(int threads, int steps) {
+std::pair<Simulation, std::size_t> run_gas(int threads, int steps, const std::string& extra_effects = "") {
   parallel::set_threads(threads);
-  Simulation s = test::gas_sim(600, 0.35, 7);
+  Simulation s = test::gas_sim(600, 0.35, 7, extra_effects);
   std::size_t contact_steps = 0;
   for (int k = 0; k < steps; ++k) {
     s.pipeline.step(s.world);
@@ -42,6 +42,22 @@ TEST(Determinism, OneTwoAndFourThreadsGiveBitIdenticalStates) {
   parallel::set_threads(0);
 }
 
+// A pair loop after the kernel that adds to the force slots (and the servo summing the
+// slots, not the kernel's stress sums): the pairs that cross the thread cut included.
+TEST(Determinism, WithContactDashpotsOneTwoAndFourThreadsGiveBitIdenticalStates) {
+  const std::string dashpots = "  contact_damping: {damping_ratio: 0.3}\ntimestep: {method: stiffness, safety: 0.5}\n";
+  auto [one, contact_steps] = run_gas(1, 600, dashpots);
+  ASSERT_GT(contact_steps, 5000u);
+  auto [plain, ignored] = run_gas(1, 600, "timestep: {method: stiffness, safety: 0.5}\n");
+  ASSERT_NE(one.world.particles.v[0], plain.world.particles.v[0]) << "the dashpots changed nothing";
+  for (int t : {2, 4}) {
+    auto [other, unused] = run_gas(t, 600, dashpots);
+    SCOPED_TRACE("threads " + std::to_string(t));
+    expect_identical(one.world, other.world);
+  }
+  parallel::set_threads(0);
+}
+
 TEST(Determinism, ParticlesCrossFacesDuringTheInvarianceRun) {
   // Guards the test above: some particle must leave the cell and be wrapped.
   parallel::set_threads(1);
@@ -55,18 +71,24 @@ TEST(Determinism, ParticlesCrossFacesDuringTheInvarianceRun) {
   parallel::set_threads(0);
 }
 
-TEST(Determinism, ResumeFromASavedStateIsExact) {
+void expect_exact_resume(const std::string& extra_effects) {
   const int n = 300;
   parallel::set_threads(2);
-  Simulation straight = test::gas_sim(600, 0.35, 11);
+  Simulation straight = test::gas_sim(600, 0.35, 11, extra_effects);
   straight.run_steps(2 * n);
 
-  Simulation first = test::gas_sim(600, 0.35, 11);
+  Simulation first = test::gas_sim(600, 0.35, 11, extra_effects);
   first.run_steps(n);
-  Simulation second = test::saved_and_resumed(first, test::gas_scene(), "resume");
+  Simulation second = test::saved_and_resumed(first, test::gas_scene(extra_effects), "resume");
   second.run_steps(n);
   expect_identical(straight.world, second.world);
   parallel::set_threads(0);
+}
+
+TEST(Determinism, ResumeFromASavedStateIsExact) { expect_exact_resume(""); }
+
+TEST(Determinism, ResumeWithContactDashpotsIsExact) {
+  expect_exact_resume("  contact_damping: {damping_ratio: 0.3}\ntimestep: {method: stiffness, safety: 0.5}\n");
 }
 
 }  // namespace

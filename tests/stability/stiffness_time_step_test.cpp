@@ -67,7 +67,7 @@ Simulation chain_sim(const std::string& effects, const std::string& timestep) {
 TEST(StiffnessTimeStep, EstimatesAreTheClosedFormsOfTheWedgedHydrate) {
   const Simulation sim = chain_sim("  coulomb_friction: {}\n  rotation: {}\n  translation: {}\n",
                                    "{method: stiffness, safety: 0.7}");
-  const StiffnessTimes t = stiffness_times(sim.world, contact_law_of(sim.pipeline).friction);
+  const StiffnessTimes t = stiffness_times(sim.world, contact_law_of(sim.pipeline));
   // 2 x the estimate is the closed-form leapfrog limit of each mode.
   EXPECT_NEAR(2 * t.translational / axial_mode_limit(), 1.0, 1e-9);
   EXPECT_NEAR(2 * t.rotational / spin_mode_limit(), 1.0, 1e-9);
@@ -79,7 +79,7 @@ TEST(StiffnessTimeStep, EstimatesAreTheClosedFormsOfTheWedgedHydrate) {
 
 TEST(StiffnessTimeStep, WithoutFrictionOrRotationThereIsNoRotationalTime) {
   const Simulation sim = chain_sim("  translation: {}\n", "{method: stiffness}");
-  EXPECT_TRUE(std::isinf(stiffness_times(sim.world, contact_law_of(sim.pipeline).friction).rotational));
+  EXPECT_TRUE(std::isinf(stiffness_times(sim.world, contact_law_of(sim.pipeline)).rotational));
 }
 
 TEST(StiffnessTimeStep, AtMostTheRayleighCap) {
@@ -87,7 +87,7 @@ TEST(StiffnessTimeStep, AtMostTheRayleighCap) {
   World w = test::cube_world(1e-3, {Vec3(2e-4, 5e-4, 5e-4), Vec3(8e-4, 5e-4, 5e-4)}, {R, R});
   const Simulation sim = test::make_sim(std::move(w), test::scene_yaml(test::all_effects,
                                         0.75, "timestep: {method: stiffness, max_rayleigh: 0.4}\n"));
-  EXPECT_TRUE(std::isinf(stiffness_times(sim.world, contact_law_of(sim.pipeline).friction).smallest()));
+  EXPECT_TRUE(std::isinf(stiffness_times(sim.world, contact_law_of(sim.pipeline)).smallest()));
   EXPECT_DOUBLE_EQ(sim.world.dt, 0.4 * rayleigh_time_step(sim.world));
 }
 

@@ -53,12 +53,12 @@ def test_ledger_closes_within_one_percent_over_a_hydrate_triaxial(tmp_path, seed
     assert rel < 0.01
 
 
-def against_the_plain_run(tmp_path, seeded, name, setting):
-    """The hydrate triaxial with one --set and without it: (its series, the plain series,
-    its records from 0.1 % on, their largest |residual| / W)."""
+def against_the_plain_run(tmp_path, seeded, name, *settings):
+    """The hydrate triaxial with these --set settings and without them: (its series, the
+    plain series, its records from 0.1 % on, their largest |residual| / W)."""
     _, plain = hydrate_triaxial(tmp_path, seeded, "plain")
     out, csv = tmp_path / f"{name}.h5", tmp_path / f"{name}.csv"
-    hydem(*hydrate_args(seeded, out, csv), "--set", setting)
+    hydem(*hydrate_args(seeded, out, csv), *[a for s in settings for a in ("--set", s)])
     s, p = pd.read_csv(csv), pd.read_csv(plain)
     later = s[s["eps_a"] >= 0.001]
     return s, p, later, (later["ledger_residual"].abs() / later["boundary_work"]).max()
@@ -92,6 +92,22 @@ def test_ledger_closes_within_one_percent_with_translation_only_damping(tmp_path
     assert (s["damping_sand_spin"] == 0).all() and (s["damping_hydrate_spin"] == 0).all()
     assert (p["damping_hydrate_spin"].iloc[-1] > 0) and (p["damping_sand_spin"].iloc[-1] > 0)
 
+
+
+def test_ledger_books_the_contact_dashpots_and_still_closes_within_one_percent(tmp_path, seeded):
+    """Viscous contact damping (contact_damping, zeta = 0.2, beside the local damping, with
+    the stiffness step that follows the dashpots): what the dashpots take is its own
+    column, positive and growing, and the books close."""
+    s, p, later, rel = against_the_plain_run(tmp_path, seeded, "dashpot", "effects.contact_damping={damping_ratio: 0.2}",
+                                             "timestep.method=stiffness", "timestep.safety=1.0")
+    W = later["boundary_work"]
+    print(f"hydrate triaxial with contact dashpots: max |residual| / W = {rel:.3g}; dashpots "
+          f"{later['viscous_dissipation'].iloc[-1] / W.iloc[-1]:.3f} W, local damping "
+          f"{later['damping_dissipation'].iloc[-1] / W.iloc[-1]:.3f} W")
+    assert rel < 0.01
+    assert (later["viscous_dissipation"] > 0).all() and later["viscous_dissipation"].is_monotonic_increasing
+    assert "viscous_dissipation" not in p.columns  # only where the dashpot is declared
+    assert s["q"].iloc[-1] != p["q"].iloc[-1]
 
 
 def test_the_split_of_kinetic_energy_and_damping_adds_up_to_the_totals(tmp_path, seeded):

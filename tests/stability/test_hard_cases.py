@@ -191,3 +191,20 @@ def test_locked_rotation_hydrates_carry_load(tmp_path, sample):
     hyd = g == groups.index("hydrate")
     assert hyd.any() and np.all(w[hyd] == 0.0)
     assert np.abs(w[~hyd]).max() > 0
+
+
+@pytest.mark.parametrize("zeta", [0.5, 1.0])
+def test_critically_damped_contact_dashpots_at_the_stiffness_step(tmp_path, sample, zeta):
+    # Contact dashpots up to critical damping of every contact, no local damping, at the
+    # stiffness step's safety 1: the step shrinks by each particle's own damping ratio
+    # (a hydrate spinning against several contacts is damped past critical) and the stress
+    # servo counts the dashpots' viscous stiffness, so neither the leapfrog nor the servo rings.
+    st = seeded(tmp_path, sample, 0.2)
+    out, csv = triaxial(tmp_path, f"dashpot{zeta}", st, "triaxial_hydrate.yaml", 1e6, 100, 0.004,
+                        "materials.hydrate.friction=0.63", f"effects.contact_damping={{damping_ratio: {zeta}}}",
+                        "effects.local_damping.coefficient=0", "timestep.method=stiffness", "timestep.safety=1.0")
+    s = check_series(csv, 1e6)
+    last = s.iloc[-1]
+    assert s["q"].iloc[-1] > 0
+    assert abs(last["sigma_xx"] - 1e6) < 0.02e6 and abs(last["sigma_yy"] - 1e6) < 0.02e6
+    assert_max_overlap(out, 0.25)

@@ -25,16 +25,20 @@ inline World random_gas(std::size_t n, double solid_fraction, std::uint64_t seed
   return w;
 }
 
-inline std::string gas_scene() {
+// extra_effects: more effect lines (e.g. "  contact_damping: {damping_ratio: 0.3}\n"),
+// which may end with a top-level timestep line.
+inline std::string gas_scene(const std::string& extra_effects = "") {
   return scene_yaml(std::string("  neighbor_list: {skin: 0.05}\n  contact_forces: {}\n  coulomb_friction: {}\n"
                                 "  rotation: {}\n  translation: {}\n  local_damping: {coefficient: 0.3}\n"
                                 "  servo_control: {stress: {x: 1.0e6, y: 1.0e6}, max_strain_rate: 200}\n"
-                                "  cell_deformation: {velocity_gradient: [[0, 0, 0], [0, 0, 0], [0, 0, -300]]}\n"));
+                                "  cell_deformation: {velocity_gradient: [[0, 0, 0], [0, 0, 0], [0, 0, -300]]}\n") +
+                    extra_effects);
 }
 
 // The gas under gas_scene(), assembled: the set-up of most multi-step tests.
-inline Simulation gas_sim(std::size_t n, double solid_fraction, std::uint64_t seed) {
-  return make_sim(random_gas(n, solid_fraction, seed), gas_scene());
+inline Simulation gas_sim(std::size_t n, double solid_fraction, std::uint64_t seed,
+                          const std::string& extra_effects = "") {
+  return make_sim(random_gas(n, solid_fraction, seed), gas_scene(extra_effects));
 }
 
 }  // namespace hydem::test

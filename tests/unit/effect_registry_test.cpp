@@ -112,6 +112,27 @@ TEST(EffectRegistry, TheStiffnessStepIsAStageOnlyWhenDeclared) {
             "cell:stiffness_time_step");
 }
 
+TEST(EffectRegistry, ContactDampingIsAForceStageWithItsOwnRulesOfUse) {
+  const std::string fx = "  neighbor_list: {}\n  contact_forces: {}\n  translation: {}\n";
+  const std::string stiffness = "timestep: {method: stiffness}\n";
+  const Simulation s =
+      test::make_sim(two_spheres(), scene_yaml(fx + "  contact_damping: {damping_ratio: 0.2}\n", 0.75, stiffness));
+  EXPECT_EQ(s.pipeline.describe(),
+            "neighbor:neighbor_list -> force:contact_forces -> force:contact_damping -> gather:force_gather -> "
+            "integrate:translation -> cell:stiffness_time_step");
+  EXPECT_FALSE(test::make_sim(two_spheres(), scene_yaml(fx, 0.75, stiffness)).pipeline.has("contact_damping"));
+  const std::string rayleigh = error_of(scene_yaml(fx + "  contact_damping: {damping_ratio: 0.2}\n"));
+  EXPECT_NE(rayleigh.find("timestep.method: contact_damping needs the time step that follows the contacts"),
+            std::string::npos) << rayleigh;
+  const std::string no_friction =
+      error_of(scene_yaml(fx + "  contact_damping: {damping_ratio: 0.2, tangential: true}\n", 0.75, stiffness));
+  EXPECT_NE(no_friction.find("effects.contact_damping.tangential: a tangential dashpot needs coulomb_friction"),
+            std::string::npos) << no_friction;
+  const std::string range = error_of(scene_yaml(fx + "  contact_damping: {damping_ratio: 0}\n", 0.75, stiffness));
+  EXPECT_NE(range.find("effects.contact_damping.damping_ratio"), std::string::npos) << range;
+  EXPECT_NE(range.find("(0, 1]"), std::string::npos) << range;
+}
+
 TEST(EffectRegistry, MalformedYamlNamesTheLine) {
   const std::string msg = error_of("materials:\n  sand: {shear_modulus: 3e10\ngroups: [\n");
   EXPECT_NE(msg.find("scene.yaml: line"), std::string::npos) << msg;

@@ -78,6 +78,25 @@ rolling_study:             # `snakemake --cores 2 rolling_study` (docs/rolling-r
   rolling_friction: [0, 0.05, 0.1]   # mu_r of both materials; 0 = not declared (the paper's model)
   damping: [0.2, 0.7]
   lock: true               # the rotation lock of Fig. 11 at every rate and damping, beside them
+quasi_static:              # `snakemake --cores 2 quasi_static` (docs/quasi-static.md); not in `all`
+  sample: loose_1MPa       # the rolling study's hydrate case
+  variant: k0.2_d0.63
+  end_strain: 0.05
+  stop_after_peak: 0.01    # the page reads peak q only
+  record_every: 0.001
+  checkpoint_every: 0.01
+  realizations: 3          # issue 42 asks R >= 3
+  inertial: [2.5e-4, 1.0e-4, 3.0e-5]
+  laws:                    # the first is the preset's; contact dashpots at 0.2 of critical with
+                           # no local damping (restitution 0.4-0.5 in a binary collision: a
+                           # common choice for quasi-static DEM, not a measured one)
+    local0.7: {local_damping: 0.7}
+    local0.2: {local_damping: 0.2}
+    translation0.7: {local_damping: 0.7, acts_on: translation}
+    dashpot0.2: {local_damping: 0, dashpot: 0.2}
+  mass_scaling: 10         # the preset's (triaxial.hydrate_mass_scaling)
+  mass_study: {mass_scaling: [1, 100], laws: [local0.7, local0.2], inertial: [1.0e-4, 3.0e-5]}
+  tolerance: 0.02          # a setting is quasi-static when its peak q is within 2 % of the limit
 accuracy_cost:             # `snakemake --cores 2 accuracy_cost` (docs/accuracy-cost.md); not in `all`
   sample: loose_1MPa       # loose sand at 1 MPa, the sample of Figs. 5-8
   end_strain: 0.05         # the metrics need q up to 5 %; the paper's 15 % would triple every cost

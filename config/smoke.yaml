@@ -42,6 +42,17 @@ rolling_study:             # the study's rules end to end at smoke scale (two ra
   rolling_friction: [0, 0.1]
   damping: [0.2, 0.7]
   lock: true
+quasi_static:              # the study's rules end to end at smoke scale (two rates; the laws are
+  realizations: 2          # paper.yaml's, merged in: a mapping's keys add up)
+  sample: loose_1MPa
+  variant: k0.2_d0.63
+  end_strain: 0.006
+  stop_after_peak: 0.002
+  record_every: 0.001
+  checkpoint_every: 0.003
+  inertial: [3.0e-3, 1.0e-3]
+  mass_scaling: 1
+  mass_study: {mass_scaling: [10], laws: [local0.7], inertial: [1.0e-3]}
 accuracy_cost:             # two-point mini sweeps so CI runs the study's rules end to end
   sample: loose_1MPa
   end_strain: 0.006

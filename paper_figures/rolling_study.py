@@ -7,7 +7,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "workflow" / "scripts"))
-from style import plt, save  # noqa: E402
+from style import peak_against_rate_axes, plt, save  # noqa: E402
 import pandas as pd  # noqa: E402
 from ensemble_stats import estimate  # noqa: E402
 from rolling_study import groups  # noqa: E402
@@ -26,15 +26,7 @@ def figure(df, png, pdf, preset):
             half = [e.half_width if e.resolved else 0.0 for e in est]
             ax.errorbar(rates, [e.mean for e in est], yerr=half, fmt=ls, marker="o", capsize=2, color=f"C{k}",
                         label=f"{name}, damping {c:g}")
-    ax.set_xscale("log")
-    rates = sorted(df["inertial"].unique())
-    ax.set_xticks(rates, [f"{x:g}" for x in rates])  # the study's rates, not decades
-    ax.minorticks_off()
-    ax.set_xlabel("inertial number I (slower loading to the left)")
-    R = int(df["realization"].nunique())
-    ax.set_ylabel(f"peak q [MPa], mean of R = {R}" + (" with its 95 % CI" if R > 1 else ""))
-    # Below the axes: inside, the legend would cover the curves.
-    ax.legend(ncol=2, fontsize="small", loc="upper center", bbox_to_anchor=(0.5, -0.16))
+    peak_against_rate_axes(ax, df["inertial"].unique(), int(df["realization"].nunique()))
     save(fig, png, pdf, title=f"Rolling resistance and the loading rate ({preset} preset)")
 
 

@@ -140,6 +140,18 @@ def legend_right(ax):
     ax.legend(loc="center left", bbox_to_anchor=(1.02, 0.5))
 
 
+def peak_against_rate_axes(ax, rates, realizations):
+    """The studies' peak-q-against-I axes: log I with the study's rates as ticks, slower
+    loading to the left, and the legend below (inside, it would cover the curves)."""
+    ax.set_xscale("log")
+    rates = sorted(rates)
+    ax.set_xticks(rates, [f"{x:g}" for x in rates])  # the study's rates, not decades
+    ax.minorticks_off()
+    ax.set_xlabel("inertial number I (slower loading to the left)")
+    ax.set_ylabel(f"peak q [MPa], mean of R = {realizations}" + (" with its 95 % CI" if realizations > 1 else ""))
+    ax.legend(ncol=2, fontsize="small", loc="upper center", bbox_to_anchor=(0.5, -0.16))
+
+
 def panel_letters(axes):
     for letter, ax in zip("abcdefgh", axes):
         ax.set_title(f"({letter})", loc="left", fontsize=9)

@@ -46,6 +46,7 @@ add_workflow_pytest(paper_analyses test_paper_analyses.py 300)
 add_workflow_pytest(ensemble_stats test_ensemble_stats.py 120)
 add_workflow_pytest(accuracy_cost test_accuracy_cost.py 600)
 add_workflow_pytest(rolling_study test_rolling_study.py 300)
+add_workflow_pytest(quasi_static test_quasi_static.py 600)
 add_workflow_pytest(smoke_end_to_end test_smoke_workflow.py 1500 RUN_SERIAL TRUE)
 add_workflow_pytest(slurm_profile test_slurm_profile.py 600)
 

@@ -8,7 +8,7 @@ spanned, i.e. the union of their [end - s, end] intervals (end = the benchmark f
 modification time), so two jobs side by side count once and idle gaps between sittings
 not at all. A triaxial run resumed from a checkpoint has a benchmark of its last sitting
 only; the earlier sittings' wall time (from the run's log, as in the summary table) is
-printed apart. The studies' runs (accuracy-cost, rolling resistance) are left out: they are
+printed apart. The studies' runs (accuracy-cost, rolling resistance, quasi-static) are left out: they are
 not part of `all`.
 """
 import argparse
@@ -24,8 +24,8 @@ from summary import from_log  # noqa: E402
 
 
 # Log folders of the studies beside the paper (not part of `all`): accuracy_cost and the
-# named accuracy studies (accuracy_rate, ...), and the rolling-resistance study.
-STUDY_LOGS = ("accuracy", "rolling_study")
+# named accuracy studies (accuracy_rate, ...), the rolling-resistance and quasi-static studies.
+STUDY_LOGS = ("accuracy", "rolling_study", "quasi_static")
 
 
 def jobs(root):

@@ -204,6 +204,15 @@ def timestep_sets(ts):
     return [f"timestep.method={ts['method']}", f"timestep.safety={ts['safety']}"]
 
 
+# The triaxial command of a study's run (rolling_study, quasi_static): the rule's params give
+# sigma3, rate, end, stop, record, checkpoint and sets.
+STUDY_TRIAXIAL = (
+    "{input.hydem} triaxial --scene {input.scene} --in {input.state} --sigma3 {params.sigma3} "
+    "--strain-rate {params.rate} --end-strain {params.end} --stop-after-peak {params.stop} "
+    "--record-every {params.record} --checkpoint-every {params.checkpoint} {params.sets} --threads {threads} --resume --overwrite "
+    "--out {output.state} --series {output.series} > {log} 2>&1")
+
+
 def triaxial_sets(w, input):
     m = VARIANT.match(w.variant)
     sets = timestep_sets(TX["timestep"]) + [f"effects.local_damping.coefficient={TX['damping']}"]

@@ -29,10 +29,7 @@ rule rolling_run:
         record=RS["record_every"] if RS else 0,
         checkpoint=RS["checkpoint_every"] if RS else 0,
     shell:
-        "{input.hydem} triaxial --scene {input.scene} --in {input.state} --sigma3 {params.sigma3} "
-        "--strain-rate {params.rate} --end-strain {params.end} --stop-after-peak {params.stop} "
-        "--record-every {params.record} --checkpoint-every {params.checkpoint} {params.sets} --threads {threads} --resume --overwrite "
-        "--out {output.state} --series {output.series} > {log} 2>&1"
+        STUDY_TRIAXIAL
 
 
 rule rolling_table:

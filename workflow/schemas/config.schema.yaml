@@ -157,6 +157,41 @@ properties:
       lock: {type: boolean}
       timestep: {$ref: "#/definitions/timestep"}
       realizations: {type: integer, minimum: 1, maximum: 100}   # default: the preset's realizations
+  quasi_static:             # workflow/rules/quasi_static.smk (docs/quasi-static.md)
+    type: object
+    additionalProperties: false
+    required: [sample, variant, end_strain, record_every, checkpoint_every, inertial, laws, mass_scaling]
+    properties:
+      sample: {type: string, pattern: "^[a-z]+_[0-9.]+MPa$"}
+      variant: {type: string, pattern: "^k[0-9.]+_d[0-9.]+$"}
+      end_strain: {type: number, exclusiveMinimum: 0, maximum: 1}
+      stop_after_peak: {type: number, minimum: 0, exclusiveMaximum: 1}
+      record_every: {type: number, exclusiveMinimum: 0, maximum: 1}
+      checkpoint_every: {type: number, exclusiveMinimum: 0, maximum: 1}
+      inertial: {type: array, minItems: 2, items: {type: number, exclusiveMinimum: 0, maximum: 1}}
+      laws:                 # name -> damping law (workflow/scripts/quasi_static_plan.py)
+        type: object
+        minProperties: 1
+        propertyNames: {pattern: "^[a-z]+[0-9.]*$"}
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          properties:
+            local_damping: {type: number, minimum: 0, exclusiveMaximum: 1}
+            acts_on: {enum: [translation_and_rotation, translation]}
+            dashpot: {type: number, exclusiveMinimum: 0, maximum: 1}
+      mass_scaling: {type: number, minimum: 1}
+      mass_study:
+        type: object
+        additionalProperties: false
+        required: [mass_scaling, laws, inertial]
+        properties:
+          mass_scaling: {type: array, minItems: 1, items: {type: number, minimum: 1}}
+          laws: {type: array, minItems: 1, items: {type: string}}
+          inertial: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0, maximum: 1}}
+      tolerance: {type: number, exclusiveMinimum: 0, maximum: 1}
+      timestep: {$ref: "#/definitions/timestep"}
+      realizations: {type: integer, minimum: 1, maximum: 100}   # default: the preset's realizations
   extra_runs:
     type: array
     items: {type: array, items: {type: string}, minItems: 2, maxItems: 2}

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/kernel_stamp.hpp"
+#include "core/sphere_geometry.hpp"
 #include "core/types.hpp"
 
 namespace hydem {
@@ -27,7 +28,7 @@ inline constexpr std::size_t guard_none = std::numeric_limits<std::size_t>::max(
 // A pair's overlap relative to the smaller radius, (ri + rj - |d|) / min(ri, rj), for the
 // branch vector d between the centres: the one formula of the watchdog, the kernel's
 // per-block answer for it and the import check, so that they agree bit for bit.
-inline double overlap_ratio(double ri, double rj, const Vec3& d) { return (ri + rj - d.norm()) / std::min(ri, rj); }
+inline double overlap_ratio(double ri, double rj, const Vec3& d) { return overlap(ri, rj, d.norm()) / std::min(ri, rj); }
 
 struct GuardSettings {
   bool enabled = true;

@@ -18,7 +18,7 @@ __attribute__((target_clones("avx2", "default"))) void evaluate_contact_batch(Co
     const double ri = b.ri[k], rj = b.rj[k];
     const double dist = std::sqrt(d.squaredNorm());
     const PlainVec3 nrm = d / dist;
-    const double overlap = (ri + rj) - dist;
+    const double overlap = hertz_mindlin::overlap(ri, rj, dist);
     const hertz_mindlin::PairConstants pc{b.e_star[k], b.g_star[k], b.mu[k]};
     const hertz_mindlin::Normal hz = hertz_mindlin::normal(pc, hertz_mindlin::effective_radius(ri, rj), overlap);
     b.fn[k] = hz.fn;

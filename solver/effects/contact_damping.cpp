@@ -40,7 +40,7 @@ double dashpot_dissipation_of_step(const World& w) {
           const Index i = c.i[q], j = c.j[q];
           const Vec3& d = c.branch[q];
           const double dist = d.norm();
-          const double overlap = p.radius[i] + p.radius[j] - dist;
+          const double overlap = hertz_mindlin::overlap(p.radius[i], p.radius[j], dist);
           const Vec3 v = relative_velocity(w, i, j, d, d / dist, hertz_mindlin::lever(p.radius[i], overlap),
                                            hertz_mindlin::lever(p.radius[j], overlap), spin);
           s += 0.5 * (L.viscous_loss[q] + dt * L.dashpot_force[q].dot(v));
@@ -83,7 +83,7 @@ void ContactDamping::run(World& w) {
       const double dist = d.norm();
       const Vec3 n = d / dist;
       const double ri = p.radius[i], rj = p.radius[j];
-      const double overlap = ri + rj - dist;
+      const double overlap = hertz_mindlin::overlap(ri, rj, dist);
       const double m_star = dashpot_mass(w, i, j);
       const double li = hertz_mindlin::lever(ri, overlap), lj = hertz_mindlin::lever(rj, overlap);
       const Vec3 v = relative_velocity(w, i, j, d, n, li, lj, spin);
@@ -95,7 +95,8 @@ void ContactDamping::run(World& w) {
       double lost = fdn * vn;
       if (tangential && !c.sliding[q]) {
         const auto& pc = table_[p.material[i] * n_mat + p.material[j]];
-        const double kt = hertz_mindlin::tangential_stiffness(pc, std::sqrt(hertz_mindlin::effective_radius(ri, rj) * overlap));
+        const double kt = hertz_mindlin::tangential_stiffness(
+            pc, hertz_mindlin::contact_radius(hertz_mindlin::effective_radius(ri, rj), overlap));
         const Vec3 vt = v - vn * n;
         const Vec3 fdt = viscous_dashpot::coefficient(zeta, m_star, kt) * vt;
         const double share = viscous_dashpot::tangential_share(c.ft[q], fdt, pc.friction * fn);

@@ -75,11 +75,12 @@ double contact_elastic_energy(const World& w, bool friction, const std::vector<h
           if (c.fn[q] <= 0) continue;
           const Index i = c.i[q], j = c.j[q];
           const double ri = p.radius[i], rj = p.radius[j];
-          const double overlap = ri + rj - c.branch[q].norm();
+          const double overlap = hertz_mindlin::overlap(ri, rj, c.branch[q].norm());
           s += hertz_mindlin::normal_energy(c.fn[q], overlap);
           if (tangential) {
             const auto& pc = table[p.material[i] * n_mat + p.material[j]];
-            const double kt = hertz_mindlin::tangential_stiffness(pc, std::sqrt(hertz_mindlin::effective_radius(ri, rj) * overlap));
+            const double kt = hertz_mindlin::tangential_stiffness(
+                pc, hertz_mindlin::contact_radius(hertz_mindlin::effective_radius(ri, rj), overlap));
             if (kt > 0) s += hertz_mindlin::tangential_energy(c.ft[q].squaredNorm(), kt);
           }
         }

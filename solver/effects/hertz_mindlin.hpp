@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "core/materials.hpp"
+#include "core/sphere_geometry.hpp"
 
 namespace hydem::hertz_mindlin {
 
@@ -29,6 +30,11 @@ inline PairConstants combine(const Material& a, const Material& b) {
 
 inline double effective_radius(double ri, double rj) { return ri * rj / (ri + rj); }
 
+using hydem::overlap;  // core/sphere_geometry.hpp
+
+// Hertz contact radius a = sqrt(R* u) at overlap u > 0.
+inline double contact_radius(double r_star, double overlap) { return std::sqrt(r_star * overlap); }
+
 // Distance from a sphere's centre to the contact point at an overlap (half the overlap
 // taken from each sphere): the lever of the contact's torque.
 inline double lever(double radius, double overlap) { return radius - 0.5 * overlap; }
@@ -41,7 +47,7 @@ struct Normal {
 };
 
 inline Normal normal(const PairConstants& c, double r_star, double overlap) {
-  const double a = std::sqrt(r_star * overlap);
+  const double a = contact_radius(r_star, overlap);
   return {a, 4.0 / 3.0 * c.e_star * a * overlap, 2.0 * c.e_star * a};
 }
 

@@ -12,7 +12,9 @@ namespace hydem {
 namespace {
 
 // Energy of a stored rolling spring: |M|^2 / (2 k_r), the stiffness it was stored with in w.
-inline double spring_energy(const Vec4& s) { return s[3] > 0 ? 0.5 * s.head<3>().squaredNorm() / s[3] : 0.0; }
+inline double spring_energy(const Vec4& s) {
+  return s[3] > 0 ? hertz_mindlin::tangential_energy(s.head<3>().squaredNorm(), s[3]) : 0.0;
+}
 
 }  // namespace
 
@@ -57,26 +59,22 @@ void RollingResistance::run(World& w) {
       const Vec3& n = c.normal[q];  // this step's, written by the contact kernel
       const double ri = p.radius[i], rj = p.radius[j];
       const double r_star = hertz_mindlin::effective_radius(ri, rj);
-      const double overlap = ri + rj - c.branch[q].norm();
+      const double overlap = hertz_mindlin::overlap(ri, rj, c.branch[q].norm());
       const double k = s_.shear_stiffness ? hertz_mindlin::tangential_stiffness(
                                                   table_[p.material[i] * n_mat + p.material[j]],
-                                                  std::sqrt(r_star * std::max(0.0, overlap)))
+                                                  hertz_mindlin::contact_radius(r_star, std::max(0.0, overlap)))
                                             : 2.25 * mu_r * mu_r * c.kn[q];  // k_n: the kernel's, this step
       const double kr = k * r_star * r_star;
       const Vec3 w_rel = p.omega[i] - p.omega[j];
       const Vec3 w_roll = w_rel - w_rel.dot(n) * n;
-      Vec3 moment = coulomb_friction::carry_projected<Vec3>(s.head<3>(), n);
-      if (change) change[q] += 0.5 * moment.squaredNorm() / kr - spring_energy(s);
-      moment -= (kr * dt) * w_roll;
-      const double cap = mu_r * r_star * c.fn[q];
-      const double m2 = moment.squaredNorm();
-      double lost = 0;
-      const bool capped = m2 > cap * cap;
-      if (capped) {
-        const double magnitude = std::sqrt(m2);
-        lost = (magnitude - cap) * cap / kr;
-        moment *= cap / magnitude;
-      }
+      const Vec3 carried = coulomb_friction::carry_projected<Vec3>(s.head<3>(), n);
+      if (change) change[q] += hertz_mindlin::tangential_energy(carried.squaredNorm(), kr) - spring_energy(s);
+      // The tangential spring's elastic-plastic update (coulomb_friction.hpp) in moments:
+      // the moment on i resists i rolling over j, the rate -w_roll.
+      const auto spring = coulomb_friction::increment_and_cap<Vec3>(carried, -w_roll, kr, dt, mu_r * r_star * c.fn[q]);
+      const Vec3& moment = spring.ft;
+      const bool capped = spring.sliding;
+      double lost = spring.loss;
       s.head<3>() = moment;
       s[3] = kr;
       Vec3 total = moment;

@@ -57,7 +57,7 @@ StiffnessTimes stiffness_times(const World& w, const ContactLaw& law) {
       const Index i = c.i[q], j = c.j[q];
       const Vec3 d = p.x[j] + H * c.shift[q].cast<double>() - p.x[i];
       const double ri = p.radius[i], rj = p.radius[j];
-      const double overlap = ri + rj - d.norm();
+      const double overlap = hertz_mindlin::overlap(ri, rj, d.norm());
       if (!(overlap > 0)) {
         pair[q] = {};
         continue;

@@ -2,7 +2,8 @@
 and the 200-grain sample are, a runner, and the sample fixture.
 
 HYDEM = the hydem binary (default build/hydem); HYDEM_SAMPLE = a small packed state made by
-the CTest fixture fixture.pack_sample200 (default build/test_data/sample200.h5)."""
+the CTest fixture fixture.pack_sample200 (default build/test_data/sample200.h5), or by
+the same command here when it is missing."""
 import os
 import subprocess
 from pathlib import Path
@@ -28,8 +29,16 @@ def hydem(*args, check=True):
     return r
 
 
+def ensure_sample():
+    """The 200-grain sample, packed here with the CTest fixture's command when it is
+    missing (a run outside ctest), so that no test is skipped for the want of it."""
+    if not Path(SAMPLE).is_file():
+        Path(SAMPLE).parent.mkdir(parents=True, exist_ok=True)
+        hydem("pack", "--count", 200, "--porosity", 0.42, "--seed", 3, "--quiet", "--overwrite", "--scene",
+              SCENES / "packing.yaml", "--out", SAMPLE)
+    return SAMPLE
+
+
 @pytest.fixture(scope="module")
 def sample():
-    if not Path(SAMPLE).is_file():
-        pytest.skip(f"{SAMPLE} missing (made by the CTest fixture fixture.pack_sample200)")
-    return SAMPLE
+    return ensure_sample()

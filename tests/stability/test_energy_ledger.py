@@ -11,7 +11,7 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from conftest import HYDEM, SAMPLE, SCENES, hydem
+from conftest import HYDEM, SCENES, hydem
 PARTS = ["sand_translation", "sand_spin", "hydrate_translation", "hydrate_spin"]
 LEDGER = ["boundary_work", "elastic_energy", "ledger_kinetic_energy", "friction_dissipation",
           "damping_dissipation", "spring_change", "ledger_residual"] + [f"{kind}_{p}" for kind in ("kinetic", "damping")
@@ -127,9 +127,7 @@ def test_the_split_of_kinetic_energy_and_damping_adds_up_to_the_totals(tmp_path,
           + "; kinetic by part " + ", ".join(f"{p} {last[f'kinetic_{p}'] / last['ledger_kinetic_energy']:.3f}" for p in PARTS))
 
 
-def test_ledger_closes_to_1e6_in_an_undamped_frictionless_elastic_box(tmp_path):
-    if not Path(SAMPLE).is_file():
-        pytest.skip("no sample")
+def test_ledger_closes_to_1e6_in_an_undamped_frictionless_elastic_box(tmp_path, sample):
     # The 1 MPa sample, friction and damping removed, the cell squeezed at a constant
     # rate: boundary work goes only into elastic and kinetic energy. The leapfrog's energy
     # error is O(dt^2): safety 0.01 of the Rayleigh time (measured: 0.3 -> 9e-4,
@@ -149,7 +147,7 @@ effects:
 timestep: {method: rayleigh, safety: 0.01}
 """)
     csv = tmp_path / "box.csv"
-    hydem("run", "--quiet", "--scene", scene, "--in", SAMPLE, "--out", tmp_path / "box.h5", "--steps", 100000,
+    hydem("run", "--quiet", "--scene", scene, "--in", sample, "--out", tmp_path / "box.h5", "--steps", 100000,
           "--series", csv, "--every", 10000)
     s = pd.read_csv(csv)
     assert (s["friction_dissipation"] == 0).all() and (s["damping_dissipation"] == 0).all()

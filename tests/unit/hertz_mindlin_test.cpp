@@ -35,13 +35,22 @@ TEST(HertzMindlin, NormalForceMatchesClosedFormOverSixDecades) {
   }
 }
 
-TEST(HertzMindlin, EffectiveModuliFollowTheDocumentedForms) {
+TEST(HertzMindlin, EffectiveModuliAreThePapersSandAndHydratesValues) {
+  // Sand and hydrate of Table 1. The reference values were computed in exact rational
+  // arithmetic from SPEC's forms (1/E* = sum (1 - nu^2)/E, E = 2G(1 + nu); 1/G* = sum
+  // (2 - nu)/G), not with the code's expressions; they hold to rounding.
   Material a{"a", 3.0e10, 0.27, 2600, 0.75}, b{"b", 3.3e9, 0.317, 900, 0.3};
   const auto c = hertz_mindlin::combine(a, b);
-  const double Ea = 2 * 3.0e10 * 1.27, Eb = 2 * 3.3e9 * 1.317;
-  EXPECT_NEAR(c.e_star, 1.0 / ((1 - 0.27 * 0.27) / Ea + (1 - 0.317 * 0.317) / Eb), 1e-3);
-  EXPECT_NEAR(c.g_star, 1.0 / ((2 - 0.27) / 3.0e10 + (2 - 0.317) / 3.3e9), 1e-3);
+  EXPECT_NEAR(c.e_star / 8646665793.26608, 1.0, 1e-14);
+  EXPECT_NEAR(c.g_star / 1761597181.4445097, 1.0, 1e-14);
   EXPECT_EQ(c.friction, 0.3);
+  // Two equal spheres: E* = E / (2 (1 - nu^2)) and G* = G / (2 (2 - nu)).
+  const auto same = hertz_mindlin::combine(a, a);
+  EXPECT_NEAR(same.e_star / (2 * 3.0e10 * 1.27 / (2 * (1 - 0.27 * 0.27))), 1.0, 1e-14);
+  EXPECT_NEAR(same.g_star / (3.0e10 / (2 * (2 - 0.27))), 1.0, 1e-14);
+  // Order does not matter.
+  EXPECT_EQ(hertz_mindlin::combine(b, a).e_star, c.e_star);
+  EXPECT_EQ(hertz_mindlin::combine(b, a).g_star, c.g_star);
 }
 
 TEST(HertzMindlin, HydrateFrictionAboveTheSandsActsAsTheSandsOnSandHydrateContacts) {

@@ -18,13 +18,12 @@ densities:                 # name -> target porosity at the sample's stress (pap
 clump_fraction:            # density name -> fraction of spheres paired into clumps
   clumped: 0.88            # "the major fraction (88 %) of sand spheres were bonded"
 triaxial:
-  strain_rate: 25.0        # [1/s]; inertial number 2.6e-4. Not in the paper: chosen from
-                           # the quasi-static study (docs/clean-sand.md: 25 vs 12.5 /s differ
-                           # by < 3 % in peak q) and checked by the accuracy-cost study
-                           # (docs/performance.md): clean E within 1 %; hydrate peak q +4.8 %
-                           # above I = 1e-4, +9.4 % above 3e-5, +13.8 % above 1e-5 (not converged,
-                           # docs/accuracy-rate.md; slower loading costs 1/I: the paper at 1e-5
-                           # would take ~78 h here)
+  strain_rate: 25.0        # [1/s]; inertial number 2.6e-4. Not in the paper: chosen on clean
+                           # sand (docs/clean-sand.md: 25 and 12.5 /s differ by < 3 % in peak q).
+                           # The hydrate answer still moves with the rate and the damping
+                           # (docs/accuracy-rate.md, docs/rolling-resistance.md); the quasi_static
+                           # study below measures how far, and is where this and the damping
+                           # are to be chosen from (docs/quasi-static.md)
   end_strain: 0.15         # paper figures run to 15 %
   record_every: 0.001      # 0.1 % axial strain
   checkpoint_every: 0.01

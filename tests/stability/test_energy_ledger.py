@@ -193,11 +193,11 @@ def clumped(tmp_path_factory):
     return out
 
 
-def clumped_triaxial(tmp, clumped, name, ledger=True):
+def clumped_triaxial(tmp, clumped, name, ledger=True, *sets):
     csv = tmp / f"{name}.csv"
     hydem("triaxial", "--quiet", "--scene", SCENES / "triaxial_clumped.yaml", "--in", clumped, "--out", tmp / f"{name}.h5",
           "--series", csv, "--strain-rate", 100, "--end-strain", 0.01, "--record-every", 0.001,
-          *(["--set", "effects.energy_ledger={}"] if ledger else []))
+          *(["--set", "effects.energy_ledger={}"] if ledger else []), *[a for s in sets for a in ("--set", s)])
     return csv
 
 
@@ -213,6 +213,19 @@ def test_ledger_closes_within_one_percent_over_a_clumped_triaxial(tmp_path, clum
     rel = (later["ledger_residual"].abs() / W).max()
     print(f"clumped triaxial: max |residual| / W = {rel:.3g}")
     assert rel < 0.01
+
+
+def test_ledger_closes_within_one_percent_over_a_clumped_triaxial_with_dashpots(tmp_path, clumped):
+    # A member's dashpots take its clump's mass and its contact velocity from the clump's
+    # motion; their work on the bodies is what the books must find.
+    s = pd.read_csv(clumped_triaxial(tmp_path, clumped, "cd", True, "effects.contact_damping={damping_ratio: 0.3}",
+                                     "timestep.method=stiffness", "timestep.safety=1.0"))
+    later = s[s["eps_a"] >= 0.001]
+    W = later["boundary_work"]
+    rel = (later["ledger_residual"].abs() / W).max()
+    print(f"clumped triaxial with dashpots: max |residual| / W = {rel:.3g}; dashpots "
+          f"{later['viscous_dissipation'].iloc[-1] / W.iloc[-1]:.4f} W")
+    assert rel < 0.01 and (later["viscous_dissipation"] > 0).all()
 
 
 @pytest.mark.parametrize("scene", ["hydrate", "clumped"])

@@ -118,6 +118,43 @@ def test_rowe_rows_hold_through_the_origin_and_fail_with_an_intercept():
     assert "K = 2.5" in rows[1] and "| 3 | 1.2 [" in rows[1]
 
 
+def eq5_frames(phi_cs, c, variant, reals=(1, 2, 3), scatter=0.3):
+    """Fig. 9-like series that obey Eq. 5 at sigma3 = 0.5, 1, 2, 4 MPa, per realization
+    phi_cs shifted by -scatter, 0, +scatter degrees: (frames, labels)."""
+    frames, labels = {}, []
+    for r, dphi in zip(reals, (-scatter, 0.0, scatter)):
+        t = math.tan(math.pi / 4 + math.radians(phi_cs + dphi) / 2)
+        for s3 in (0.5e6, 1e6, 2e6, 4e6):
+            ea = np.linspace(0, 0.04, 41)
+            ev = 0.3 * ea - 20.0 * ea ** 2
+            ratio = (t * t + 2 * c / s3 * t) * (1 - (0.3 - 40.0 * ea))
+            key = f"{variant}/{r}/{s3:g}"
+            frames[key] = pd.DataFrame({"eps_a": ea, "eps_v": ev, "sigma_xx": s3, "sigma_yy": s3,
+                                        "sigma_zz": ratio * s3, "q": (ratio - 1) * s3})
+            labels.append(f"r{r}/loose_{s3 / 1e6:g}MPa/{variant}")
+    return frames, labels
+
+
+def test_eq5_rows_find_cohesion_from_the_slopes_and_none_without_it():
+    clean, clean_labels = eq5_frames(31.0, 0.0, "clean")
+    hyd, hyd_labels = eq5_frames(33.0, 0.0, "k0.2_d0.75")
+    frames = {**clean, **hyd}
+    rows = paper_vs_ours.stress_dilatancy_rows(list(frames), clean_labels + hyd_labels, read=frames.__getitem__)
+    assert len(rows) == 3 and all(r.endswith("**holds** |") for r in rows), rows
+    # cemented: the same hydrates with c = 50-70 kPa
+    coh = {}
+    coh_labels = []
+    for r, c in zip((1, 2, 3), (50e3, 60e3, 70e3)):
+        f, lab = eq5_frames(33.0, c, "k0.2_d0.75", reals=(r,))
+        coh.update(f)
+        coh_labels += lab
+    frames = {**clean, **coh}
+    rows = paper_vs_ours.stress_dilatancy_rows(list(frames), clean_labels + coh_labels, read=frames.__getitem__)
+    hyd_row = [r for r in rows if "of k0.2_d0.75 − 0" in r][0]
+    assert hyd_row.endswith("**fails** |") and "| 60 kPa [35.2, 84.8] |" in hyd_row
+    assert [r for r in rows if "add no cohesion" in r][0].endswith("**fails** |")
+
+
 def summary_of(values):
     """A summary.csv frame: {variant: [peak_q per realization]} on sample 's'."""
     rows = [{"sample": "s", "variant": v, "realization": r + 1, "peak_q": q}

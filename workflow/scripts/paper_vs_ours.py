@@ -17,6 +17,7 @@ import pandas as pd
 sys.path.insert(0, snakemake.scriptdir if "snakemake" in globals() else str(Path(__file__).parent))  # noqa: F821
 from ensemble_stats import LEVEL, combine, estimate, paired_difference, verdict  # noqa: E402
 from triaxial_metrics import fit_mohr_coulomb, fit_rowe, peak_principal_stresses, rowe_points  # noqa: E402
+import stress_dilatancy  # noqa: E402
 
 CLAIM_HEADER = ["| paper says | A − B (paired on each realization) | R | mean [95 % CI] | verdict |",
                 "|---|---|---|---|---|"]
@@ -158,6 +159,52 @@ def rowe_rows(series, labels, read=pd.read_csv):
     return rows
 
 
+def stress_dilatancy_cohesion(series, labels, read=pd.read_csv, past_peak=0.01):
+    """{variant: {r: (K_cs, c [Pa], number of sigma3 with a range)}}: per realization the
+    slopes of Eq. 5 through the origin at each sigma3 of the variant's series, and the
+    cohesion their rise as sigma3 falls gives (workflow/scripts/stress_dilatancy.py)."""
+    slopes = {}
+    for path, label in zip(series, labels):
+        r, sample, variant = split_label(label)
+        df = read(path)
+        D, R, _ = stress_dilatancy.stress_dilatancy_range(df, past_peak)
+        if len(D) >= 2:
+            sigma3 = float(0.5 * (df["sigma_xx"].iloc[0] + df["sigma_yy"].iloc[0]))
+            slopes.setdefault(variant, {}).setdefault(r, []).append((sigma3, stress_dilatancy.fit_through_origin(D, R)))
+    out = {}
+    for variant, per_r in slopes.items():
+        for r, pts in sorted(per_r.items()):
+            if len({round(s, -3) for s, _ in pts}) >= 2:
+                k_cs, _, c, _ = stress_dilatancy.cohesion_from_slopes([s for s, _ in pts], [k for _, k in pts])
+                out.setdefault(variant, {})[r] = (k_cs, c, len(pts))
+    return out
+
+
+def stress_dilatancy_rows(series, labels, read=pd.read_csv):
+    """Fig. 9's samples through Eq. 5: claim rows. The paper: a cohesionless response, so
+    the slope of sigma1/sigma3 against 1 - de_v/de_1 does not grow as sigma3 falls (c = 0),
+    and hydrates add no cohesion to clean sand's."""
+    fits = stress_dilatancy_cohesion(series, labels, read)
+    reals = sorted({r for f in fits.values() for r in f})
+
+    def over_r(variant, i):
+        return np.array([fits[variant].get(r, (np.nan,) * 3)[i] for r in reals])
+
+    rows = []
+    for variant in fits:
+        c = estimate(over_r(variant, 1))
+        k = estimate(over_r(variant, 0))
+        rows.append(f"| Rowe (Eq. 5): the slope K of σ1/σ3 against 1 − dε_v/dε_a is the same at every σ3 "
+                    f"(Fig. 9's samples; K_cs = {k.text()}) | c = B / (2√K_cs) of {variant} − 0, from "
+                    f"K(σ3) = K_cs + B/σ3 | {c.n} | {c.text(1e-3, 3, 'kPa')} | **{verdict(c, 0)}** |")
+    if "clean" in fits:
+        for v in [v for v in fits if v != "clean"]:
+            d = paired_difference(over_r(v, 1), over_r("clean", 1))
+            rows.append(f"| Rowe (Eq. 5): hydrates add no cohesion to clean sand's | c of {v} − c of clean | {d.n} | "
+                        f"{d.text(1e-3, 3, 'kPa')} | **{verdict(d, 0)}** |")
+    return rows
+
+
 def spread(values_per_run):
     """Per realization: (max − min) / mean over runs (arrays over realizations)."""
     v = np.array(values_per_run)
@@ -275,6 +322,7 @@ def main(sm):
             lines.append(claim_row("locking hydrate rotation (ω = 0) raises the peak q (Fig. 11)", v + "_lock", v, d, +1,
                                    True))
     lines += mc_claims
+    lines += stress_dilatancy_rows(sm.input.mohr_coulomb, sm.params.mohr_coulomb_labels)
     if sm.input.rowe:
         lines += rowe_rows(sm.input.rowe, sm.params.rowe_labels)
     Path(sm.output[0]).write_text("\n".join(lines) + "\n")

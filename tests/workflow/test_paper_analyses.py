@@ -155,6 +155,14 @@ def test_eq5_rows_find_cohesion_from_the_slopes_and_none_without_it():
     assert [r for r in rows if "add no cohesion" in r][0].endswith("**fails** |")
 
 
+def test_eq5_numbers_show_c_over_other_windows_and_ranges():
+    frames, labels = eq5_frames(31.0, 40e3, "k0.2_d0.75")
+    rows = paper_vs_ours.stress_dilatancy_numbers(list(frames), labels, read=frames.__getitem__)
+    assert len(rows) == 1
+    # Eq. 5 input: every window and range gives the same c, 40 kPa
+    assert rows[0].count("40 kPa [40, 40]") == len(paper_vs_ours.EQ5_VARIANTS), rows[0]
+
+
 def summary_of(values):
     """A summary.csv frame: {variant: [peak_q per realization]} on sample 's'."""
     rows = [{"sample": "s", "variant": v, "realization": r + 1, "peak_q": q}

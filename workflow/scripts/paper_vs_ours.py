@@ -159,7 +159,7 @@ def rowe_rows(series, labels, read=pd.read_csv):
     return rows
 
 
-def stress_dilatancy_cohesion(series, labels, read=pd.read_csv, past_peak=0.01):
+def stress_dilatancy_cohesion(series, labels, read=pd.read_csv, past_peak=0.01, window=7):
     """{variant: {r: (K_cs, c [Pa], number of sigma3 with a range)}}: per realization the
     slopes of Eq. 5 through the origin at each sigma3 of the variant's series, and the
     cohesion their rise as sigma3 falls gives (workflow/scripts/stress_dilatancy.py)."""
@@ -167,7 +167,7 @@ def stress_dilatancy_cohesion(series, labels, read=pd.read_csv, past_peak=0.01):
     for path, label in zip(series, labels):
         r, sample, variant = split_label(label)
         df = read(path)
-        D, R, _ = stress_dilatancy.stress_dilatancy_range(df, past_peak)
+        D, R, _ = stress_dilatancy.stress_dilatancy_range(df, past_peak, window)
         if len(D) >= 2:
             sigma3 = float(0.5 * (df["sigma_xx"].iloc[0] + df["sigma_yy"].iloc[0]))
             slopes.setdefault(variant, {}).setdefault(r, []).append((sigma3, stress_dilatancy.fit_through_origin(D, R)))
@@ -202,6 +202,31 @@ def stress_dilatancy_rows(series, labels, read=pd.read_csv):
             d = paired_difference(over_r(v, 1), over_r("clean", 1))
             rows.append(f"| Rowe (Eq. 5): hydrates add no cohesion to clean sand's | c of {v} − c of clean | {d.n} | "
                         f"{d.text(1e-3, 3, 'kPa')} | **{verdict(d, 0)}** |")
+    return rows
+
+
+# The claim rows' range (7 records, 1 % past the peak) and the others the numbers show.
+EQ5_VARIANTS = [(5, 0.01), (9, 0.01), (7, 0.005), (7, 0.02)]
+
+
+def stress_dilatancy_numbers(series, labels, read=pd.read_csv):
+    """Number rows: how the rate's window and the range's end move Eq. 5's c."""
+    frames = {}
+
+    def cached(path):
+        if path not in frames:
+            frames[path] = read(path)
+        return frames[path]
+
+    fits = {(w, p): stress_dilatancy_cohesion(series, labels, cached, p, w) for w, p in EQ5_VARIANTS}
+    variants = list(dict.fromkeys(v for f in fits.values() for v in f))
+    rows = []
+    for v in variants:
+        parts = [f"{w} records, {100 * p:g} % past the peak: "
+                 f"{estimate([x[1] for x in fits[(w, p)].get(v, {}).values()]).text(1e-3, 3, 'kPa')}"
+                 for w, p in EQ5_VARIANTS]
+        rows.append(f"| Rowe (Eq. 5) c of {v} with other ranges | – | {'; '.join(parts)} | the claim rows use 7 records "
+                    "and 1 % past the peak |")
     return rows
 
 
@@ -242,6 +267,7 @@ def main(sm):
                          "single hydrate size, one seeding pass |")
     mc_numbers, mc_claims = mohr_coulomb_rows(sm.input.mohr_coulomb, sm.params.mohr_coulomb_labels)
     lines += mc_numbers
+    lines += stress_dilatancy_numbers(sm.input.mohr_coulomb, sm.params.mohr_coulomb_labels)
     paper_d = dict(zip([float(k) for k in F["fig07"]["k"]], F["fig07"].get("paper_delta", [])))
     deltas = {}
     for path, label in zip(sm.input.deltas, sm.params.delta_labels):

@@ -23,7 +23,6 @@ Choices, each a parameter:
 import math
 
 import numpy as np
-import pandas as pd
 
 
 def dilatancy_rate(ea, ev, window=7):

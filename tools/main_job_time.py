@@ -8,7 +8,8 @@ spanned, i.e. the union of their [end - s, end] intervals (end = the benchmark f
 modification time), so two jobs side by side count once and idle gaps between sittings
 not at all. A triaxial run resumed from a checkpoint has a benchmark of its last sitting
 only; the earlier sittings' wall time (from the run's log, as in the summary table) is
-printed apart. The studies' runs (accuracy-cost, rolling resistance, quasi-static) are left out: they are
+printed apart, and so is each realization's share (its jobs under logs/r<N>/). The
+studies' runs (accuracy-cost, rolling resistance, quasi-static) are left out: they are
 not part of `all`.
 """
 import argparse
@@ -29,18 +30,21 @@ STUDY_LOGS = ("accuracy", "rolling_study", "quasi_static")
 
 
 def jobs(root):
-    """(rule folder, path, wall s, cpu s, end time) of every benchmark under root/logs."""
+    """(rule folder, path, wall s, cpu s, end time, realization or None) of every
+    benchmark under root/logs."""
     out = []
     for p in sorted((root / "logs").rglob("*.time.tsv")):
         rel = p.relative_to(root / "logs")
         if rel.parts[0].startswith(STUDY_LOGS):
             continue
+        r = None
         if re.fullmatch(r"r[0-9]+", rel.parts[0]):  # a realization's jobs: logs/r<N>/<rule folder>/...
+            r = int(rel.parts[0][1:])
             rel = Path(*rel.parts[1:])
         with p.open() as f:
             row = next(csv.DictReader(f, delimiter="\t"))
         cpu = row.get("cpu_time", "NA")
-        out.append((rel.parts[0], p, float(row["s"]), float(cpu) if cpu not in ("", "NA") else 0.0, p.stat().st_mtime))
+        out.append((rel.parts[0], p, float(row["s"]), float(cpu) if cpu not in ("", "NA") else 0.0, p.stat().st_mtime, r))
     return out
 
 
@@ -66,7 +70,7 @@ def main():
         return 2
     per = defaultdict(lambda: [0, 0.0, 0.0])
     earlier = 0.0
-    for rule, path, wall, cpu, _ in js:
+    for rule, path, wall, cpu, _, _ in js:
         per[rule][0] += 1
         per[rule][1] += wall
         per[rule][2] += cpu
@@ -77,8 +81,18 @@ def main():
     for rule in sorted(per):
         n, wall, cpu = per[rule]
         print(f"{rule:<12} {n:>5} {wall / 3600:>13.3f} {cpu / 3600:>12.3f}")
-    elapsed = union_length([(end - wall, end) for _, _, wall, _, end in js])
+    elapsed = union_length([(end - wall, end) for _, _, wall, _, end, _ in js])
     print(f"elapsed (union of the jobs' intervals): {elapsed / 3600:.3f} h")
+    # What one realization costs, so that R realizations can be priced before they run.
+    per_r = defaultdict(lambda: [0, 0.0, 0.0])
+    for _, _, wall, cpu, _, r in js:
+        if r is not None:
+            per_r[r][0] += 1
+            per_r[r][1] += wall
+            per_r[r][2] += cpu
+    for r in sorted(per_r):
+        n, wall, cpu = per_r[r]
+        print(f"realization r{r}: {n} jobs, {wall / 3600:.3f} h of job wall, {cpu / 3600:.3f} h of job CPU")
     if earlier > 0:
         print(f"earlier sittings of resumed triaxial runs (not in their benchmarks): {earlier / 3600:.3f} h of job wall time")
     return 0

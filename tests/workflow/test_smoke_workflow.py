@@ -106,6 +106,8 @@ def test_smoke_workflow_end_to_end_and_reproducible():
     assert steps.get("triaxial") == len(s) and steps.get("figures") == len(FIGS), jt.stdout
     assert steps.get("packing", 0) > 0 and steps.get("seeding", 0) > 0 and steps.get("postprocess", 0) > 0, jt.stdout
     assert re.search(r"^elapsed \(union of the jobs' intervals\): [0-9.]+ h$", jt.stdout, re.M), jt.stdout
+    per_r = re.findall(r"^realization r(\d+): (\d+) jobs, [0-9.]+ h of job wall", jt.stdout, re.M)
+    assert [r for r, _ in per_r] == ["1", "2"] and per_r[0][1] == per_r[1][1], jt.stdout  # the same DAG each
     assert set(s["realization"]) == {1, 2}
     ens = pd.read_csv(RES / "postprocess/ensemble.csv")
     # R = 0 where a metric has no value (participation of clean sand, q at 2 % of a 1.5 % run)

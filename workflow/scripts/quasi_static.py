@@ -30,8 +30,10 @@ import pandas as pd
 sys.path.insert(0, snakemake.scriptdir if "snakemake" in globals() else str(Path(__file__).parent))  # noqa: F821
 import quasi_static_plan  # noqa: E402
 import run_times  # noqa: E402
+import study_page  # noqa: E402
 import triaxial_metrics  # noqa: E402
 from ensemble_stats import estimate, paired_difference  # noqa: E402
+from study_page import figure_line, pct, still_hardening  # noqa: E402
 
 PARTS = ["sand_translation", "sand_spin", "hydrate_translation", "hydrate_spin"]
 B_GRID = np.round(np.arange(0.2, 2.0001, 0.05), 2)
@@ -151,12 +153,6 @@ def deviations(df, q0star):
         e = paired_difference(g.loc[both, "peak_q_MPa"].to_numpy(), q0star[both].to_numpy(), relative=True)
         out.append((run, g, e))
     return out
-
-
-def pct(e, digits=1):
-    if not e.resolved:
-        return f"{100 * e.mean:+.{digits}f} % (R = {e.n})"
-    return f"{100 * e.mean:+.{digits}f} % [{100 * e.lo:+.{digits}f}, {100 * e.hi:+.{digits}f}]"
 
 
 def share(values):
@@ -285,17 +281,12 @@ def page(df, preset, section):
         out.append(f"| {s['inertial']:g} | {s['law']} | x{s['mass']:g} | {share(g['share_friction'])} | "
                    f"{share(g['share_damping'])} | {share(g['share_damping_hydrate_spin'])} | "
                    f"{share(g['share_dashpots'])} | {g['kinetic_hydrate_spin_J'].mean():.3g} |")
-    at_end = df[df["strain_at_peak"] >= df["eps_a_end"] - 1e-9]
-    if len(at_end):
-        out += ["", f"{len(at_end)} of {len(df)} runs still harden at the end of the run "
-                f"({', '.join(sorted(set(at_end['run'])))}): their peak q is q at the end strain, a lower bound."]
-    out += ["", "![peak q against the loading rate](img/quasi_static.png)" if preset == "paper" else
-            f"Figure: `results/{preset}/figures/quasi_static.png`.", ""]
+    hardening = still_hardening(df)
+    if hardening:
+        out += ["", hardening]
+    out += ["", figure_line(preset, "quasi_static"), ""]
     return "\n".join(out)
 
 
 if __name__ == "__main__" and "snakemake" in globals():
-    sm = snakemake  # noqa: F821
-    df = table(sm.params.runs, list(sm.input.series), list(sm.input.times), sm.params.realizations)
-    df.to_csv(sm.output.csv, index=False)
-    Path(sm.output.md).write_text(page(df, sm.params.preset, sm.params.section) + "\n")
+    study_page.write(snakemake, table, page)  # noqa: F821

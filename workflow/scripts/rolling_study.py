@@ -23,8 +23,10 @@ import pandas as pd
 sys.path.insert(0, snakemake.scriptdir if "snakemake" in globals() else str(Path(__file__).parent))  # noqa: F821
 import rolling_plan  # noqa: E402
 import run_times  # noqa: E402
+import study_page  # noqa: E402
 import triaxial_metrics  # noqa: E402
 from ensemble_stats import estimate, paired_difference  # noqa: E402
+from study_page import figure_line, pct, still_hardening  # noqa: E402
 
 
 def label(row):
@@ -93,13 +95,6 @@ def rate_trends(g, damping):
     return out
 
 
-def pct(e):
-    """An estimate of a relative quantity as '+x.x % [lo, hi]' (or '+x.x % (R = 1)')."""
-    if not e.resolved:
-        return f"{100 * e.mean:+.1f} % (R = {e.n})"
-    return f"{100 * e.mean:+.1f} % [{100 * e.lo:+.1f}, {100 * e.hi:+.1f}]"
-
-
 def findings(df):
     """Plain sentences from the numbers, each with its CI over the realizations."""
     lines = []
@@ -124,11 +119,9 @@ def findings(df):
                 lines.append(f"  At damping {c:g}, peak q changes by {pct(e)} per 3x slower loading between "
                              f"I = {i_fast:g} and {i_slow:g}" + (" (it is still moving)" if moving else
                                                                   " (no change resolved)") + ".")
-    at_end = df[df["strain_at_peak"] >= df["eps_a_end"] - 1e-9]
-    if len(at_end):
-        lines.append(f"- {len(at_end)} of {len(df)} runs (each run on each realization) still harden at the end "
-                     f"of the run ({', '.join(sorted(set(at_end['run'])))}): their peak q is q at the end strain, a "
-                     "lower bound.")
+    hardening = still_hardening(df)
+    if hardening:
+        lines.append(f"- {hardening}")
     base = df[(~df["lock"]) & (df["mu_r"] == 0)]
     if len(base):
         for name, g in groups(df):
@@ -178,13 +171,9 @@ def page(df, preset, section):
         out.append(f"| {r['inertial']:g} | {r['damping']:g} | {label(r)} | {estimate(g['peak_q_MPa']).pm(1, 4)} | "
                    f"{g['strain_at_peak'].mean():.4f} | {g['eps_a_end'].mean():.4f} | {g['q_end_MPa'].mean():.3f} | "
                    f"{g['max_dilatancy'].mean():.3f} | {wall} |")
-    out += ["", "![peak q against the loading rate](img/rolling_study.png)" if preset == "paper" else
-            f"Figure: `results/{preset}/figures/rolling_study.png`.", ""]
+    out += ["", figure_line(preset, "rolling_study"), ""]
     return "\n".join(out)
 
 
 if __name__ == "__main__" and "snakemake" in globals():
-    sm = snakemake  # noqa: F821
-    df = table(sm.params.runs, list(sm.input.series), list(sm.input.times), sm.params.realizations)
-    df.to_csv(sm.output.csv, index=False)
-    Path(sm.output.md).write_text(page(df, sm.params.preset, sm.params.section) + "\n")
+    study_page.write(snakemake, table, page)  # noqa: F821

@@ -14,9 +14,9 @@ namespace {
 
 // The velocity of j relative to i at the contact point of a pair with branch d (unit n,
 // levers li, lj), the affine part of the image pair included.
-Vec3 relative_velocity(const World& w, Index i, Index j, const Vec3& d, const Vec3& n, double li, double lj, bool spin) {
+Vec3 relative_velocity(const World& w, const World::Carriers& carriers, Index i, Index j, const Vec3& d, const Vec3& n,
+                       double li, double lj, bool spin) {
   const Particles& p = w.particles;
-  const World::Carriers carriers = w.carriers();
   Vec3 v = p.v[j] - p.v[i] + w.cell.L * carried_branch(d, i, j, carriers.clump_of, carriers.arm);
   if (spin) v -= (li * p.omega[i] + lj * p.omega[j]).cross(n);
   return v;
@@ -31,6 +31,7 @@ double dashpot_dissipation_of_step(const World& w) {
   if (L.dashpot_force.size() != c.size()) return 0.0;
   const bool spin = p.has_rotation() && c.torque_i.size() == c.size();
   const double dt = w.dt;
+  const World::Carriers carriers = w.carriers();
   return parallel::reduce(
       c.size(), 0.0,
       [&](std::size_t b, std::size_t e) {
@@ -41,7 +42,7 @@ double dashpot_dissipation_of_step(const World& w) {
           const Vec3& d = c.branch[q];
           const double dist = d.norm();
           const double overlap = hertz_mindlin::overlap(p.radius[i], p.radius[j], dist);
-          const Vec3 v = relative_velocity(w, i, j, d, d / dist, hertz_mindlin::lever(p.radius[i], overlap),
+          const Vec3 v = relative_velocity(w, carriers, i, j, d, d / dist, hertz_mindlin::lever(p.radius[i], overlap),
                                            hertz_mindlin::lever(p.radius[j], overlap), spin);
           s += 0.5 * (L.viscous_loss[q] + dt * L.dashpot_force[q].dot(v));
         }
@@ -64,6 +65,7 @@ void ContactDamping::run(World& w) {
   const double zeta = zeta_;
   const bool tangential = tangential_;
   const bool spin = p.has_rotation() && c.torque_i.size() == m;
+  const World::Carriers carriers = w.carriers();
   EnergyLedger& ledger = w.ledger;
   if (ledger.active && ledger.viscous_loss.size() != m) {
     ledger.viscous_loss.assign(m, 0.0);
@@ -84,15 +86,14 @@ void ContactDamping::run(World& w) {
       const Vec3 n = d / dist;
       const double ri = p.radius[i], rj = p.radius[j];
       const double overlap = hertz_mindlin::overlap(ri, rj, dist);
-      const double m_star = dashpot_mass(w, i, j);
+      const double m_star = dashpot_mass(w, carriers, i, j);
       const double li = hertz_mindlin::lever(ri, overlap), lj = hertz_mindlin::lever(rj, overlap);
-      const Vec3 v = relative_velocity(w, i, j, d, n, li, lj, spin);
+      const Vec3 v = relative_velocity(w, carriers, i, j, d, n, li, lj, spin);
       const double vn = v.dot(n);
       const double cn = viscous_dashpot::coefficient(zeta, m_star, c.kn[q]);
       viscous += (cn / (dist * dist)) * d.array().square().square().matrix();
       const double fdn = viscous_dashpot::normal_force(cn, vn, fn);
       Vec3 force = fdn * n;
-      double lost = fdn * vn;
       if (tangential && !c.sliding[q]) {
         const auto& pc = table_[p.material[i] * n_mat + p.material[j]];
         const double kt = hertz_mindlin::tangential_stiffness(
@@ -101,7 +102,6 @@ void ContactDamping::run(World& w) {
         const Vec3 fdt = viscous_dashpot::coefficient(zeta, m_star, kt) * vt;
         const double share = viscous_dashpot::tangential_share(c.ft[q], fdt, pc.friction * fn);
         force += share * fdt;
-        lost += share * fdt.dot(vt);
         if (spin) {
           const auto tq = coulomb_friction::torques<Vec3>(n, share * fdt, li, lj);
           c.torque_i[q] += tq.on_i;
@@ -110,7 +110,7 @@ void ContactDamping::run(World& w) {
       }
       c.force[q] += force;
       if (loss) {  // its work over the velocities before the step; the ledger adds the rest
-        loss[q] = lost * dt;
+        loss[q] = force.dot(v) * dt;
         ledger.dashpot_force[q] = force;
       }
     }

@@ -3,8 +3,8 @@
 // A pair loop of the force phase after the contact kernel: it adds the dashpot's force
 // to the pair's force slot and the torques of its tangential part to the torque slots,
 // which the force_gather stage sums. The stiffness time step shrinks each particle's
-// step by the dashpots' stability factor (effects/stiffness_time_step.hpp). The energy ledger books what the dashpots dissipate
-// (viscous_dissipation).
+// step by the dashpots' stability factor (effects/stiffness_time_step.hpp). The energy
+// ledger books what the dashpots dissipate (viscous_dissipation).
 #pragma once
 #include <vector>
 
@@ -15,9 +15,9 @@
 namespace hydem {
 
 // m* = m_i m_j / (m_i + m_j) of a pair's dashpots, with the inertial (scaled) masses; a
-// clump member oscillates with its clump's mass, not its sphere's.
-inline double dashpot_mass(const World& w, Index i, Index j) {
-  const World::Carriers carriers = w.carriers();
+// clump member oscillates with its clump's mass, not its sphere's (carriers: w.carriers(),
+// taken once per pair loop).
+inline double dashpot_mass(const World& w, const World::Carriers& carriers, Index i, Index j) {
   const auto inv = [&](Index k) {
     return carriers.clump_of && carriers.clump_of[k] >= 0 ? w.clumps.inv_mass[carriers.clump_of[k]]
                                                           : w.particles.inv_mass[k];

@@ -50,6 +50,7 @@ StiffnessTimes stiffness_times(const World& w, const ContactLaw& law) {
   // last stored with.
   const bool rolling = spin && c.rolling_spring.size() == c.size();
 
+  const World::Carriers carriers = w.carriers();
   std::vector<PairStiffness> pair(c.size());
   const Mat3 H = w.cell.H;
   parallel::for_range(c.size(), parallel::pair_grain, [&](std::size_t b, std::size_t e) {
@@ -69,7 +70,7 @@ StiffnessTimes stiffness_times(const World& w, const ContactLaw& law) {
       const double kr = rolling ? c.rolling_spring[q][3] : 0.0;
       pair[q] = {hz.kn, kt * li * li + kr, kt * lj * lj + kr};
       if (zeta > 0) {
-        const double m_star = dashpot_mass(w, i, j);
+        const double m_star = dashpot_mass(w, carriers, i, j);
         const double ct = spin && law.dashpot_tangential ? viscous_dashpot::coefficient(zeta, m_star, kt) : 0.0;
         pair[q].cn = viscous_dashpot::coefficient(zeta, m_star, hz.kn);
         pair[q].ct_li2 = ct * li * li;

@@ -13,12 +13,11 @@ std::vector<std::string> record_columns(const World& w) {
       "step", "time", "eps_a", "eps_v", "eps_x", "eps_y", "eps_z", "sigma_xx", "sigma_yy", "sigma_zz",
       "q", "p", "stress_ratio", "phi_mob_deg", "porosity", "coordination", "sliding_fraction",
       "kinetic_energy", "unbalanced_force", "neighbor_builds", "z_sand_sand", "z_sand_hydrate", "hydrates_loaded"};
-  if (w.ledger.active)
+  if (w.ledger.active) {
     for (const char* c : {"boundary_work", "elastic_energy", "ledger_kinetic_energy", "friction_dissipation",
                           "damping_dissipation", "spring_change", "ledger_residual"})
       cols.push_back(c);
-  if (w.ledger.active && w.ledger.books_viscous) cols.push_back("viscous_dissipation");
-  if (w.ledger.active) {
+    if (w.ledger.books_viscous) cols.push_back("viscous_dissipation");
     for (const auto& part : ledger_part_names) cols.push_back("kinetic_" + part);
     for (const auto& part : ledger_part_names) cols.push_back("damping_" + part);
   }

@@ -9,7 +9,9 @@
 // is 1e-5 of the overlap, so the Hertz and Mindlin springs are linear to that order.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <vector>
 
@@ -96,6 +98,40 @@ TEST(DashpotOscillator, WithoutTheTangentialDashpotTheSidewaysSwingKeepsItsAmpli
   const auto p = swings(true, 0, "{damping_ratio: 0.05, tangential: false}", 3);
   ASSERT_EQ(p.size(), 3u);
   EXPECT_NEAR(p[2] / p[0], 1.0, 1e-3);
+}
+
+// The largest amplitude of hydrate 1 along the chain over the last 200 of `steps` steps at
+// a fixed dt, after a kick, against the kick's first swing.
+double growth_at(double dt, double ratio, int steps) {
+  char fixed[96];
+  std::snprintf(fixed, sizeof fixed, "timestep: {method: fixed, dt: %.17g}\n", dt);
+  std::string yaml = scene(false, "{damping_ratio: " + std::to_string(ratio) + "}");
+  yaml = yaml.substr(0, yaml.find("timestep:")) + fixed;
+  Simulation sim = test::make_sim(test::sand_hydrate_chain(R, r, {u_over_r, u_over_r, u_over_r, u_over_r}), yaml);
+  const double z0 = sim.world.particles.x[1].z();
+  sim.world.particles.v[1].z() = 1e-6;  // a swing of ~1e-14 m: the Hertz springs stay linear
+  double first = 0, last = 0;
+  for (int k = 0; k < steps; ++k) {
+    sim.run_steps(1);
+    const double a = std::abs(sim.world.particles.x[1].z() - z0);
+    if (k < 20) first = std::max(first, a);
+    if (k >= steps - 200) last = std::max(last, a);
+  }
+  return last / first;
+}
+
+TEST(DashpotOscillator, TheLeapfrogWithDashpotsIsStableJustBelowTheClosedFormLimitAndNotAbove) {
+  // The hydrate's axial mode: omega^2 = 2 k_n / m, damping ratio z = sqrt(2) zeta sqrt(m*/m);
+  // the leapfrog with the dashpot on v(n - 1/2) is stable for omega dt < 2 (sqrt(1 + z^2) - z).
+  const double zeta_declared = 0.5;
+  const double e_star = 1.0 / ((1 - 0.317 * 0.317) / (2 * 3.3e9 * 1.317) + (1 - 0.27 * 0.27) / (2 * 3.0e10 * 1.27));
+  const double u = u_over_r * r, kn = 2 * e_star * std::sqrt(R * r / (R + r) * u);
+  const double m = 900 * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  const double omega = std::sqrt(2 * kn / m);
+  const double z = std::sqrt(2.0) * zeta_declared / std::sqrt(hydrate_over_m_star());
+  const double limit = 2 / omega * viscous_dashpot::stable_step_factor(z);
+  EXPECT_LT(growth_at(0.97 * limit, zeta_declared, 3000), 1.0);
+  EXPECT_GT(growth_at(1.03 * limit, zeta_declared, 3000), 100.0);
 }
 
 TEST(DashpotOscillator, TheStableStepShrinksAsTheClosedFormSays) {

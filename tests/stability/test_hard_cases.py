@@ -205,6 +205,8 @@ def test_critically_damped_contact_dashpots_at_the_stiffness_step(tmp_path, samp
                         "effects.local_damping.coefficient=0", "timestep.method=stiffness", "timestep.safety=1.0")
     s = check_series(csv, 1e6)
     last = s.iloc[-1]
+    lateral = max(abs(last["sigma_xx"] - 1e6), abs(last["sigma_yy"] - 1e6)) / 1e6
+    print(f"lateral stress off sigma3 by {100 * lateral:.3f} % at the end", end="; ")
     assert s["q"].iloc[-1] > 0
-    assert abs(last["sigma_xx"] - 1e6) < 0.02e6 and abs(last["sigma_yy"] - 1e6) < 0.02e6
+    assert lateral < 0.02
     assert_max_overlap(out, 0.25)

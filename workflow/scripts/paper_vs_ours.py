@@ -209,8 +209,8 @@ def stress_dilatancy_rows(series, labels, read=pd.read_csv):
 EQ5_VARIANTS = [(5, 0.01), (9, 0.01), (7, 0.005), (7, 0.02)]
 
 
-def stress_dilatancy_numbers(series, labels, read=pd.read_csv):
-    """Number rows: how the rate's window and the range's end move Eq. 5's c."""
+def read_once(read=pd.read_csv):
+    """A reader that reads each series once (several analyses read Fig. 9's)."""
     frames = {}
 
     def cached(path):
@@ -218,7 +218,12 @@ def stress_dilatancy_numbers(series, labels, read=pd.read_csv):
             frames[path] = read(path)
         return frames[path]
 
-    fits = {(w, p): stress_dilatancy_cohesion(series, labels, cached, p, w) for w, p in EQ5_VARIANTS}
+    return cached
+
+
+def stress_dilatancy_numbers(series, labels, read=pd.read_csv):
+    """Number rows: how the rate's window and the range's end move Eq. 5's c."""
+    fits = {(w, p): stress_dilatancy_cohesion(series, labels, read, p, w) for w, p in EQ5_VARIANTS}
     variants = list(dict.fromkeys(v for f in fits.values() for v in f))
     rows = []
     for v in variants:
@@ -265,9 +270,10 @@ def main(sm):
             paper = "≈ 18 %" if abs(k - 0.2) < 1e-9 else "18–22 %"
             lines.append(f"| S_h at k = {k:g} | {paper} | {estimate(runs.values(s6, v, 'S_h')).text(100, 3, '%')} | "
                          "single hydrate size, one seeding pass |")
-    mc_numbers, mc_claims = mohr_coulomb_rows(sm.input.mohr_coulomb, sm.params.mohr_coulomb_labels)
+    fig09_read = read_once()  # Mohr-Coulomb and both Eq. 5 analyses read Fig. 9's series
+    mc_numbers, mc_claims = mohr_coulomb_rows(sm.input.mohr_coulomb, sm.params.mohr_coulomb_labels, fig09_read)
     lines += mc_numbers
-    lines += stress_dilatancy_numbers(sm.input.mohr_coulomb, sm.params.mohr_coulomb_labels)
+    lines += stress_dilatancy_numbers(sm.input.mohr_coulomb, sm.params.mohr_coulomb_labels, fig09_read)
     paper_d = dict(zip([float(k) for k in F["fig07"]["k"]], F["fig07"].get("paper_delta", [])))
     deltas = {}
     for path, label in zip(sm.input.deltas, sm.params.delta_labels):
@@ -348,7 +354,7 @@ def main(sm):
             lines.append(claim_row("locking hydrate rotation (ω = 0) raises the peak q (Fig. 11)", v + "_lock", v, d, +1,
                                    True))
     lines += mc_claims
-    lines += stress_dilatancy_rows(sm.input.mohr_coulomb, sm.params.mohr_coulomb_labels)
+    lines += stress_dilatancy_rows(sm.input.mohr_coulomb, sm.params.mohr_coulomb_labels, fig09_read)
     if sm.input.rowe:
         lines += rowe_rows(sm.input.rowe, sm.params.rowe_labels)
     Path(sm.output[0]).write_text("\n".join(lines) + "\n")

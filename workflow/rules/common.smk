@@ -213,6 +213,20 @@ STUDY_TRIAXIAL = (
     "--out {output.state} --series {output.series} > {log} 2>&1")
 
 
+def study_run_sets(section, own, mass, after=()):
+    """The --set values of a study's run on its hydrate case (rolling_study, quasi_static):
+    the study's step rule, its own settings `own`, the case's hydrate friction, the
+    sample's watchdog limit, the hydrate mass scaling (when not 1) and `after`."""
+    delta = VARIANT.match(section["variant"]).group("d")
+    sets = timestep_sets(section.get("timestep", TX["timestep"])) + list(own) + [f"materials.hydrate.friction={delta}"]
+    lim = watchdog_limit(section["sample"])
+    if lim is not None:
+        sets.append(f"guards.max_overlap={lim}")
+    if mass != 1:  # declares the effect (whole entry)
+        sets.append(f"'effects.mass_scaling={{hydrate: {fmt(mass)}}}'")
+    return " ".join(f"--set {s}" for s in list(sets) + list(after))
+
+
 def triaxial_sets(w, input):
     m = VARIANT.match(w.variant)
     sets = timestep_sets(TX["timestep"]) + [f"effects.local_damping.coefficient={TX['damping']}"]

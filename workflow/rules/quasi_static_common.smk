@@ -16,12 +16,4 @@ def qs_inputs(w):
 
 def qs_sets(w):
     run = quasi_static_plan.parse(w.run)
-    delta = VARIANT.match(QS["variant"]).group("d")
-    sets = timestep_sets(QS.get("timestep", TX["timestep"])) + quasi_static_plan.law_sets(QS["laws"][run["law"]]) + [
-        f"materials.hydrate.friction={delta}", "effects.energy_ledger={}"]
-    lim = watchdog_limit(QS["sample"])
-    if lim is not None:
-        sets.append(f"guards.max_overlap={lim}")
-    if run["mass"] != 1:
-        sets.append(f"'effects.mass_scaling={{hydrate: {quasi_static_plan.fmt(run['mass'])}}}'")
-    return " ".join(f"--set {s}" for s in sets)
+    return study_run_sets(QS, quasi_static_plan.law_sets(QS["laws"][run["law"]]), run["mass"], ["effects.energy_ledger={}"])

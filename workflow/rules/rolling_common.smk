@@ -17,15 +17,9 @@ def rs_inputs(w):
 
 def rs_sets(w):
     run = rolling_plan.parse(w.run)
-    delta = VARIANT.match(RS["variant"]).group("d")
-    sets = timestep_sets(RS.get("timestep", TX["timestep"])) + [
-        f"effects.local_damping.coefficient={fmt(run['damping'])}", f"materials.hydrate.friction={delta}"]
-    lim = watchdog_limit(RS["sample"])
-    if lim is not None:
-        sets.append(f"guards.max_overlap={lim}")
-    if TX["hydrate_mass_scaling"] != 1:
-        sets.append(f"'effects.mass_scaling={{hydrate: {TX['hydrate_mass_scaling']}}}'")
+    rolling = []
     if run["mu_r"]:  # mu_r = 0 is the scene as it is: no rolling resistance declared
         mu = fmt(run["mu_r"])
-        sets.append(f"'effects.rolling_resistance={{coefficient: {{sand: {mu}, hydrate: {mu}}}}}'")
-    return " ".join(f"--set {s}" for s in sets)
+        rolling.append(f"'effects.rolling_resistance={{coefficient: {{sand: {mu}, hydrate: {mu}}}}}'")
+    return study_run_sets(RS, [f"effects.local_damping.coefficient={fmt(run['damping'])}"], TX["hydrate_mass_scaling"],
+                          rolling)

@@ -58,13 +58,25 @@ struct Pairs {
   // (parallel::particle_cuts of crossing_cuts), with fn != 0, by reduction block like
   // touching, and copies of their force and torque on j: the later thread's gather reads
   // these few lines in order instead of the slots the other core wrote. Valid for the step
-  // of crossing_stamp, which a later pair loop that changes the slots clears (rolling
-  // resistance); the gather then reads the slots.
+  // of crossing_stamp, which a later pair loop that changes the slots clears
+  // (loops/slot_loops.hpp); the gather then reads the slots.
   std::vector<Index> crossing, crossing_j;
   Vec3Array crossing_force, crossing_torque_j;
   std::vector<Index> n_crossing;
   std::vector<std::size_t> crossing_cuts;
   KernelStamp crossing_stamp;
+  // The step at which the slots' forces are the contact kernel's own (its stress block
+  // sums hold them): cleared by a later pair loop that adds to a force.
+  KernelStamp kernel_forces_stamp;
+
+  // The slots that a pair loop after the kernel wrote this step although their spheres
+  // are apart (a bond in tension): held[q] = 1, and the same slots ascending by reduction
+  // block like touching, held_slots[b * reduction_block .. + n_held[b]), valid for the
+  // step of held_stamp. Empty unless such a loop is declared (loops/slot_loops.hpp); a
+  // rebuild renumbers the slots and starts them empty.
+  std::vector<std::uint8_t> held;
+  std::vector<Index> held_slots, n_held;
+  KernelStamp held_stamp;
 
   // Incidence list: for particle p, slots incident[offset[p] .. offset[p+1]); the top
   // bit of an entry marks that p is the pair's j. Read per particle by the stiffness
@@ -75,6 +87,9 @@ struct Pairs {
 
   std::size_t size() const { return i.size(); }
 };
+
+// Whether slot q carries force although its spheres are apart (Pairs::held).
+inline bool held_apart(const Pairs& c, std::size_t q) { return q < c.held.size() && c.held[q]; }
 
 // The first slot that breaks the store's order (i < j < n_particles, sorted by (i, j),
 // no repeats), or size() if none does: the order the force gather relies on.

@@ -7,7 +7,7 @@
 //    the step's affine map (the fluctuating part of the motion does work on the
 //    particles, which shows up in K);
 //  * E_el: Hertz 2/5 F_n delta plus the Mindlin spring |F_t|^2 / (2 k_t), plus what the
-//    springs of other contact effects hold (rolling resistance: effect_elastic);
+//    springs of other contact effects hold (rolling resistance, bonds: effect_elastic);
 //  * K: 1/2 m v(n-1/2).v(n+1/2) (and the spin analogue) with the inertial (scaled) mass:
 //    the leapfrog's own energy at whole steps;
 //  * D_f: per sliding contact (|F_t trial| - mu F_n) mu F_n / k_t, plus what other contact
@@ -62,7 +62,7 @@ struct EnergyLedger {
   std::vector<double> pair_spring_change;  // per pair: change of spring energy not done by work [J]
   std::vector<double> viscous_loss;   // per pair: the dashpots' force . relative velocity before the step x dt [J]
   Vec3Array dashpot_force;            // per pair: the dashpots' force on i this step [N]
-  double effect_elastic = 0;  // elastic energy the other contact effects' springs hold this step [J]
+  double effect_elastic = 0;  // elastic energy the other contact effects' springs hold this step, each adding its own [J]
   Vec3Array damping_force;            // per particle: local-damping force this step [N]
   Vec3Array damping_torque;           // per particle: local-damping torque this step [N m]
   Vec3Array clump_damping_force;      // per clump: damping force on the centre this step [N]

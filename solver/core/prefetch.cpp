@@ -1,7 +1,5 @@
 #include "core/prefetch.hpp"
 
-#include "core/parallel.hpp"
-
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <cpuid.h>
 #endif
@@ -20,7 +18,5 @@ bool can_prefetch_for_write() {
   return true;
 #endif
 }
-
-bool ask_writes_early() { return parallel::threads() > 1 && can_prefetch_for_write(); }
 
 }  // namespace hydem

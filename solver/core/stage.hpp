@@ -14,6 +14,13 @@ enum class Phase { neighbor = 0, force = 1, gather = 2, post_force = 3, integrat
 
 const char* phase_name(Phase p);
 
+// What a force-phase pair loop after the contact kernel writes of the pair slots
+// (loops/slot_loops.hpp runs such loops; assembly reads it to wire the readers).
+struct PairSlotWrites {
+  bool force = false;
+  bool torque = false;
+};
+
 class Stage {
  public:
   virtual ~Stage() = default;
@@ -22,6 +29,8 @@ class Stage {
   // Called once after the world is assembled (and again after a resume).
   virtual void setup(World&) {}
   virtual void run(World& w) = 0;
+  // A force-phase pair loop's declaration; nothing for every other stage.
+  virtual PairSlotWrites pair_slot_writes() const { return {}; }
 };
 
 // A stage whose work is a part before the particles, then per-particle work for particle

@@ -2,27 +2,15 @@
 
 #include <cmath>
 
-#include "core/clumps.hpp"
 #include "core/parallel.hpp"
 #include "core/world.hpp"
 #include "effects/contact_forces.hpp"
+#include "effects/contact_kinematics.hpp"
 #include "effects/coulomb_friction.hpp"
 #include "effects/viscous_dashpot.hpp"
+#include "loops/slot_loops.hpp"
 
 namespace hydem {
-namespace {
-
-// The velocity of j relative to i at the contact point of a pair with branch d (unit n,
-// levers li, lj), the affine part of the image pair included.
-Vec3 relative_velocity(const World& w, const World::Carriers& carriers, Index i, Index j, const Vec3& d, const Vec3& n,
-                       double li, double lj, bool spin) {
-  const Particles& p = w.particles;
-  Vec3 v = p.v[j] - p.v[i] + w.cell.L * carried_branch(d, i, j, carriers.clump_of, carriers.arm);
-  if (spin) v -= (li * p.omega[i] + lj * p.omega[j]).cross(n);
-  return v;
-}
-
-}  // namespace
 
 double dashpot_dissipation_of_step(const World& w) {
   const EnergyLedger& L = w.ledger;
@@ -42,7 +30,7 @@ double dashpot_dissipation_of_step(const World& w) {
           const Vec3& d = c.branch[q];
           const double dist = d.norm();
           const double overlap = hertz_mindlin::overlap(p.radius[i], p.radius[j], dist);
-          const Vec3 v = relative_velocity(w, carriers, i, j, d, d / dist, hertz_mindlin::lever(p.radius[i], overlap),
+          const Vec3 v = contact_point_velocity(w, carriers, i, j, d, d / dist, hertz_mindlin::lever(p.radius[i], overlap),
                                            hertz_mindlin::lever(p.radius[j], overlap), spin);
           s += 0.5 * (L.viscous_loss[q] + dt * L.dashpot_force[q].dot(v));
         }
@@ -72,9 +60,6 @@ void ContactDamping::run(World& w) {
     ledger.dashpot_force.assign(m, Vec3::Zero());
   }
   double* const loss = ledger.active ? ledger.viscous_loss.data() : nullptr;
-  // This loop adds to the slots' forces, so the contact kernel's copies of them for the
-  // gather (Pairs::crossing_force) are out of date: the gather reads the slots.
-  c.crossing_stamp.clear();
   const auto pairs = [&](std::size_t b, std::size_t e) {
     Vec3 viscous = Vec3::Zero();
     for (std::size_t q = b; q < e; ++q) {
@@ -88,7 +73,7 @@ void ContactDamping::run(World& w) {
       const double overlap = hertz_mindlin::overlap(ri, rj, dist);
       const double m_star = dashpot_mass(w, carriers, i, j);
       const double li = hertz_mindlin::lever(ri, overlap), lj = hertz_mindlin::lever(rj, overlap);
-      const Vec3 v = relative_velocity(w, carriers, i, j, d, n, li, lj, spin);
+      const Vec3 v = contact_point_velocity(w, carriers, i, j, d, n, li, lj, spin);
       const double vn = v.dot(n);
       const double cn = viscous_dashpot::coefficient(zeta, m_star, c.kn[q]);
       viscous += (cn / (dist * dist)) * d.array().square().square().matrix();
@@ -116,7 +101,8 @@ void ContactDamping::run(World& w) {
     }
     return viscous;
   };
-  viscous_stiffness_ = parallel::reduce(m, Vec3(Vec3::Zero()), pairs, [](const Vec3& a, const Vec3& b) { return Vec3(a + b); });
+  viscous_stiffness_ = loops::reduce_over_slots(w, pair_slot_writes(), Vec3(Vec3::Zero()), pairs,
+                                                     [](const Vec3& a, const Vec3& b) { return Vec3(a + b); });
 }
 
 }  // namespace hydem

@@ -38,6 +38,7 @@ class ContactDamping final : public Stage {
   Phase phase() const override { return Phase::force; }
   void setup(World& w) override;
   void run(World& w) override;
+  PairSlotWrites pair_slot_writes() const override { return {.force = true, .torque = tangential_}; }
 
   // Sum over touching pairs of c_n d_k^4 / |d|^2 this step [N s m]: per unit volume, how
   // much the stress sigma_kk the dashpots carry changes with the strain rate along k at

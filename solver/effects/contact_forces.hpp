@@ -1,8 +1,9 @@
-// The one contact loop: geometry with periodic image shift -> Hertz normal force ->
-// Mindlin tangential spring with Coulomb cap (when friction is declared) -> torques
-// (when rotation is declared). Each pair writes only its own slot; particles then
-// gather their slots in ascending order, in the stage force_gather (effects/force_gather.hpp)
-// that runs after every force-phase pair loop.
+// The contact law of every listed pair: geometry with periodic image shift -> Hertz normal
+// force -> Mindlin tangential spring with Coulomb cap (when friction is declared) ->
+// torques (when rotation is declared), run over the pairs by loops/touching_pair_kernel.hpp.
+// Each pair writes only its own slot; particles then gather their slots in ascending
+// order, in the stage force_gather (loops/force_gather.hpp) that runs after every
+// force-phase pair loop.
 #pragma once
 #include <vector>
 

@@ -157,6 +157,7 @@ void EnergyAccounting::run(World& w) {
   const KD kd = sum(kd_particles, clump_kinetic_and_damping(w));
 
   const double elastic = contact_elastic_energy(w, friction_, table_) + L.effect_elastic;
+  L.effect_elastic = 0;  // each contact effect adds its springs' again at the next step
   if (!L.started) {
     L.started = true;
     L.start_energy = elastic + kd.k;
@@ -182,7 +183,7 @@ void EnergyAccounting::run(World& w) {
       [&](std::size_t b, std::size_t e) {
         double s = 0;
         for (std::size_t q = b; q < e; ++q) {
-          if (c.fn[q] <= 0) continue;
+          if (c.fn[q] <= 0 && !held_apart(c, q)) continue;
           s += c.force[q].dot(M * carried_branch(c.branch[q], c.i[q], c.j[q], carriers.clump_of, carriers.arm));
         }
         return s;

@@ -7,6 +7,7 @@
 #include "core/world.hpp"
 #include "effects/contact_forces.hpp"
 #include "effects/coulomb_friction.hpp"
+#include "loops/slot_loops.hpp"
 
 namespace hydem {
 namespace {
@@ -39,10 +40,7 @@ void RollingResistance::run(World& w) {
   EnergyLedger& L = w.ledger;
   double* const loss = L.active && L.friction_loss.size() == m ? L.friction_loss.data() : nullptr;
   double* const change = L.active && L.pair_spring_change.size() == m ? L.pair_spring_change.data() : nullptr;
-  // This loop adds to the slots' torques, so the contact kernel's copies of them for the
-  // gather (Pairs::crossing_torque_j) are out of date: the gather reads the slots.
-  c.crossing_stamp.clear();
-  parallel::for_range(m, parallel::pair_grain, [&](std::size_t b, std::size_t e) {
+  loops::for_slot_ranges(w, pair_slot_writes(), [&](std::size_t b, std::size_t e) {
     for (std::size_t q = b; q < e; ++q) {
       Vec4& s = c.rolling_spring[q];
       // Apart pairs (most listed pairs in hydrate scenes) read only fn and the spring.
@@ -92,7 +90,7 @@ void RollingResistance::run(World& w) {
     }
   });
   if (L.active)
-    L.effect_elastic = parallel::reduce(
+    L.effect_elastic += parallel::reduce(
         m, 0.0,
         [&](std::size_t b, std::size_t e) {
           double sum = 0;

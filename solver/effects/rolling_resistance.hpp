@@ -37,6 +37,7 @@ class RollingResistance final : public Stage {
   Phase phase() const override { return Phase::force; }
   void setup(World& w) override;
   void run(World& w) override;  // the pair loop: every touching pair's spring and moment
+  PairSlotWrites pair_slot_writes() const override { return {.force = false, .torque = true}; }
 
  private:
   RollingSettings s_;

@@ -79,20 +79,20 @@ double unbalanced_force_ratio(const World& w) {
       [&](std::size_t b, std::size_t e) {
         Acc a;
         for (std::size_t q = b; q < e; ++q)
-          if (c.fn[q] > 0) {
+          if (c.fn[q] > 0 || held_apart(c, q)) {
             a.sum += c.force[q].norm();
             a.n += 1;
           }
         return a;
       },
       add);
-  // Resultant contact force of each particle (touching contacts only).
+  // Resultant contact force of each particle (the slots that carry force).
   const auto resultant_of = [&](std::size_t k, bool& touching) {
     Vec3 f = Vec3::Zero();
     for (Index s = c.offset[k]; s < c.offset[k + 1]; ++s) {
       const Index entry = c.incident[s];
       const Index q = entry & ~Pairs::j_side;
-      if (c.fn[q] <= 0) continue;
+      if (c.fn[q] <= 0 && !held_apart(c, q)) continue;
       touching = true;
       if (entry & Pairs::j_side) f -= c.force[q];
       else f += c.force[q];

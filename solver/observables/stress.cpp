@@ -21,7 +21,7 @@ void add_slot_stress(const World& w, std::size_t b, std::size_t e, PairStressSum
   // internal forces never appear as contacts), i.e. the carried branch.
   const World::Carriers carriers = w.carriers();
   for (std::size_t q = b; q < e; ++q) {
-    if (c.fn[q] <= 0) continue;
+    if (c.fn[q] <= 0 && !held_apart(c, q)) continue;
     const Vec3& d = c.branch[q];
     add_pair_stress(sum, c.force[q], d, carried_branch(d, c.i[q], c.j[q], carriers.clump_of, carriers.arm), c.kn[q]);
   }
@@ -42,7 +42,8 @@ StressState love_weber_stress(const World& w) {
 bool kernel_stress_current(const World& w, const KernelStress* sums) {
   // The kernel decides when it fills the sums (not for clumped scenes, whose members' arms
   // move after it runs: effects/contact_forces.cpp); here only whether they are this step's.
-  return sums && sums->stamp.is_for(w.step, w.pairs.size());
+  // A later pair loop that added to the slots' forces (contact dashpots) made them stale.
+  return sums && sums->stamp.is_for(w.step, w.pairs.size()) && w.pairs.kernel_forces_stamp.is_for(w.step, w.pairs.size());
 }
 
 StressState stress_of_this_step(const World& w, const KernelStress* sums) {

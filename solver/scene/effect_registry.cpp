@@ -9,7 +9,7 @@
 #include "effects/contact_damping.hpp"
 #include "effects/contact_forces.hpp"
 #include "effects/energy_ledger.hpp"
-#include "effects/force_gather.hpp"
+#include "loops/force_gather.hpp"
 #include "effects/local_damping.hpp"
 #include "effects/neighbor_list.hpp"
 #include "effects/rolling_resistance.hpp"
@@ -204,10 +204,13 @@ Pipeline assemble(const Scene& scene, World& w, const AssembleOptions& opt) {
   if (scene.declares("contact_forces")) pipe.add(std::make_unique<ForceGather>());
   if (auto* contacts = dynamic_cast<ContactForces*>(pipe.find("contact_forces"))) {
     contacts->set_law(law);
-    // The kernel's stress sums hold its own forces: with a dashpot adding to the slots the
-    // servo sums the slots instead.
+    // The kernel's stress sums hold its own forces: when a later pair loop adds to them
+    // (contact dashpots), the servo sums the slots instead.
+    bool later_loop_adds_force = false;
+    for (const auto& name : pipe.stage_names())
+      if (name != "contact_forces") later_loop_adds_force |= pipe.find(name)->pair_slot_writes().force;
     auto* servo = dynamic_cast<ServoControl*>(pipe.find("servo_control"));
-    if (servo && !scene.declares("contact_damping")) {
+    if (servo && !later_loop_adds_force) {
       contacts->request_stress_sums();
       servo->read_stress_sums(&contacts->stress_sums());
     }

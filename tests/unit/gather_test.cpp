@@ -11,7 +11,7 @@
 #include "core/error.hpp"
 #include "core/parallel.hpp"
 #include "effects/contact_forces.hpp"
-#include "effects/force_gather.hpp"
+#include "loops/force_gather.hpp"
 #include "support/random_gas.hpp"
 
 namespace hydem {

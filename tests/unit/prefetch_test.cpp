@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "core/parallel.hpp"
-#include "core/prefetch.hpp"
+#include "loops/particle_sweep.hpp"
 #include "effects/rotation.hpp"
 #include "effects/translation.hpp"
 #include "support/same_bits.hpp"
@@ -16,6 +16,9 @@
 
 namespace hydem {
 namespace {
+
+using loops::ask_writes_early;
+using loops::sweep_writing;
 
 TEST(SweepWriting, VisitsEveryIndexOnceInAscendingOrderWithAndWithoutTheHint) {
   const std::size_t n = 2000;

@@ -8,7 +8,7 @@
 
 #include "core/parallel.hpp"
 #include "effects/contact_forces.hpp"
-#include "effects/force_gather.hpp"
+#include "loops/force_gather.hpp"
 #include "effects/stiffness_time_step.hpp"
 #include "support/random_gas.hpp"
 #include "support/same_bits.hpp"

@@ -4,7 +4,7 @@
 #include <numbers>
 
 #include "effects/contact_forces.hpp"
-#include "effects/force_gather.hpp"
+#include "loops/force_gather.hpp"
 #include "observables/sample_state.hpp"
 #include "core/parallel.hpp"
 #include "observables/stress.hpp"

@@ -1,4 +1,4 @@
-#include "effects/force_gather.hpp"
+#include "loops/force_gather.hpp"
 
 #include <algorithm>
 
@@ -44,14 +44,14 @@ void add_crossing(Particles& p, const Pairs& c, Index lo, Index hi, Index q_lo) 
   }
 }
 
-template <bool Torques>
+template <bool Torques, bool Held>
 void add_from_incidence(Particles& p, const Pairs& c, std::size_t b, std::size_t e, Index q_lo) {
   for (std::size_t k = b; k < e; ++k) {
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     for (Index s = c.offset[k]; s < c.offset[k + 1]; ++s) {
       const Index q = c.incident[s] & ~Pairs::j_side;
       if (q >= q_lo) break;  // ascending: the rest are in the walk below
-      if (c.fn[q] == 0) continue;
+      if (c.fn[q] == 0 && !(Held && c.held[q])) continue;
       f -= c.force[q];
       if constexpr (Torques) t += c.torque_j[q];
     }
@@ -60,7 +60,21 @@ void add_from_incidence(Particles& p, const Pairs& c, std::size_t b, std::size_t
   }
 }
 
+// Adds slot q, whose i is in [lo, hi), to its sides in that range.
 template <bool Torques>
+inline void add_own_slot(Particles& p, const Pairs& c, Index q, Index hi) {
+  const Index i = c.i[q], j = c.j[q];
+  p.f[i] += c.force[q];
+  if constexpr (Torques) p.torque[i] += c.torque_i[q];
+  if (j < hi) {
+    p.f[j] -= c.force[q];
+    if constexpr (Torques) p.torque[j] += c.torque_j[q];
+  }
+}
+
+// Held: a later pair loop held slots apart this step (Pairs::held); each block's held
+// slots are merged into its touching ones in ascending order (a slot in both once).
+template <bool Torques, bool Held>
 void gather_range(Particles& p, const Pairs& c, std::size_t b, std::size_t e, bool crossing_listed) {
   const Index lo = static_cast<Index>(b), hi = static_cast<Index>(e);
   const auto q_lo = static_cast<Index>(std::lower_bound(c.i.begin(), c.i.end(), lo) - c.i.begin());
@@ -68,21 +82,33 @@ void gather_range(Particles& p, const Pairs& c, std::size_t b, std::size_t e, bo
   if (crossing_listed)
     add_crossing<Torques>(p, c, lo, hi, q_lo);
   else
-    add_from_incidence<Torques>(p, c, b, e, q_lo);
+    add_from_incidence<Torques, Held>(p, c, b, e, q_lo);
   constexpr std::size_t block = parallel::reduction_block;
   for (std::size_t blk = q_lo / block; blk * block < q_hi; ++blk) {
     const Index* const touching = c.touching.data() + blk * block;
     const Index n = c.n_touching[blk];
-    for (Index s = 0; s < n; ++s) {
-      const Index q = touching[s];
-      if (q < q_lo) continue;
-      if (q >= q_hi) break;
-      const Index i = c.i[q], j = c.j[q];
-      p.f[i] += c.force[q];
-      if constexpr (Torques) p.torque[i] += c.torque_i[q];
-      if (j < hi) {
-        p.f[j] -= c.force[q];
-        if constexpr (Torques) p.torque[j] += c.torque_j[q];
+    if constexpr (Held) {
+      const Index* const held = c.held_slots.data() + blk * block;
+      const Index n_held = c.n_held[blk];
+      Index s = 0, h = 0;
+      while (s < n || h < n_held) {
+        Index q;
+        if (h == n_held || (s < n && touching[s] < held[h])) {
+          q = touching[s++];
+        } else {
+          q = held[h++];
+          if (s < n && touching[s] == q) ++s;
+        }
+        if (q < q_lo) continue;
+        if (q >= q_hi) break;
+        add_own_slot<Torques>(p, c, q, hi);
+      }
+    } else {
+      for (Index s = 0; s < n; ++s) {
+        const Index q = touching[s];
+        if (q < q_lo) continue;
+        if (q >= q_hi) break;
+        add_own_slot<Torques>(p, c, q, hi);
       }
     }
   }
@@ -102,10 +128,17 @@ void gather_pair_forces_of(World& w, std::size_t b, std::size_t e) {
   const bool crossing_listed = c.crossing_stamp.is_for(w.step, c.size()) &&
                                parallel::are_particle_cuts(c.crossing_cuts, w.particles.size()) &&
                                std::binary_search(c.crossing_cuts.begin(), c.crossing_cuts.end(), b);
-  if (w.particles.has_rotation() && !c.torque_i.empty())
-    gather_range<true>(w.particles, c, b, e, crossing_listed);
-  else
-    gather_range<false>(w.particles, c, b, e, crossing_listed);
+  const bool torques = w.particles.has_rotation() && !c.torque_i.empty();
+  if (c.held_stamp.is_for(w.step, c.size())) {
+    if (torques)
+      gather_range<true, true>(w.particles, c, b, e, crossing_listed);
+    else
+      gather_range<false, true>(w.particles, c, b, e, crossing_listed);
+  } else if (torques) {
+    gather_range<true, false>(w.particles, c, b, e, crossing_listed);
+  } else {
+    gather_range<false, false>(w.particles, c, b, e, crossing_listed);
+  }
 }
 
 void gather_pair_forces(World& w) {

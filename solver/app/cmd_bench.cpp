@@ -17,7 +17,7 @@
 #include "app/commands.hpp"
 #include "app/data_paths.hpp"
 #include "core/error.hpp"
-#include "core/format.hpp"
+#include "console/format.hpp"
 #include "core/parallel.hpp"
 #include "core/spatial_order.hpp"
 #include "io/atomic_output.hpp"

@@ -6,8 +6,8 @@
 
 #include "app/commands.hpp"
 #include "core/error.hpp"
-#include "core/interrupt.hpp"
-#include "core/progress.hpp"
+#include "console/interrupt.hpp"
+#include "console/progress.hpp"
 #include "core/time_step.hpp"
 #include "io/atomic_output.hpp"
 #include "io/csv_series.hpp"

@@ -6,7 +6,7 @@
 #include "app/commands.hpp"
 #include "app/data_paths.hpp"
 #include "core/error.hpp"
-#include "core/interrupt.hpp"
+#include "console/interrupt.hpp"
 #include "protocols/simulation.hpp"
 
 int main(int argc, char** argv) {

@@ -1,5 +1,5 @@
 // A 3-vector of three plain doubles with the member names of Eigen's Vector3d (dot,
-// cross, squaredNorm), so that the contact law's templates (effects/coulomb_friction.hpp)
+// cross, squaredNorm), so that the contact law's templates (laws/coulomb_friction.hpp)
 // run on it unchanged. Loops over structure-of-arrays batches use it: the compiler turns
 // its components into scalars and vectorises such a loop across pairs, which it does not
 // do with Eigen's types. Each operation is the same IEEE operation, in the same order, as

@@ -1,7 +1,7 @@
 // The time step. `rayleigh`: the smallest Rayleigh time over the spheres present
 // (inertial density includes mass scaling) times a safety factor, fixed for the run.
 // `fixed`: a given dt. `stiffness`: from the contacts the sample has, recomputed during
-// the run (effects/stiffness_time_step.hpp); chosen at assembly once the pairs exist.
+// the run (stepping/stiffness_time_step.hpp); chosen at assembly once the pairs exist.
 #pragma once
 #include <string>
 

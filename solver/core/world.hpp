@@ -4,12 +4,12 @@
 #include <cstdint>
 #include <string>
 
-#include "core/clumps.hpp"
+#include "core/clump_store.hpp"
 #include "core/contacts.hpp"
-#include "core/energy_ledger.hpp"
+#include "core/energy_books.hpp"
 #include "core/guards.hpp"
 #include "core/materials.hpp"
-#include "core/neighbor_list.hpp"
+#include "core/verlet_list.hpp"
 #include "core/particles.hpp"
 #include "core/periodic_cell.hpp"
 
@@ -37,7 +37,7 @@ struct World {
   std::vector<std::int32_t> clump_of;
   Vec3Array body_offset;
   bool has_clumps() const { return !clump_of.empty(); }
-  // What carried_branch (core/clumps.hpp) needs: clump_of and the members' arms, both
+  // What carried_branch (core/clump_store.hpp) needs: clump_of and the members' arms, both
   // null unless clumps exist and their members have been placed (the clumps effect's
   // setup), so no caller reads arms that are not there.
   struct Carriers {

@@ -6,8 +6,8 @@
 #include "core/world.hpp"
 #include "effects/contact_forces.hpp"
 #include "effects/contact_kinematics.hpp"
-#include "effects/coulomb_friction.hpp"
-#include "effects/viscous_dashpot.hpp"
+#include "laws/coulomb_friction.hpp"
+#include "laws/viscous_dashpot.hpp"
 #include "loops/slot_loops.hpp"
 
 namespace hydem {

@@ -1,16 +1,16 @@
 // Viscous contact damping (`contact_damping`): a normal and, with coulomb_friction, a
-// tangential dashpot on every touching pair (effects/viscous_dashpot.hpp has the law).
+// tangential dashpot on every touching pair (laws/viscous_dashpot.hpp has the law).
 // A pair loop of the force phase after the contact kernel: it adds the dashpot's force
 // to the pair's force slot and the torques of its tangential part to the torque slots,
 // which the force_gather stage sums. The stiffness time step shrinks each particle's
-// step by the dashpots' stability factor (effects/stiffness_time_step.hpp). The energy
+// step by the dashpots' stability factor (stepping/stiffness_time_step.hpp). The energy
 // ledger books what the dashpots dissipate (viscous_dissipation).
 #pragma once
 #include <vector>
 
 #include "core/stage.hpp"
 #include "core/world.hpp"
-#include "effects/hertz_mindlin.hpp"
+#include "laws/hertz_mindlin.hpp"
 
 namespace hydem {
 

@@ -2,10 +2,10 @@
 
 #include <vector>
 
-#include "core/clumps.hpp"
+#include "core/clump_store.hpp"
 #include "core/pipeline.hpp"
 #include "core/world.hpp"
-#include "effects/contact_batch.hpp"
+#include "laws/contact_batch.hpp"
 #include "loops/force_gather.hpp"
 #include "loops/touching_pair_kernel.hpp"
 
@@ -14,7 +14,7 @@ namespace {
 
 // The Hertz normal force, and with Friction the Mindlin spring with its Coulomb cap, as
 // loops::run_touching_pair_kernel runs a law: each touching pair's inputs loaded into
-// a batch, the batch evaluated (effects/contact_batch.hpp), its results stored to the pair.
+// a batch, the batch evaluated (laws/contact_batch.hpp), its results stored to the pair.
 // Rotation adds the spins' part of the slip and the torques; SpringRotates carries the
 // spring by rotation (else by projection).
 template <bool Friction, bool Rotation, bool SpringRotates>

@@ -10,8 +10,8 @@
 #include "core/pair_stress.hpp"
 #include "core/run_balance.hpp"
 #include "core/stage.hpp"
-#include "effects/contact_law.hpp"
-#include "effects/hertz_mindlin.hpp"
+#include "laws/contact_law.hpp"
+#include "laws/hertz_mindlin.hpp"
 
 namespace hydem {
 

@@ -1,7 +1,7 @@
 // The motion at a pair's contact point, for the pair loops after the contact kernel
 // (contact dashpots, bonds); the kernel forms the same inside its batch.
 #pragma once
-#include "core/clumps.hpp"
+#include "core/clump_store.hpp"
 #include "core/world.hpp"
 
 namespace hydem {

@@ -1,11 +1,11 @@
 // The `energy_ledger` effect: one stage at the end of the step that books the step's
-// boundary work, dissipation and stored energy (core/energy_ledger.hpp). Declared only
+// boundary work, dissipation and stored energy (core/energy_books.hpp). Declared only
 // by scenes that ask for it: the contact kernel and damping then also record their losses.
 #pragma once
 #include <vector>
 
 #include "core/stage.hpp"
-#include "effects/hertz_mindlin.hpp"
+#include "laws/hertz_mindlin.hpp"
 
 namespace hydem {
 

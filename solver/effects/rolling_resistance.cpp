@@ -6,7 +6,7 @@
 #include "core/parallel.hpp"
 #include "core/world.hpp"
 #include "effects/contact_forces.hpp"
-#include "effects/coulomb_friction.hpp"
+#include "laws/coulomb_friction.hpp"
 #include "loops/slot_loops.hpp"
 
 namespace hydem {

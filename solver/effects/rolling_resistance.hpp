@@ -20,7 +20,7 @@
 
 #include "core/stage.hpp"
 #include "core/types.hpp"
-#include "effects/hertz_mindlin.hpp"
+#include "laws/hertz_mindlin.hpp"
 
 namespace hydem {
 

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
-#include "core/format.hpp"
+#include "console/format.hpp"
 #include "core/random.hpp"
 #include "core/spatial_order.hpp"
 #include "observables/sample_state.hpp"

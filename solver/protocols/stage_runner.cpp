@@ -1,6 +1,6 @@
 #include "protocols/stage_runner.hpp"
 
-#include "core/interrupt.hpp"
+#include "console/interrupt.hpp"
 
 namespace hydem {
 

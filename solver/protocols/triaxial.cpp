@@ -10,12 +10,12 @@
 #include <sys/resource.h>
 
 #include "core/error.hpp"
-#include "core/format.hpp"
-#include "core/interrupt.hpp"
-#include "core/progress.hpp"
+#include "console/format.hpp"
+#include "console/interrupt.hpp"
+#include "console/progress.hpp"
 #include "core/time_step.hpp"
 #include "effects/contact_forces.hpp"
-#include "effects/stiffness_time_step.hpp"
+#include "stepping/stiffness_time_step.hpp"
 #include "io/atomic_output.hpp"
 #include "io/csv_series.hpp"
 #include "observables/record.hpp"

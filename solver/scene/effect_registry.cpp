@@ -16,7 +16,7 @@
 #include "effects/rotation.hpp"
 #include "effects/rotation_lock.hpp"
 #include "effects/servo_control.hpp"
-#include "effects/stiffness_time_step.hpp"
+#include "stepping/stiffness_time_step.hpp"
 #include "effects/translation.hpp"
 #include "scene/scene.hpp"
 

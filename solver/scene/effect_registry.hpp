@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "core/pipeline.hpp"
-#include "effects/contact_law.hpp"
+#include "laws/contact_law.hpp"
 #include "scene/params.hpp"
 
 namespace hydem {

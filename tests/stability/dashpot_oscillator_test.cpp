@@ -15,7 +15,7 @@
 #include <numbers>
 #include <vector>
 
-#include "effects/viscous_dashpot.hpp"
+#include "laws/viscous_dashpot.hpp"
 #include "support/hydrate_chain.hpp"
 
 namespace hydem {

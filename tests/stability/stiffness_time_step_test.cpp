@@ -14,7 +14,7 @@
 #include "core/error.hpp"
 #include "core/parallel.hpp"
 #include "effects/contact_forces.hpp"
-#include "effects/stiffness_time_step.hpp"
+#include "stepping/stiffness_time_step.hpp"
 #include "support/same_bits.hpp"
 #include "support/hydrate_chain.hpp"
 #include "support/random_gas.hpp"

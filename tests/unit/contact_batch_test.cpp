@@ -1,4 +1,4 @@
-// The contact kernel's batch (effects/contact_batch.hpp), which the compiler vectorises
+// The contact kernel's batch (laws/contact_batch.hpp), which the compiler vectorises
 // across pairs and the loader runs as its AVX2 build where the processor has it, against
 // the contact law's pure functions called on Eigen's Vec3 one pair at a time: the same
 // bits for every output, on pairs that stick, slide, are new, and whose normal flips.
@@ -7,9 +7,9 @@
 #include <cstring>
 #include <random>
 
-#include "effects/contact_batch.hpp"
-#include "effects/coulomb_friction.hpp"
-#include "effects/hertz_mindlin.hpp"
+#include "laws/contact_batch.hpp"
+#include "laws/coulomb_friction.hpp"
+#include "laws/hertz_mindlin.hpp"
 
 namespace hydem {
 namespace {

@@ -1,12 +1,12 @@
-// The contact law's pure functions (effects/hertz_mindlin.hpp, effects/coulomb_friction.hpp)
+// The contact law's pure functions (laws/hertz_mindlin.hpp, laws/coulomb_friction.hpp)
 // against closed forms; the kernel calls these and nothing else (hertz_mindlin_test.cpp
 // checks the kernel's forces against the same closed forms).
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "effects/coulomb_friction.hpp"
-#include "effects/hertz_mindlin.hpp"
+#include "laws/coulomb_friction.hpp"
+#include "laws/hertz_mindlin.hpp"
 
 namespace hydem {
 namespace {

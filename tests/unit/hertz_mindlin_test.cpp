@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "effects/contact_forces.hpp"
-#include "effects/hertz_mindlin.hpp"
+#include "laws/hertz_mindlin.hpp"
 #include "support/test_world.hpp"
 
 namespace hydem {

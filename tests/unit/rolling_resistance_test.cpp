@@ -9,7 +9,7 @@
 #include "core/parallel.hpp"
 #include "effects/contact_forces.hpp"
 #include "loops/force_gather.hpp"
-#include "effects/stiffness_time_step.hpp"
+#include "stepping/stiffness_time_step.hpp"
 #include "support/random_gas.hpp"
 #include "support/same_bits.hpp"
 #include "support/save_and_resume.hpp"

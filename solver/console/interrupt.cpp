@@ -1,4 +1,4 @@
-#include "core/interrupt.hpp"
+#include "console/interrupt.hpp"
 
 #include <csignal>
 

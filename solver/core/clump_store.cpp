@@ -1,4 +1,4 @@
-#include "core/clumps.hpp"
+#include "core/clump_store.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "core/neighbor_list.hpp"
+#include "core/verlet_list.hpp"
 
 #include <Eigen/LU>
 #include <algorithm>

@@ -1,10 +1,10 @@
-#include "effects/contact_batch.hpp"
+#include "laws/contact_batch.hpp"
 
 #include <cmath>
 
 #include "core/plain_vec3.hpp"
-#include "effects/coulomb_friction.hpp"
-#include "effects/hertz_mindlin.hpp"
+#include "laws/coulomb_friction.hpp"
+#include "laws/hertz_mindlin.hpp"
 
 namespace hydem {
 

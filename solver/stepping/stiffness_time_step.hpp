@@ -7,7 +7,7 @@
 // the current positions with the contact law's own functions, so the estimate depends on
 // the state alone: the same bits for any thread count and after a resume.
 // With contact dashpots (contact_damping) each time is multiplied by the dashpots'
-// stability factor sqrt(1 + z^2) - z (effects/viscous_dashpot.hpp) at the particle's own
+// stability factor sqrt(1 + z^2) - z (laws/viscous_dashpot.hpp) at the particle's own
 // damping ratio z = sum c / (2 sqrt(m sum k)) (spin: sum c_t l^2 / (2 sqrt(I sum k_t l^2))),
 // which grows with its number of contacts and, for spin, by 1/sqrt(0.4) over the ratio
 // the dashpots are declared with.
@@ -18,7 +18,7 @@
 
 #include "core/stage.hpp"
 #include "core/time_step.hpp"
-#include "effects/contact_law.hpp"
+#include "laws/contact_law.hpp"
 
 namespace hydem {
 

@@ -1,4 +1,4 @@
-#include "effects/stiffness_time_step.hpp"
+#include "stepping/stiffness_time_step.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +7,8 @@
 #include "core/world.hpp"
 #include "effects/contact_damping.hpp"
 #include "effects/contact_forces.hpp"
-#include "effects/hertz_mindlin.hpp"
-#include "effects/viscous_dashpot.hpp"
+#include "laws/hertz_mindlin.hpp"
+#include "laws/viscous_dashpot.hpp"
 
 namespace hydem {
 namespace {

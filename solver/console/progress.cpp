@@ -1,4 +1,4 @@
-#include "core/progress.hpp"
+#include "console/progress.hpp"
 
 #include <cstdint>
 #include <cstdio>

@@ -4,6 +4,8 @@
 #include <cstddef>
 #include <string>
 
+#include "core/pair_stiffness.hpp"
+
 namespace hydem {
 
 struct World;
@@ -31,6 +33,8 @@ class Stage {
   virtual void run(World& w) = 0;
   // A force-phase pair loop's declaration; nothing for every other stage.
   virtual PairSlotWrites pair_slot_writes() const { return {}; }
+  // The springs this stage adds to the pairs beyond the contact law (null: none).
+  virtual const PairStiffnessSource* pair_stiffness_source() const { return nullptr; }
 };
 
 // A stage whose work is a part before the particles, then per-particle work for particle

@@ -27,6 +27,14 @@ void RollingResistance::setup(World& w) {
     for (std::size_t b = 0; b < n_mat; ++b) mu_r_[a * n_mat + b] = std::min(s_.coefficient[a], s_.coefficient[b]);
 }
 
+void RollingResistance::add_pair_stiffness(const World& w, std::size_t q, double overlap, PairStiffness& k) const {
+  const Pairs& c = w.pairs;
+  if (!(overlap > 0) || c.rolling_spring.size() != c.size()) return;
+  const double kr = c.rolling_spring[q][3];
+  k.kt_li2 += kr;
+  k.kt_lj2 += kr;
+}
+
 void RollingResistance::run(World& w) {
   Pairs& c = w.pairs;
   const Particles& p = w.particles;

@@ -30,7 +30,7 @@ struct RollingSettings {
   bool shear_stiffness = false;     // k_r = k_t R*^2 instead of 2.25 k_n mu_r^2 R*^2
 };
 
-class RollingResistance final : public Stage {
+class RollingResistance final : public Stage, public PairStiffnessSource {
  public:
   explicit RollingResistance(RollingSettings s) : s_(std::move(s)) {}
   std::string name() const override { return "rolling_resistance"; }
@@ -38,6 +38,9 @@ class RollingResistance final : public Stage {
   void setup(World& w) override;
   void run(World& w) override;  // the pair loop: every touching pair's spring and moment
   PairSlotWrites pair_slot_writes() const override { return {.force = false, .torque = true}; }
+  // Each rolling spring stiffens both spheres' spin by the k_r it was last stored with.
+  const PairStiffnessSource* pair_stiffness_source() const override { return this; }
+  void add_pair_stiffness(const World& w, std::size_t q, double overlap, PairStiffness& k) const override;
 
  private:
   RollingSettings s_;

@@ -131,7 +131,7 @@ TriaxialSummary run_triaxial(const TriaxialFiles& f, const std::vector<std::stri
     const TimeStepSettings& ts = sim.scene.timestep;
     const int lim = rayleigh_limiting_material(w);
     if (ts.method == "stiffness") {
-      const StiffnessTimes st = stiffness_times(w, contact_law_of(sim.pipeline));
+      const StiffnessTimes st = stiffness_times(w, sim.pipeline);
       std::printf("time step %.4g s = safety %.3g x the contacts' estimate (translational %.4g s, rotational %.4g s), "
                   "recomputed every %d steps, at most %.3g x the Rayleigh time of '%s' spheres (%.4g s)",
                   w.dt, ts.safety, st.translational, st.rotational, ts.every, ts.max_rayleigh,

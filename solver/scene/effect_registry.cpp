@@ -237,7 +237,8 @@ Pipeline assemble(const Scene& scene, World& w, const AssembleOptions& opt) {
                       "contact_damping needs the time step that follows the contacts: use method: stiffness "
                       "(or fixed, with a step you have checked)");
   const bool stiffness_step = scene.timestep.method == "stiffness";
-  if (stiffness_step) pipe.add(std::make_unique<StiffnessTimeStep>(scene.timestep, law));  // last of the step
+  if (stiffness_step)  // last of the step
+    pipe.add(std::make_unique<StiffnessTimeStep>(scene.timestep, law, pair_stiffness_sources(pipe)));
   if (!opt.resume) w.dt = choose_time_step(w, scene.timestep);
   pipe.setup(w);
   if (scene.declares("neighbor_list")) {
@@ -247,7 +248,7 @@ Pipeline assemble(const Scene& scene, World& w, const AssembleOptions& opt) {
       NeighborList::finish_pairs(w.particles.size(), w.pairs, w.particles.has_rotation());
   }
   // The first step's from the contacts the state has (a resumed run keeps its stored dt).
-  if (stiffness_step && !opt.resume) w.dt = stiffness_time_step(w, law, scene.timestep);
+  if (stiffness_step && !opt.resume) w.dt = stiffness_time_step(w, law, pair_stiffness_sources(pipe), scene.timestep);
   return pipe;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/parallel.hpp"
+#include "core/pipeline.hpp"
 #include "core/world.hpp"
 #include "effects/contact_damping.hpp"
 #include "effects/contact_forces.hpp"
@@ -12,13 +13,6 @@
 
 namespace hydem {
 namespace {
-
-// One pair's stiffnesses at the current positions: k_n, and k_t l^2 (+ k_r) for each side;
-// with dashpots their coefficients c_n and c_t l^2 likewise.
-struct PairStiffness {
-  double kn = 0, kt_li2 = 0, kt_lj2 = 0;
-  double cn = 0, ct_li2 = 0, ct_lj2 = 0;
-};
 
 // The time sqrt(m / k) of a particle, shrunk by its dashpots' stability factor.
 double damped_time(double inv_mass, double k, double c) {
@@ -38,7 +32,19 @@ Smallest smaller(const Smallest& a, const Smallest& b) {
 
 }  // namespace
 
-StiffnessTimes stiffness_times(const World& w, const ContactLaw& law) {
+std::vector<const PairStiffnessSource*> pair_stiffness_sources(const Pipeline& pipeline) {
+  std::vector<const PairStiffnessSource*> sources;
+  for (const auto& name : pipeline.stage_names())
+    if (const PairStiffnessSource* s = pipeline.find(name)->pair_stiffness_source()) sources.push_back(s);
+  return sources;
+}
+
+StiffnessTimes stiffness_times(const World& w, const Pipeline& pipeline) {
+  return stiffness_times(w, contact_law_of(pipeline), pair_stiffness_sources(pipeline));
+}
+
+StiffnessTimes stiffness_times(const World& w, const ContactLaw& law,
+                               const std::vector<const PairStiffnessSource*>& sources) {
   const bool friction = law.friction;
   const double zeta = law.dashpot_ratio;
   const Particles& p = w.particles;
@@ -46,9 +52,6 @@ StiffnessTimes stiffness_times(const World& w, const ContactLaw& law) {
   const std::size_t n_mat = w.table.materials.size();
   const std::vector<hertz_mindlin::PairConstants> table = ContactForces::pair_table(w);
   const bool spin = friction && p.has_rotation();
-  // Rolling springs (rolling_resistance) stiffen both spheres' spin by the k_r they were
-  // last stored with.
-  const bool rolling = spin && c.rolling_spring.size() == c.size();
 
   const World::Carriers carriers = w.carriers();
   std::vector<PairStiffness> pair(c.size());
@@ -61,14 +64,14 @@ StiffnessTimes stiffness_times(const World& w, const ContactLaw& law) {
       const double overlap = hertz_mindlin::overlap(ri, rj, d.norm());
       if (!(overlap > 0)) {
         pair[q] = {};
+        for (const PairStiffnessSource* source : sources) source->add_pair_stiffness(w, q, overlap, pair[q]);
         continue;
       }
       const auto& pc = table[p.material[i] * n_mat + p.material[j]];
       const hertz_mindlin::Normal hz = hertz_mindlin::normal(pc, hertz_mindlin::effective_radius(ri, rj), overlap);
       const double kt = spin ? hertz_mindlin::tangential_stiffness(pc, hz.a) : 0.0;
       const double li = hertz_mindlin::lever(ri, overlap), lj = hertz_mindlin::lever(rj, overlap);
-      const double kr = rolling ? c.rolling_spring[q][3] : 0.0;
-      pair[q] = {hz.kn, kt * li * li + kr, kt * lj * lj + kr};
+      pair[q] = {hz.kn, kt * li * li, kt * lj * lj};
       if (zeta > 0) {
         const double m_star = dashpot_mass(w, carriers, i, j);
         const double ct = spin && law.dashpot_tangential ? viscous_dashpot::coefficient(zeta, m_star, kt) : 0.0;
@@ -76,6 +79,7 @@ StiffnessTimes stiffness_times(const World& w, const ContactLaw& law) {
         pair[q].ct_li2 = ct * li * li;
         pair[q].ct_lj2 = ct * lj * lj;
       }
+      for (const PairStiffnessSource* source : sources) source->add_pair_stiffness(w, q, overlap, pair[q]);
     }
   });
 
@@ -109,13 +113,15 @@ StiffnessTimes stiffness_times(const World& w, const ContactLaw& law) {
   return {tr.t, rot.t, tr.particle, rot.particle};
 }
 
-double stiffness_time_step(const World& w, const ContactLaw& law, const TimeStepSettings& s) {
+double stiffness_time_step(const World& w, const ContactLaw& law, const std::vector<const PairStiffnessSource*>& sources,
+                           const TimeStepSettings& s) {
   const double cap = choose_time_step(w, s);  // max_rayleigh x the Rayleigh time
-  return std::min(cap, s.safety * stiffness_times(w, law).smallest());
+  return std::min(cap, s.safety * stiffness_times(w, law, sources).smallest());
 }
 
 void StiffnessTimeStep::run(World& w) {
-  if ((w.step + 1) % static_cast<std::uint64_t>(settings_.every) == 0) w.dt = stiffness_time_step(w, law_, settings_);
+  if ((w.step + 1) % static_cast<std::uint64_t>(settings_.every) == 0)
+    w.dt = stiffness_time_step(w, law_, sources_, settings_);
 }
 
 }  // namespace hydem

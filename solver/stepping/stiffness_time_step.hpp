@@ -14,13 +14,17 @@
 #pragma once
 #include <cstddef>
 #include <limits>
+#include <utility>
 #include <vector>
 
+#include "core/pair_stiffness.hpp"
 #include "core/stage.hpp"
 #include "core/time_step.hpp"
 #include "laws/contact_law.hpp"
 
 namespace hydem {
+
+class Pipeline;
 
 struct StiffnessTimes {
   static constexpr double none = std::numeric_limits<double>::infinity();
@@ -34,17 +38,25 @@ struct StiffnessTimes {
 // the spheres they are, which a rigid body only makes heavier.
 // law.friction: the pairs hold tangential springs (coulomb_friction), whose k_t l^2
 // stiffens the spin; law.dashpot_ratio > 0: contact dashpots shrink the times.
-StiffnessTimes stiffness_times(const World& w, const ContactLaw& law);
+// sources: the stages whose pair loops add springs beyond the law (rolling springs,
+// bonds: Stage::pair_stiffness_source).
+StiffnessTimes stiffness_times(const World& w, const ContactLaw& law,
+                               const std::vector<const PairStiffnessSource*>& sources = {});
+// The law and the sources of an assembled pipeline.
+StiffnessTimes stiffness_times(const World& w, const Pipeline& pipeline);
+std::vector<const PairStiffnessSource*> pair_stiffness_sources(const Pipeline& pipeline);
 
 // safety x the estimate, never above max_rayleigh x the Rayleigh time.
-double stiffness_time_step(const World& w, const ContactLaw& law, const TimeStepSettings& s);
+double stiffness_time_step(const World& w, const ContactLaw& law, const std::vector<const PairStiffnessSource*>& sources,
+                           const TimeStepSettings& s);
 
 // Runs last in the step: from the positions the next step starts from, sets the dt it
 // will use, after every `every` steps (by step number, so a resumed run recomputes on
 // the same steps as an uninterrupted one; the dt in between is stored in the state).
 class StiffnessTimeStep final : public Stage {
  public:
-  StiffnessTimeStep(const TimeStepSettings& s, const ContactLaw& law) : settings_(s), law_(law) {}
+  StiffnessTimeStep(const TimeStepSettings& s, const ContactLaw& law, std::vector<const PairStiffnessSource*> sources)
+      : settings_(s), law_(law), sources_(std::move(sources)) {}
   std::string name() const override { return "stiffness_time_step"; }
   Phase phase() const override { return Phase::cell; }
   void run(World& w) override;
@@ -52,6 +64,7 @@ class StiffnessTimeStep final : public Stage {
  private:
   TimeStepSettings settings_;
   ContactLaw law_;
+  std::vector<const PairStiffnessSource*> sources_;  // stages of the same pipeline
 };
 
 }  // namespace hydem

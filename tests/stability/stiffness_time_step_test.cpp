@@ -67,7 +67,7 @@ Simulation chain_sim(const std::string& effects, const std::string& timestep) {
 TEST(StiffnessTimeStep, EstimatesAreTheClosedFormsOfTheWedgedHydrate) {
   const Simulation sim = chain_sim("  coulomb_friction: {}\n  rotation: {}\n  translation: {}\n",
                                    "{method: stiffness, safety: 0.7}");
-  const StiffnessTimes t = stiffness_times(sim.world, contact_law_of(sim.pipeline));
+  const StiffnessTimes t = stiffness_times(sim.world, sim.pipeline);
   // 2 x the estimate is the closed-form leapfrog limit of each mode.
   EXPECT_NEAR(2 * t.translational / axial_mode_limit(), 1.0, 1e-9);
   EXPECT_NEAR(2 * t.rotational / spin_mode_limit(), 1.0, 1e-9);
@@ -79,7 +79,7 @@ TEST(StiffnessTimeStep, EstimatesAreTheClosedFormsOfTheWedgedHydrate) {
 
 TEST(StiffnessTimeStep, WithoutFrictionOrRotationThereIsNoRotationalTime) {
   const Simulation sim = chain_sim("  translation: {}\n", "{method: stiffness}");
-  EXPECT_TRUE(std::isinf(stiffness_times(sim.world, contact_law_of(sim.pipeline)).rotational));
+  EXPECT_TRUE(std::isinf(stiffness_times(sim.world, sim.pipeline).rotational));
 }
 
 TEST(StiffnessTimeStep, AtMostTheRayleighCap) {
@@ -87,8 +87,31 @@ TEST(StiffnessTimeStep, AtMostTheRayleighCap) {
   World w = test::cube_world(1e-3, {Vec3(2e-4, 5e-4, 5e-4), Vec3(8e-4, 5e-4, 5e-4)}, {R, R});
   const Simulation sim = test::make_sim(std::move(w), test::scene_yaml(test::all_effects,
                                         0.75, "timestep: {method: stiffness, max_rayleigh: 0.4}\n"));
-  EXPECT_TRUE(std::isinf(stiffness_times(sim.world, contact_law_of(sim.pipeline)).smallest()));
+  EXPECT_TRUE(std::isinf(stiffness_times(sim.world, sim.pipeline).smallest()));
   EXPECT_DOUBLE_EQ(sim.world.dt, 0.4 * rayleigh_time_step(sim.world));
+}
+
+// A stage's springs beyond the law (a PairStiffnessSource) set the step, for a pair apart
+// too: the lone pair just apart has no contact, and a source's normal spring K between
+// them gives each sphere the time sqrt(m / K).
+TEST(StiffnessTimeStep, APairLoopsSpringsCountForSpheresApartToo) {
+  struct Spring final : PairStiffnessSource {
+    double k = 0;
+    void add_pair_stiffness(const World&, std::size_t, double overlap, PairStiffness& s) const override {
+      EXPECT_LT(overlap, 0) << "the pair is apart";
+      s.kn += k;
+    }
+  } spring;
+  spring.k = 3.0e6;
+  World w = test::cube_world(1e-3, {Vec3(3e-4, 5e-4, 5e-4), Vec3(3e-4 + 2.02 * R, 5e-4, 5e-4)}, {R, R});
+  const Simulation sim = test::make_sim(std::move(w), test::scene_yaml(test::all_effects, 0.75,
+                                        "timestep: {method: stiffness}\n"));
+  ASSERT_EQ(sim.world.pairs.size(), 1u) << "the pair must be listed";
+  const ContactLaw law = contact_law_of(sim.pipeline);
+  EXPECT_TRUE(std::isinf(stiffness_times(sim.world, law).smallest()));
+  const StiffnessTimes t = stiffness_times(sim.world, law, {&spring});
+  EXPECT_DOUBLE_EQ(t.translational, std::sqrt(1.0 / (sim.world.particles.inv_mass[0] * spring.k)));
+  EXPECT_EQ(t.translational_particle, 0u);
 }
 
 // Largest |displacement| of hydrate 1 along the chain over `steps`, relative to the

@@ -103,10 +103,10 @@ TEST(RollingResistance, TheStiffnessTimeStepCountsTheRollingSpring) {
   force_step(none, no_stage, Vec3(0, 0, 1e-3), Vec3::Zero());
   const double kr = rolling_stiffness(s.world, 0, 0.1, true);
   const double I = 1.0 / s.world.particles.inv_inertia[0];
-  const double without = stiffness_times(none.world, contact_law_of(none.pipeline)).rotational;
+  const double without = stiffness_times(none.world, none.pipeline).rotational;
   const double ktl2 = I / (without * without);
-  EXPECT_NEAR(stiffness_times(s.world, contact_law_of(s.pipeline)).rotational / std::sqrt(I / (ktl2 + kr)), 1.0, 1e-12);
-  EXPECT_LT(stiffness_times(s.world, contact_law_of(s.pipeline)).rotational, without);
+  EXPECT_NEAR(stiffness_times(s.world, s.pipeline).rotational / std::sqrt(I / (ktl2 + kr)), 1.0, 1e-12);
+  EXPECT_LT(stiffness_times(s.world, s.pipeline).rotational, without);
 }
 
 TEST(RollingResistance, TwistIsNotRolling) {

@@ -24,7 +24,7 @@ void check_overlaps(World& w, const std::string& file, double tolerance) {
   const Particles& p = w.particles;
   for (std::size_t q = 0; q < w.pairs.size(); ++q) {
     const Index i = w.pairs.i[q], j = w.pairs.j[q];
-    const Vec3 d = p.x[j] + w.cell.H * w.pairs.shift[q].cast<double>() - p.x[i];
+    const Vec3 d = branch_of_slot(w, q);
     const double ov = overlap_ratio(p.radius[i], p.radius[j], d);
     if (ov > worst) {
       worst = ov;

@@ -56,6 +56,13 @@ struct World {
   KernelOverlap kernel_overlap;
 };
 
+// The branch x_j + H n - x_i of slot q at the current positions, as the contact kernel
+// forms it (the kernel writes it out inline, in its hot loop).
+inline Vec3 branch_of_slot(const World& w, std::size_t q) {
+  const Pairs& c = w.pairs;
+  return w.particles.x[c.j[q]] + w.cell.H * c.shift[q].cast<double>() - w.particles.x[c.i[q]];
+}
+
 // Fills mass from radius and material density, and inverse inertial mass with the
 // mass-scaling factor; rotational inertia too when rotation is allocated.
 void assign_masses(World& w);

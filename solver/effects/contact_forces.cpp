@@ -106,7 +106,8 @@ class HertzMindlinLaw {
     return table_[p_.material[i] * n_mat_ + p_.material[j]];
   }
 
-  // Copies, not references into the caller's frame (loops/touching_pair_kernel.hpp).
+  // The thread's own copies of the constants; references only into the world and the
+  // stage, never into the calling thread's frame (loops/touching_pair_kernel.hpp).
   const Particles& p_;
   Pairs& c_;
   const Table& table_;

@@ -17,10 +17,4 @@ inline Vec3 contact_point_velocity(const World& w, const World::Carriers& carrie
   return v;
 }
 
-// The branch x_j + H n - x_i of slot q, as the contact kernel forms it.
-inline Vec3 branch_of_slot(const World& w, std::size_t q) {
-  const Pairs& c = w.pairs;
-  return w.particles.x[c.j[q]] + w.cell.H * c.shift[q].cast<double>() - w.particles.x[c.i[q]];
-}
-
 }  // namespace hydem

@@ -284,8 +284,7 @@ StateData load_state(const std::string& path, World& w, const std::vector<std::s
   // Branch vectors, so observables of a loaded state are those of the saved step (the
   // kernel recomputes them, and the forces, before they are used for motion).
   c.branch.resize(m);
-  for (std::size_t q = 0; q < m; ++q)
-    c.branch[q] = p.x[c.j[q]] + w.cell.H * c.shift[q].cast<double>() - p.x[c.i[q]];
+  for (std::size_t q = 0; q < m; ++q) c.branch[q] = branch_of_slot(w, q);
 
   w.neighbors.built = f.attr_i64("/neighbor", "built") != 0;
   w.neighbors.skin = f.attr_f64("/neighbor", "skin");

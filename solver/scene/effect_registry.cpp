@@ -237,8 +237,9 @@ Pipeline assemble(const Scene& scene, World& w, const AssembleOptions& opt) {
                       "contact_damping needs the time step that follows the contacts: use method: stiffness "
                       "(or fixed, with a step you have checked)");
   const bool stiffness_step = scene.timestep.method == "stiffness";
+  const std::vector<const PairStiffnessSource*> stiffness_sources = pair_stiffness_sources(pipe);
   if (stiffness_step)  // last of the step
-    pipe.add(std::make_unique<StiffnessTimeStep>(scene.timestep, law, pair_stiffness_sources(pipe)));
+    pipe.add(std::make_unique<StiffnessTimeStep>(scene.timestep, law, stiffness_sources));
   if (!opt.resume) w.dt = choose_time_step(w, scene.timestep);
   pipe.setup(w);
   if (scene.declares("neighbor_list")) {
@@ -248,7 +249,7 @@ Pipeline assemble(const Scene& scene, World& w, const AssembleOptions& opt) {
       NeighborList::finish_pairs(w.particles.size(), w.pairs, w.particles.has_rotation());
   }
   // The first step's from the contacts the state has (a resumed run keeps its stored dt).
-  if (stiffness_step && !opt.resume) w.dt = stiffness_time_step(w, law, pair_stiffness_sources(pipe), scene.timestep);
+  if (stiffness_step && !opt.resume) w.dt = stiffness_time_step(w, law, stiffness_sources, scene.timestep);
   return pipe;
 }
 

@@ -55,11 +55,10 @@ StiffnessTimes stiffness_times(const World& w, const ContactLaw& law,
 
   const World::Carriers carriers = w.carriers();
   std::vector<PairStiffness> pair(c.size());
-  const Mat3 H = w.cell.H;
   parallel::for_range(c.size(), parallel::pair_grain, [&](std::size_t b, std::size_t e) {
     for (std::size_t q = b; q < e; ++q) {
       const Index i = c.i[q], j = c.j[q];
-      const Vec3 d = p.x[j] + H * c.shift[q].cast<double>() - p.x[i];
+      const Vec3 d = branch_of_slot(w, q);
       const double ri = p.radius[i], rj = p.radius[j];
       const double overlap = hertz_mindlin::overlap(ri, rj, d.norm());
       if (!(overlap > 0)) {

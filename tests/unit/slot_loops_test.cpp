@@ -24,11 +24,6 @@ bool same_vec(const Vec3& a, const Vec3& b) { return std::memcmp(a.data(), b.dat
 // Pull of slot q on i, toward j (attractive), made up from the slot index.
 Vec3 pull_of(std::size_t q, const Vec3& d) { return (1e-3 * double(1 + q % 7)) * d / d.norm(); }
 
-Vec3 branch_of(const World& w, std::size_t q) {
-  const Pairs& c = w.pairs;
-  return w.particles.x[c.j[q]] + w.cell.H * c.shift[q].cast<double>() - w.particles.x[c.i[q]];
-}
-
 // The test loop: every apart pair whose slot index is a multiple of `every` is pulled,
 // and every touching one of those gets a small extra force and torque.
 void pull_pairs(World& w, std::size_t every) {
@@ -36,7 +31,7 @@ void pull_pairs(World& w, std::size_t every) {
       w, {.force = true, .torque = true}, [&](std::size_t b, std::size_t e, loops::SlotAdder& add) {
         for (std::size_t q = b; q < e; ++q) {
           if (q % every) continue;
-          const Vec3 d = branch_of(w, q);
+          const Vec3 d = branch_of_slot(w, q);
           add.add(q, d, pull_of(q, d), Vec3(1e-9, 0, 0), Vec3(0, -2e-9, 0));
         }
       });
@@ -101,7 +96,7 @@ Gathered run_at(int threads) {
     for (Index e = c.offset[i]; e < c.offset[i + 1]; ++e) held_at_i += held_apart(c, c.incident[e] & ~Pairs::j_side);
     for (Index e = c.offset[j]; e < c.offset[j + 1]; ++e) held_at_j += held_apart(c, c.incident[e] & ~Pairs::j_side);
     if (held_at_i != 1 || held_at_j != 1) continue;
-    const Vec3 pull = pull_of(q, branch_of(w, q));
+    const Vec3 pull = pull_of(q, branch_of_slot(w, q));
     EXPECT_TRUE(same_vec(g.f[i], pull)) << "pair " << q;
     EXPECT_TRUE(same_vec(g.f[j], Vec3(-pull))) << "pair " << q;
     if (chunk_of(j) > chunk_of(i)) ++g.isolated_held_across;
